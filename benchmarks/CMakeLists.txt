@@ -1,0 +1,8 @@
+# Google Benchmark binaries: benchmarks/<module>_benchmark.cpp
+find_package(benchmark REQUIRED)
+function(stp_add_benchmark module)
+  add_executable(${module}_benchmark ${module}_benchmark.cpp ${ARGN})
+  target_link_libraries(${module}_benchmark PRIVATE safe_terrain_planner benchmark::benchmark stp_warnings)
+  target_compile_definitions(${module}_benchmark PRIVATE STP_BENCH_DEM_DIR="${PROJECT_SOURCE_DIR}/../shared/dems")
+endfunction()
+

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "stp/grid/ElevationGrid.hpp"
+#include "stp/grid/Grid.hpp"
+
+/// Raster I/O. GDAL does the work inside src/io; nothing of it leaks into this header.
+namespace stp {
+
+/// How strictly an elevation file is read. The defaults fail closed.
+struct RasterReadOptions {
+  /// GDAL drivers the file may be opened with. Only GeoTIFF by default, so that a VRT renamed
+  /// to .tif, which may point at any other file, is refused rather than followed.
+  std::vector<std::string> allowedDrivers{"GTiff"};
+  /// Refuse rasters with more cells than this before allocating anything (2^28 cells = 1 GiB
+  /// of float32).
+  std::size_t maxCells = std::size_t{1} << 28;
+  /// Heights outside this range [m] are refused as an undeclared nodata value (-32768, -9999,
+  /// FLT_MAX, ...): terrain on Earth lies between about -430 m and 8849 m.
+  double minPlausibleHeight = -1000.0;
+  double maxPlausibleHeight = 9000.0;
+  /// Accept a raster without any CRS as a local metric grid (x, y in metres). Off by default:
+  /// a raster without CRS may as well be in degrees.
+  bool allowMissingCrs = false;
+};
+
+/// Reads a one-band elevation raster [m].
+///
+/// Accepted: any real or integer band type, a nodata value (stored as NaN), a GDAL mask band,
+/// scale/offset metadata (applied), north-up or south-up rows (south-up is flipped), a
+/// projected or local CRS in metres. Refused, with the file and the problem in the message:
+/// a missing or unreadable file, a directory, a FIFO or a device (IoError); a driver outside the
+/// allow-list, several bands or a complex band (UnsupportedFormatError); a missing, rotated,
+/// sheared or non-square geotransform, a geographic CRS in degrees, a non-metre unit or a
+/// missing CRS (GeoreferenceError; reproject with `gdalwarp -t_srs EPSG:<metric code> -tr g g`);
+/// more cells than allowed (ResourceLimitError); a height outside the plausible range
+/// (NodataError); a truncated file (IoError with GDAL's message).
+/// Paths under /vsimem/ (GDAL in-memory files) are accepted; other /vsi prefixes are not.
+ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options = {});
+
+/// Writes a float32 layer as a compressed GeoTIFF with the layer's georeference and CRS; NaN
+/// cells are tagged nodata (NaN). Throws IoError on any GDAL failure.
+void writeGeoTiff(const FloatGrid& layer, const std::string& path);
+
+/// Writes a uint8 mask (0/1) as a compressed GeoTIFF with the mask's georeference and CRS.
+void writeGeoTiff(const MaskGrid& mask, const std::string& path);
+
+/// WKT of a CRS given as "EPSG:2056", PROJ or WKT text; throws GeoreferenceError when GDAL
+/// cannot resolve it.
+std::string crsWktFromDefinition(const std::string& definition);
+
+/// Facts about a CRS, for summaries.
+struct CrsDescription {
+  std::string name;       ///< e.g. "CH1903 / LV03"; "none" for an empty WKT
+  std::string authority;  ///< e.g. "EPSG:21781", empty when it has none
+  bool projected = false;
+};
+
+/// Describes a WKT CRS (empty WKT gives name "none"); throws GeoreferenceError on bad WKT.
+CrsDescription describeCrs(const std::string& crsWkt);
+
+}  // namespace stp

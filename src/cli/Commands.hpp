@@ -1,0 +1,11 @@
+#pragma once
+
+#include "CommandLine.hpp"
+
+namespace stp::cli {
+
+// One function per subcommand, each in its own file.
+Command infoCommand();
+Command synthCommand();
+
+}  // namespace stp::cli

@@ -1,0 +1,164 @@
+#include "stp/grid/SyntheticTerrain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stp {
+namespace {
+
+void requireFinite(double value, const char* what) {
+  if (!std::isfinite(value)) throw InvalidArgumentError(std::string(what) + " must be finite");
+}
+
+void requireSlope(double slope, const char* what, bool allowZero) {
+  requireFinite(slope, what);
+  if (slope < 0.0 || (!allowZero && slope == 0.0) || slope >= kPi / 2.0) {
+    throw InvalidArgumentError(std::string(what) + " must be in " + (allowZero ? "[0" : "(0") +
+                               ", pi/2) rad, got " + std::to_string(slope));
+  }
+}
+
+// --- Procedural noise: integer hashing and polynomial interpolation only, so that the demo
+// terrain is reproducible without depending on a standard library's random distributions.
+
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// Uniform in [-1, 1) from the lattice point and the seed.
+double latticeValue(std::int64_t ix, std::int64_t iy, std::uint64_t seed) {
+  const std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(ix) * 0x632be59bd9b4e019ULL ^
+                                         mix(static_cast<std::uint64_t>(iy))));
+  return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+double quintic(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+
+/// Smooth value noise in [-1, 1] with unit lattice spacing.
+double valueNoise(double x, double y, std::uint64_t seed) {
+  const double fx = std::floor(x);
+  const double fy = std::floor(y);
+  const auto ix = static_cast<std::int64_t>(fx);
+  const auto iy = static_cast<std::int64_t>(fy);
+  const double tx = quintic(x - fx);
+  const double ty = quintic(y - fy);
+  const double a = latticeValue(ix, iy, seed);
+  const double b = latticeValue(ix + 1, iy, seed);
+  const double c = latticeValue(ix, iy + 1, seed);
+  const double d = latticeValue(ix + 1, iy + 1, seed);
+  const double top = a + tx * (b - a);
+  const double bottom = c + tx * (d - c);
+  return top + ty * (bottom - top);
+}
+
+/// Ridged multi-octave noise in [0, 1]: sharp crests where the base noise crosses zero.
+double ridgedNoise(double x, double y, std::uint64_t seed) {
+  double sum = 0.0;
+  double norm = 0.0;
+  double amplitude = 1.0;
+  double frequency = 1.0;
+  for (int octave = 0; octave < 6; ++octave) {
+    const double n = 1.0 - std::abs(valueNoise(x * frequency, y * frequency, seed + 977u * octave));
+    sum += amplitude * n * n;
+    norm += amplitude;
+    amplitude *= 0.5;
+    frequency *= 2.03;
+  }
+  return sum / norm;
+}
+
+double smoothstep(double edge0, double edge1, double v) {
+  const double t = std::clamp((v - edge0) / (edge1 - edge0), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+double alpineHeight(const AlpineTerrain& shape, double dx, double dy) {
+  requireFinite(shape.valleyFloorHeight, "AlpineTerrain::valleyFloorHeight");
+  requireFinite(shape.relief, "AlpineTerrain::relief");
+  if (shape.relief <= 0.0) throw InvalidArgumentError("AlpineTerrain::relief must be positive");
+  const std::uint64_t seed = mix(shape.seed);
+  // Two meandering valleys, one roughly west-east and one roughly south-north, whose phases come
+  // from the seed. Each valley has a flat floor about 500 m wide, then flanks that steepen.
+  const double phaseA = latticeValue(1, 2, seed) * kPi;
+  const double phaseB = latticeValue(3, 4, seed) * kPi;
+  const double offsetA = latticeValue(5, 6, seed) * 600.0;
+  const double offsetB = latticeValue(7, 8, seed) * 600.0;
+  const double curveA = offsetA + 450.0 * std::sin(dx / 900.0 + phaseA) + 200.0 * std::sin(dx / 370.0 + 2 * phaseA);
+  const double curveB = offsetB + 380.0 * std::sin(dy / 800.0 + phaseB) + 150.0 * std::sin(dy / 310.0 + phaseB);
+  const double distA = std::abs(dy - curveA);
+  const double distB = std::abs(dx - curveB);
+  const double valleyDistance = std::min(distA, distB);
+  const double floorHalfWidth = 260.0;
+  const double flank = smoothstep(floorHalfWidth, floorHalfWidth + 1400.0, valleyDistance);
+
+  // Mountains: ridged noise at a 2.5 km scale, shaped by the distance from the valleys.
+  const double ridges = ridgedNoise(dx / 2500.0, dy / 2500.0, seed);
+  const double mountains = shape.relief * flank * (0.35 + 0.65 * ridges);
+  // Gentle down-valley gradient and a little roughness everywhere (forest, moraines).
+  const double tilt = 0.02 * (dx + 0.5 * dy);
+  const double roughness = 6.0 * valueNoise(dx / 120.0, dy / 120.0, seed + 17u);
+  return shape.valleyFloorHeight + tilt + mountains + roughness;
+}
+
+struct HeightVisitor {
+  double dx;
+  double dy;
+
+  double operator()(const FlatTerrain& s) const {
+    requireFinite(s.height, "FlatTerrain::height");
+    return s.height;
+  }
+  double operator()(const InclinedPlane& s) const {
+    requireFinite(s.heightAtCentre, "InclinedPlane::heightAtCentre");
+    requireSlope(s.slope, "InclinedPlane::slope", true);
+    requireFinite(s.uphillHeading, "InclinedPlane::uphillHeading");
+    const double along = dx * std::cos(s.uphillHeading) + dy * std::sin(s.uphillHeading);
+    return s.heightAtCentre + std::tan(s.slope) * along;
+  }
+  double operator()(const Cone& s) const {
+    requireFinite(s.baseHeight, "Cone::baseHeight");
+    requireFinite(s.peakHeight, "Cone::peakHeight");
+    requireSlope(s.slope, "Cone::slope", false);
+    return std::max(s.baseHeight, s.peakHeight - std::tan(s.slope) * std::hypot(dx, dy));
+  }
+  double operator()(const VValley& s) const {
+    requireFinite(s.floorHeight, "VValley::floorHeight");
+    requireSlope(s.sideSlope, "VValley::sideSlope", true);
+    requireFinite(s.axisHeading, "VValley::axisHeading");
+    const double across = -dx * std::sin(s.axisHeading) + dy * std::cos(s.axisHeading);
+    return s.floorHeight + std::tan(s.sideSlope) * std::abs(across);
+  }
+  double operator()(const VerticalStep& s) const {
+    requireFinite(s.lowHeight, "VerticalStep::lowHeight");
+    requireFinite(s.highHeight, "VerticalStep::highHeight");
+    requireFinite(s.stepOffset, "VerticalStep::stepOffset");
+    return dx >= s.stepOffset ? s.highHeight : s.lowHeight;
+  }
+  double operator()(const AlpineTerrain& s) const { return alpineHeight(s, dx, dy); }
+};
+
+}  // namespace
+
+double terrainHeight(const TerrainShape& shape, double dx, double dy) {
+  return std::visit(HeightVisitor{dx, dy}, shape);
+}
+
+ElevationGrid makeTerrain(const GridGeometry& geometry, const TerrainShape& shape) {
+  FloatGrid heights(geometry);
+  const double cx = geometry.centreX();
+  const double cy = geometry.centreY();
+  for (std::ptrdiff_t row = 0; row < geometry.rows(); ++row) {
+    float* out = heights.row(row);
+    const double dy = geometry.cellCentreY(row) - cy;
+    for (std::ptrdiff_t col = 0; col < geometry.cols(); ++col) {
+      out[col] = static_cast<float>(terrainHeight(shape, geometry.cellCentreX(col) - cx, dy));
+    }
+  }
+  return ElevationGrid(std::move(heights));
+}
+
+}  // namespace stp
