@@ -3,6 +3,8 @@ find_package(benchmark REQUIRED)
 function(stp_add_benchmark module)
   add_executable(${module}_benchmark ${module}_benchmark.cpp ${ARGN})
   target_link_libraries(${module}_benchmark PRIVATE safe_terrain_planner benchmark::benchmark stp_warnings)
+  target_include_directories(${module}_benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${module}_benchmark PRIVATE STP_BENCH_DEM_DIR="${PROJECT_SOURCE_DIR}/../shared/dems")
 endfunction()
 
+stp_add_benchmark(grid)

@@ -7,13 +7,13 @@ namespace stp {
 
 /// What went wrong at the API edge. Every code is raised by at least one test.
 enum class ErrorCode {
-  kIo,                ///< a file could not be opened, read or written
-  kUnsupportedFormat, ///< the file opened but is not a raster we accept (driver, bands, type)
-  kGeoreference,      ///< missing, rotated, sheared, non-square or non-metric georeference
-  kInvalidArgument,   ///< a parameter is out of its documented domain (NaN, negative radius, ...)
-  kOffMap,            ///< a coordinate lies outside the grid
-  kNodata,            ///< a query touches a cell without data
-  kResourceLimit,     ///< the input would exceed a configured budget (cells, memory)
+  kIo,                 ///< a file could not be opened, read or written
+  kUnsupportedFormat,  ///< the file opened but is not a raster we accept (driver, bands, type)
+  kGeoreference,       ///< missing, rotated, sheared, non-square or non-metric georeference
+  kInvalidArgument,    ///< a parameter is out of its documented domain (NaN, negative radius, ...)
+  kOffMap,             ///< a coordinate lies outside the grid
+  kNodata,             ///< a query touches a cell without data
+  kResourceLimit,      ///< the input would exceed a configured budget (cells, memory)
 };
 
 /// Human-readable name of an error code, stable for logs and tests.
@@ -73,8 +73,7 @@ class GeoreferenceError : public Error {
 /// A parameter outside its documented domain.
 class InvalidArgumentError : public Error {
  public:
-  explicit InvalidArgumentError(const std::string& message)
-      : Error(ErrorCode::kInvalidArgument, message) {}
+  explicit InvalidArgumentError(const std::string& message) : Error(ErrorCode::kInvalidArgument, message) {}
 };
 
 /// A coordinate or cell outside the grid.

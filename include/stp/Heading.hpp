@@ -17,6 +17,8 @@ inline constexpr double kTwoPi = 2.0 * kPi;
 /// Wraps any finite angle [rad] into [-pi, pi). +pi maps to -pi, so a heading has one
 /// representation (OMPL 1.5.2's SO2 aborts on +pi).
 inline double normalizeHeading(double angle) {
+  // In-range values are returned untouched: the shift-and-wrap below would round them.
+  if (angle >= -kPi && angle < kPi) return angle;
   double wrapped = std::fmod(angle + kPi, kTwoPi);
   if (wrapped < 0.0) wrapped += kTwoPi;
   wrapped -= kPi;

@@ -16,10 +16,10 @@ namespace stp::cli {
 /// Exit codes of the stp tool (documented in README and `stp --help`).
 enum ExitCode : int {
   kExitOk = 0,
-  kExitNoSolution = 1,   ///< the command ran but found no safe result (e.g. no safe path)
-  kExitUsage = 2,        ///< bad command line
-  kExitInputError = 3,   ///< bad input data or parameters (an stp::Error)
-  kExitInternal = 4,     ///< a bug: an unexpected exception
+  kExitNoSolution = 1,  ///< the command ran but found no safe result (e.g. no safe path)
+  kExitUsage = 2,       ///< bad command line
+  kExitInputError = 3,  ///< bad input data or parameters (an stp::Error)
+  kExitInternal = 4,    ///< a bug: an unexpected exception
 };
 
 /// A command-line mistake; printed with the command's usage and exit code 2.
@@ -62,7 +62,8 @@ class ParsedArgs {
         } else if (inlineValue) {
           values_[name] = *inlineValue;
         } else {
-          if (i + 1 >= args.size()) throw UsageError("option --" + name + " needs a value <" + spec->valueName + ">");
+          if (i + 1 >= args.size())
+            throw UsageError("option --" + name + " needs a value <" + spec->valueName + ">");
           values_[name] = args[++i];
         }
         continue;

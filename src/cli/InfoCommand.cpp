@@ -28,7 +28,8 @@ int runInfo(const ParsedArgs& args) {
     json.key("crs").value(crs.name);
     json.key("crs_authority").value(crs.authority);
     json.key("extent").beginObject();
-    json.key("min_x").value(b.minX).key("min_y").value(b.minY).key("max_x").value(b.maxX).key("max_y").value(b.maxY);
+    json.key("min_x").value(b.minX).key("min_y").value(b.minY).key("max_x").value(b.maxX).key("max_y").value(
+        b.maxY);
     json.endObject();
     json.key("valid_cells").value(s.validCells);
     json.key("nodata_cells").value(s.nodataCells);

@@ -39,7 +39,8 @@ std::string toolHelp(const std::vector<Command>& commands) {
     out << name << command.summary << "\n";
   }
   out << "\nCoordinates are in the DEM's CRS (x east, y north, metres); headings in degrees from east,\n"
-      << "counter-clockwise. Exit codes: 0 ok, 1 no safe result, 2 usage error, 3 bad input, 4 internal error.\n";
+      << "counter-clockwise. Exit codes: 0 ok, 1 no safe result, 2 usage error, 3 bad input, 4 internal "
+         "error.\n";
   return out.str();
 }
 

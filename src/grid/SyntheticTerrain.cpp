@@ -38,35 +38,59 @@ double latticeValue(std::int64_t ix, std::int64_t iy, std::uint64_t seed) {
 
 double quintic(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
 
-/// Smooth value noise in [-1, 1] with unit lattice spacing.
-double valueNoise(double x, double y, std::uint64_t seed) {
+/// Gradient of a lattice point: one of 16 unit directions, chosen by hash (a table, not trig).
+void latticeGradient(std::int64_t ix, std::int64_t iy, std::uint64_t seed, double& gx, double& gy) {
+  static constexpr double kDirections[16][2] = {
+      {1.0, 0.0},  {0.92388, 0.38268},   {0.70711, 0.70711},   {0.38268, 0.92388},
+      {0.0, 1.0},  {-0.38268, 0.92388},  {-0.70711, 0.70711},  {-0.92388, 0.38268},
+      {-1.0, 0.0}, {-0.92388, -0.38268}, {-0.70711, -0.70711}, {-0.38268, -0.92388},
+      {0.0, -1.0}, {0.38268, -0.92388},  {0.70711, -0.70711},  {0.92388, -0.38268}};
+  const double u = latticeValue(ix, iy, seed);
+  const auto index = static_cast<std::size_t>((u + 1.0) * 8.0) & 15u;
+  gx = kDirections[index][0];
+  gy = kDirections[index][1];
+}
+
+/// Smooth gradient noise, roughly in [-1, 1], with unit lattice spacing. Unlike value noise it
+/// has no grid-aligned plateaus.
+double gradientNoise(double x, double y, std::uint64_t seed) {
   const double fx = std::floor(x);
   const double fy = std::floor(y);
   const auto ix = static_cast<std::int64_t>(fx);
   const auto iy = static_cast<std::int64_t>(fy);
-  const double tx = quintic(x - fx);
-  const double ty = quintic(y - fy);
-  const double a = latticeValue(ix, iy, seed);
-  const double b = latticeValue(ix + 1, iy, seed);
-  const double c = latticeValue(ix, iy + 1, seed);
-  const double d = latticeValue(ix + 1, iy + 1, seed);
-  const double top = a + tx * (b - a);
-  const double bottom = c + tx * (d - c);
-  return top + ty * (bottom - top);
+  const double rx = x - fx;
+  const double ry = y - fy;
+  double corner[4];
+  for (int k = 0; k < 4; ++k) {
+    const int ox = k & 1;
+    const int oy = k >> 1;
+    double gx = 0.0;
+    double gy = 0.0;
+    latticeGradient(ix + ox, iy + oy, seed, gx, gy);
+    corner[k] = gx * (rx - ox) + gy * (ry - oy);
+  }
+  const double tx = quintic(rx);
+  const double ty = quintic(ry);
+  const double top = corner[0] + tx * (corner[1] - corner[0]);
+  const double bottom = corner[2] + tx * (corner[3] - corner[2]);
+  return 1.41 * (top + ty * (bottom - top));
 }
 
-/// Ridged multi-octave noise in [0, 1]: sharp crests where the base noise crosses zero.
+/// Ridged multi-octave noise in [0, 1]: sharp crests where the base noise crosses zero. Each
+/// octave is rotated by atan(3/4) so that lattice directions never line up.
 double ridgedNoise(double x, double y, std::uint64_t seed) {
   double sum = 0.0;
   double norm = 0.0;
   double amplitude = 1.0;
-  double frequency = 1.0;
-  for (int octave = 0; octave < 6; ++octave) {
-    const double n = 1.0 - std::abs(valueNoise(x * frequency, y * frequency, seed + 977u * octave));
+  for (unsigned octave = 0; octave < 5; ++octave) {
+    const double n = 1.0 - std::min(1.0, std::abs(gradientNoise(x, y, seed + 977u * octave)));
     sum += amplitude * n * n;
     norm += amplitude;
-    amplitude *= 0.5;
-    frequency *= 2.03;
+    amplitude *= 0.45;
+    const double nx = 2.1 * (0.8 * x - 0.6 * y) + 17.3;
+    const double ny = 2.1 * (0.6 * x + 0.8 * y) - 9.1;
+    x = nx;
+    y = ny;
   }
   return sum / norm;
 }
@@ -87,11 +111,16 @@ double alpineHeight(const AlpineTerrain& shape, double dx, double dy) {
   const double phaseB = latticeValue(3, 4, seed) * kPi;
   const double offsetA = latticeValue(5, 6, seed) * 600.0;
   const double offsetB = latticeValue(7, 8, seed) * 600.0;
-  const double curveA = offsetA + 450.0 * std::sin(dx / 900.0 + phaseA) + 200.0 * std::sin(dx / 370.0 + 2 * phaseA);
-  const double curveB = offsetB + 380.0 * std::sin(dy / 800.0 + phaseB) + 150.0 * std::sin(dy / 310.0 + phaseB);
+  const double curveA =
+      offsetA + 450.0 * std::sin(dx / 900.0 + phaseA) + 200.0 * std::sin(dx / 370.0 + 2 * phaseA);
+  const double curveB =
+      offsetB + 380.0 * std::sin(dy / 800.0 + phaseB) + 150.0 * std::sin(dy / 310.0 + phaseB);
   const double distA = std::abs(dy - curveA);
   const double distB = std::abs(dx - curveB);
-  const double valleyDistance = std::min(distA, distB);
+  // Smooth minimum, so that the two valleys join without a crease.
+  const double blend = 300.0;
+  const double mixAB = std::clamp(0.5 + 0.5 * (distB - distA) / blend, 0.0, 1.0);
+  const double valleyDistance = distB + mixAB * (distA - distB) - blend * mixAB * (1.0 - mixAB);
   const double floorHalfWidth = 260.0;
   const double flank = smoothstep(floorHalfWidth, floorHalfWidth + 1400.0, valleyDistance);
 
@@ -100,7 +129,7 @@ double alpineHeight(const AlpineTerrain& shape, double dx, double dy) {
   const double mountains = shape.relief * flank * (0.35 + 0.65 * ridges);
   // Gentle down-valley gradient and a little roughness everywhere (forest, moraines).
   const double tilt = 0.02 * (dx + 0.5 * dy);
-  const double roughness = 6.0 * valueNoise(dx / 120.0, dy / 120.0, seed + 17u);
+  const double roughness = 3.0 * gradientNoise(dx / 180.0, dy / 180.0, seed + 17u);
   return shape.valleyFloorHeight + tilt + mountains + roughness;
 }
 

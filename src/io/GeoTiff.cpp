@@ -29,7 +29,8 @@ SpatialReference spatialReferenceFromWkt(const std::string& wkt, const std::stri
   SpatialReference srs(OSRNewSpatialReference(nullptr));
   if (!srs) throw GeoreferenceError(context + ": GDAL could not create a spatial reference");
   const char* text = wkt.c_str();
-  if (OSRImportFromWkt(static_cast<OGRSpatialReferenceH>(srs.get()), const_cast<char**>(&text)) != OGRERR_NONE) {
+  if (OSRImportFromWkt(static_cast<OGRSpatialReferenceH>(srs.get()), const_cast<char**>(&text)) !=
+      OGRERR_NONE) {
     throw GeoreferenceError(context + ": the CRS WKT cannot be parsed");
   }
   return srs;
@@ -140,7 +141,8 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
   std::vector<const char*> drivers;
   for (const auto& name : options.allowedDrivers) drivers.push_back(name.c_str());
   drivers.push_back(nullptr);
-  io::DatasetHandle dataset(GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
+  io::DatasetHandle dataset(GDALOpenEx(path.c_str(),
+                                       GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
                                        drivers.data(), nullptr, nullptr));
   if (!dataset) {
     // GDAL's "not recognized as a supported file format" means a driver outside the allow-list
@@ -191,8 +193,8 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
                     " failed (truncated or corrupt file?): " + gdalErrors.lastMessage());
     }
     if (maskBand != nullptr &&
-        GDALRasterIO(maskBand, GF_Read, 0, static_cast<int>(fileRow), static_cast<int>(cols), 1, rowMask.data(),
-                     static_cast<int>(cols), 1, GDT_Byte, 0, 0) != CE_None) {
+        GDALRasterIO(maskBand, GF_Read, 0, static_cast<int>(fileRow), static_cast<int>(cols), 1,
+                     rowMask.data(), static_cast<int>(cols), 1, GDT_Byte, 0, 0) != CE_None) {
       throw IoError(quoted(path) + ": reading the mask of row " + std::to_string(fileRow) +
                     " failed: " + gdalErrors.lastMessage());
     }
@@ -233,8 +235,9 @@ void writeLayer(const Grid<T>& layer, const std::string& path, GDALDataType type
   const GridGeometry& g = layer.geometry();
   const std::string predictorOption = std::string("PREDICTOR=") + predictor;
   const char* createOptions[] = {"COMPRESS=DEFLATE", predictorOption.c_str(), "TILED=YES", nullptr};
-  io::DatasetHandle dataset(GDALCreate(driver, path.c_str(), static_cast<int>(g.cols()), static_cast<int>(g.rows()),
-                                       1, type, const_cast<char**>(createOptions)));
+  io::DatasetHandle dataset(GDALCreate(driver, path.c_str(), static_cast<int>(g.cols()),
+                                       static_cast<int>(g.rows()), 1, type,
+                                       const_cast<char**>(createOptions)));
   if (!dataset) throw IoError(quoted(path) + ": cannot be created: " + gdalErrors.lastMessage());
   double gt[6] = {g.originX(), g.cellSize(), 0.0, g.originY(), 0.0, -g.cellSize()};
   if (GDALSetGeoTransform(dataset.get(), gt) != CE_None) {
@@ -248,12 +251,13 @@ void writeLayer(const Grid<T>& layer, const std::string& path, GDALDataType type
     throw IoError(quoted(path) + ": setting nodata failed: " + gdalErrors.lastMessage());
   }
   if (GDALRasterIO(band, GF_Write, 0, 0, static_cast<int>(g.cols()), static_cast<int>(g.rows()),
-                   const_cast<T*>(layer.data()), static_cast<int>(g.cols()), static_cast<int>(g.rows()), type, 0,
-                   0) != CE_None) {
+                   const_cast<T*>(layer.data()), static_cast<int>(g.cols()), static_cast<int>(g.rows()), type,
+                   0, 0) != CE_None) {
     throw IoError(quoted(path) + ": writing the pixels failed: " + gdalErrors.lastMessage());
   }
   dataset.close();
-  if (gdalErrors.failed()) throw IoError(quoted(path) + ": closing the file failed: " + gdalErrors.lastMessage());
+  if (gdalErrors.failed())
+    throw IoError(quoted(path) + ": closing the file failed: " + gdalErrors.lastMessage());
 }
 
 }  // namespace
@@ -262,12 +266,15 @@ void writeGeoTiff(const FloatGrid& layer, const std::string& path) {
   writeLayer(layer, path, GDT_Float32, "3", true);
 }
 
-void writeGeoTiff(const MaskGrid& mask, const std::string& path) { writeLayer(mask, path, GDT_Byte, "2", false); }
+void writeGeoTiff(const MaskGrid& mask, const std::string& path) {
+  writeLayer(mask, path, GDT_Byte, "2", false);
+}
 
 std::string crsWktFromDefinition(const std::string& definition) {
   io::GdalErrorCapture gdalErrors;
   SpatialReference srs(OSRNewSpatialReference(nullptr));
-  if (!srs || OSRSetFromUserInput(static_cast<OGRSpatialReferenceH>(srs.get()), definition.c_str()) != OGRERR_NONE) {
+  if (!srs ||
+      OSRSetFromUserInput(static_cast<OGRSpatialReferenceH>(srs.get()), definition.c_str()) != OGRERR_NONE) {
     throw GeoreferenceError("cannot resolve the CRS '" + definition + "': " + gdalErrors.lastMessage());
   }
   char* text = nullptr;
@@ -299,6 +306,8 @@ CrsDescription describeCrs(const std::string& crsWkt) {
     description.authority = std::string(authorityName) + ":" + authorityCode;
   }
   description.projected = OSRIsProjected(handle) != 0;
+  const bool planar = description.projected || OSRIsLocal(handle) != 0;
+  description.metric = planar && std::abs(OSRGetLinearUnits(handle, nullptr) - 1.0) <= 1e-12;
   return description;
 }
 

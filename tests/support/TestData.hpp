@@ -12,7 +12,8 @@ namespace stp::test {
 
 /// Folder with the shared real DEMs: $STP_DEM_DIR, else the one configured at build time.
 inline std::filesystem::path sharedDemDir() {
-  if (const char* fromEnv = std::getenv("STP_DEM_DIR"); fromEnv != nullptr && *fromEnv != '\0') return fromEnv;
+  if (const char* fromEnv = std::getenv("STP_DEM_DIR"); fromEnv != nullptr && *fromEnv != '\0')
+    return fromEnv;
   return STP_TEST_DEM_DIR;
 }
 
@@ -39,10 +40,10 @@ inline std::filesystem::path scratchDir(const std::string& name) {
 }  // namespace stp::test
 
 /// Skips the current test with a clear message when the shared DEMs are not there.
-#define STP_REQUIRE_SHARED_DEMS()                                                                  \
-  do {                                                                                             \
-    if (::stp::test::sharedDems().empty()) {                                                       \
-      GTEST_SKIP() << "no real DEMs in " << ::stp::test::sharedDemDir()                            \
+#define STP_REQUIRE_SHARED_DEMS()                                                                   \
+  do {                                                                                              \
+    if (::stp::test::sharedDems().empty()) {                                                        \
+      GTEST_SKIP() << "no real DEMs in " << ::stp::test::sharedDemDir()                             \
                    << " (set STP_DEM_DIR to the folder with the swissALTI3D excerpts to run this)"; \
-    }                                                                                              \
+    }                                                                                               \
   } while (false)

@@ -67,7 +67,8 @@ class ElevationGrid {
   double heightAt(CellIndex cell) const {
     const double h = heights_.at(cell);
     if (std::isnan(h)) {
-      throw NodataError("cell (" + std::to_string(cell.col) + ", " + std::to_string(cell.row) + ") has no data");
+      throw NodataError("cell (" + std::to_string(cell.col) + ", " + std::to_string(cell.row) +
+                        ") has no data");
     }
     return h;
   }

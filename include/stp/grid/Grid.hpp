@@ -29,7 +29,8 @@ class Grid {
       : geometry_(std::move(geometry)), values_(geometry_.cellCount(), fill) {}
 
   /// A layer over existing values; throws InvalidArgumentError when the count does not match.
-  Grid(GridGeometry geometry, std::vector<T> values) : geometry_(std::move(geometry)), values_(std::move(values)) {
+  Grid(GridGeometry geometry, std::vector<T> values)
+      : geometry_(std::move(geometry)), values_(std::move(values)) {
     if (values_.size() != geometry_.cellCount()) {
       throw InvalidArgumentError("grid of " + std::to_string(geometry_.cols()) + " x " +
                                  std::to_string(geometry_.rows()) + " cells given " +
@@ -61,7 +62,8 @@ class Grid {
   void requireOnGrid(CellIndex cell) const {
     if (!geometry_.contains(cell)) {
       throw OffMapError("cell (" + std::to_string(cell.col) + ", " + std::to_string(cell.row) +
-                        ") is outside the " + std::to_string(cols()) + " x " + std::to_string(rows()) + " grid");
+                        ") is outside the " + std::to_string(cols()) + " x " + std::to_string(rows()) +
+                        " grid");
     }
   }
 

@@ -54,7 +54,8 @@ class GridGeometry {
       throw InvalidArgumentError("grid origin must be finite");
     }
     if (!std::isfinite(cellSize) || cellSize <= 0.0) {
-      throw InvalidArgumentError("grid cell size must be finite and positive, got " + std::to_string(cellSize));
+      throw InvalidArgumentError("grid cell size must be finite and positive, got " +
+                                 std::to_string(cellSize));
     }
     if (cols < 1 || rows < 1) {
       throw InvalidArgumentError("grid needs at least 1 x 1 cells, got " + std::to_string(cols) + " x " +
@@ -92,8 +93,12 @@ class GridGeometry {
   }
 
   /// Centre of a cell in world coordinates [m]. The cell need not be on the grid.
-  double cellCentreX(std::ptrdiff_t col) const { return originX_ + (static_cast<double>(col) + 0.5) * cellSize_; }
-  double cellCentreY(std::ptrdiff_t row) const { return originY_ - (static_cast<double>(row) + 0.5) * cellSize_; }
+  double cellCentreX(std::ptrdiff_t col) const {
+    return originX_ + (static_cast<double>(col) + 0.5) * cellSize_;
+  }
+  double cellCentreY(std::ptrdiff_t row) const {
+    return originY_ - (static_cast<double>(row) + 0.5) * cellSize_;
+  }
 
   /// Continuous cell coordinates of a world point: integer values are cell centres.
   double fractionalCol(double x) const { return (x - originX_) / cellSize_ - 0.5; }

@@ -34,8 +34,8 @@ struct Cone {
 /// A straight V-shaped valley through the centre: h = floorHeight + tan(sideSlope) * (distance to axis).
 struct VValley {
   double floorHeight = 1000.0;
-  double sideSlope = 0.5;           ///< flank inclination [rad], in [0, pi/2)
-  double axisHeading = kPi / 2.0;   ///< direction of the valley axis [rad]; default runs north-south
+  double sideSlope = 0.5;          ///< flank inclination [rad], in [0, pi/2)
+  double axisHeading = kPi / 2.0;  ///< direction of the valley axis [rad]; default runs north-south
 };
 
 /// A vertical cliff along the north-south line dx = stepOffset: lowHeight west of it,

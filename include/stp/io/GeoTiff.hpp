@@ -57,6 +57,7 @@ struct CrsDescription {
   std::string name;       ///< e.g. "CH1903 / LV03"; "none" for an empty WKT
   std::string authority;  ///< e.g. "EPSG:21781", empty when it has none
   bool projected = false;
+  bool metric = false;  ///< projected or local, with metre units: usable for planning
 };
 
 /// Describes a WKT CRS (empty WKT gives name "none"); throws GeoreferenceError on bad WKT.
