@@ -47,6 +47,7 @@ configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/ver
 
 add_library(safe_terrain_planner
   src/io/GeoTiff.cpp
+  src/io/PngWriter.cpp
   src/grid/SyntheticTerrain.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
@@ -65,6 +66,7 @@ if(STP_BUILD_CLI)
     src/cli/main.cpp
     src/cli/InfoCommand.cpp
     src/cli/SynthCommand.cpp
+    src/cli/RenderCommand.cpp
   )
   target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -36,7 +36,8 @@ if(TARGET stp)
   set(_demo ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif)
   stp_cli_test(info_summarises_the_demo_dem 0 "500 x 500 cells.*CH1903\\+ / LV95" info ${_demo})
   stp_cli_test(info_json_is_machine_readable 0 "\"cols\": 500" info ${_demo} --json)
-  stp_cli_test(help_lists_the_commands 0 "info.*synth" --help)
+  stp_cli_test(help_lists_the_commands 0 "info.*synth.*render" --help)
+  stp_cli_test(render_writes_a_png 0 "wrote .*demo.png" render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
   stp_cli_test(missing_file_is_a_bad_input 3 "no such file" info ${CMAKE_CURRENT_BINARY_DIR}/missing.tif)
   stp_cli_test(unknown_command_is_a_usage_error 2 "unknown command" frobnicate)
   stp_cli_test(unknown_option_is_a_usage_error 2 "unknown option --bogus" info ${_demo} --bogus)
@@ -50,3 +51,8 @@ if(TARGET stp)
     COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo_alpine.tif
             -DREFERENCE=${_demo} -P ${PROJECT_SOURCE_DIR}/data/regenerate.cmake)
 endif()
+
+# Pictures (src/render, src/io/PngWriter): private to the tool, so the test reaches into src/.
+stp_add_test_module(render render/ImageTest.cpp)
+target_include_directories(render_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(render_test PRIVATE GDAL::GDAL)
