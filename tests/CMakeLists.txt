@@ -56,3 +56,5 @@ endif()
 stp_add_test_module(render render/ImageTest.cpp)
 target_include_directories(render_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(render_test PRIVATE GDAL::GDAL)
+
+stp_add_test_module(planner planner/BandCertifierTest.cpp)
