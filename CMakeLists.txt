@@ -40,6 +40,8 @@ configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/ver
 add_library(safe_terrain_planner
   src/io/GeoTiff.cpp
   src/grid/SyntheticTerrain.cpp
+  src/dubins/DubinsPath.cpp
+  src/dubins/DubinsAirplane.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
 target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)

@@ -23,3 +23,9 @@ stp_add_test_module(grid
   grid/GeoTiffTest.cpp
   grid/SyntheticTerrainTest.cpp
 )
+
+stp_add_test_module(dubins
+  dubins/DubinsWordsTest.cpp
+  dubins/DubinsPathTest.cpp
+  dubins/DubinsAirplaneTest.cpp
+)

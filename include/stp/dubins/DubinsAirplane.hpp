@@ -1,0 +1,102 @@
+#pragma once
+
+#include <cstdint>
+
+#include "stp/dubins/detail/AirplanePlan.hpp"
+
+#include "stp/dubins/DubinsPath.hpp"
+#include "stp/dubins/DubinsState.hpp"
+
+namespace stp {
+
+/// Vehicle limits of the Dubins airplane (paper Sec. III-A: kappa in [-kappa_max, kappa_max],
+/// gamma in [gamma_min, gamma_max]).
+struct DubinsAirplaneLimits {
+  double turnRadius = 66.67;        ///< minimum horizontal turn radius R = 1 / kappa_max [m], > 0
+  double maxClimbAngle = 0.2618;    ///< gamma_max [rad], in (0, pi/2): steepest climb
+  double maxDescentAngle = 0.2618;  ///< |gamma_min| [rad], in (0, pi/2): steepest descent, given as
+                                    ///< a positive magnitude (gamma_min = -maxDescentAngle)
+};
+
+/// Altitude case of Owen, Beard & McLain (2014), decided by the horizontal length
+/// L* = |dz| / tan(gamma_limit) that the climb or descent needs against the 2D Dubins length L.
+enum class AltitudeCase : std::uint8_t {
+  kLow,     ///< L* <= L: the climb is spread over the 2D path at a shallower angle
+  kMedium,  ///< L < L* < L + 2 pi R: an extra manoeuvre lengthens the path by less than a turn
+  kHigh,    ///< L* >= L + 2 pi R: k whole helix turns (radius >= R) absorb the altitude
+};
+
+/// How the medium-altitude case is built.
+enum class MediumAltitudeMode : std::uint8_t {
+  /// An intermediate turn found by a 1D search makes the horizontal length exactly L*, so the
+  /// path flies at the angle limit and is as short as the model allows; when no root can be
+  /// bracketed the sub-optimal construction is used and the solution says so.
+  kOptimal,
+  /// Schneider (2016): one extra whole turn of radius R and a shallower angle. Closed form.
+  kSubOptimal,
+};
+
+/// How the planar Dubins word is chosen; both give the same length (tested), kExhaustive is
+/// the reference for the benchmark.
+enum class PlanarWordSearch : std::uint8_t {
+  kClassified,  ///< Shkel-Lumelsky classification beyond 4 R, all six words below
+  kExhaustive,  ///< all six words always
+};
+
+/// The shortest path the solver found between two states, with how it was found.
+struct DubinsAirplaneSolution {
+  DubinsPath path;
+  AltitudeCase altitudeCase = AltitudeCase::kLow;
+  /// True when the medium case asked for kOptimal but no root was bracketed, so the path is
+  /// the sub-optimal construction (always the case where the optimum needs a whole extra loop,
+  /// e.g. a short climb straight up).
+  bool mediumFallback = false;
+  int helixTurns = 0;  ///< whole helix turns in the high-altitude case
+};
+
+/// Shortest Dubins airplane paths after Owen, Beard & McLain, "Implementing Dubins Airplane
+/// Paths on Fixed-Wing UAVs" (2014), as used by the paper (Sec. V-B), with the
+/// Shkel-Lumelsky (2001) classification for the planar words. Climbs put the extra
+/// manoeuvre at the start and descents at the end, so the aircraft stays high. Every returned
+/// path keeps |curvature| <= 1/R and the flight-path angle in [-maxDescentAngle,
+/// maxClimbAngle] everywhere, ends exactly at the goal, and its length is the sum of its
+/// segment lengths. Immutable and thread-safe.
+class DubinsAirplane {
+ public:
+  /// Throws InvalidArgumentError unless turnRadius > 0 and both angles are in (0, pi/2) (finite).
+  explicit DubinsAirplane(const DubinsAirplaneLimits& limits,
+                          MediumAltitudeMode mediumMode = MediumAltitudeMode::kOptimal,
+                          PlanarWordSearch wordSearch = PlanarWordSearch::kClassified);
+
+  const DubinsAirplaneLimits& limits() const { return limits_; }
+  MediumAltitudeMode mediumMode() const { return mediumMode_; }
+  PlanarWordSearch wordSearch() const { return wordSearch_; }
+
+  /// Length [m] of the shortest path from `from` to `to` (states in the map frame, any finite
+  /// heading). Throws InvalidArgumentError for a non-finite coordinate or heading.
+  double distance(const DubinsState& from, const DubinsState& to) const;
+
+  /// The path itself, with its altitude case. Same preconditions as distance().
+  DubinsAirplaneSolution solve(const DubinsState& from, const DubinsState& to) const;
+
+  /// The compact plan behind distance() and solve(): what a caller that needs both (the OMPL
+  /// state space) keeps. Same preconditions as distance().
+  detail::AirplanePlan plan(const DubinsState& from, const DubinsState& to) const;
+
+  /// Builds the path of a plan returned by plan(from, to).
+  DubinsAirplaneSolution pathOf(const detail::AirplanePlan& plan, const DubinsState& from,
+                                const DubinsState& to) const;
+
+  /// Shortest planar Dubins length [m] between the horizontal projections, evaluated with the
+  /// classification (classified = true) or all six words. Same preconditions as distance().
+  double planarDistance(const DubinsState& from, const DubinsState& to, bool classified = true) const;
+
+ private:
+  DubinsAirplaneLimits limits_;
+  MediumAltitudeMode mediumMode_;
+  PlanarWordSearch wordSearch_;
+  double tanClimb_;
+  double tanDescent_;
+};
+
+}  // namespace stp

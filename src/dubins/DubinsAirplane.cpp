@@ -1,0 +1,350 @@
+#include "stp/dubins/DubinsAirplane.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "stp/Error.hpp"
+#include "stp/Heading.hpp"
+#include "stp/dubins/detail/DubinsWords.hpp"
+
+namespace stp {
+namespace {
+
+using detail::AirplanePlan;
+using detail::DubinsWord;
+using detail::PlanPiece;
+using detail::UnitPose;
+using detail::WordSolution;
+
+// Samples of the intermediate-turn angle on [0, 2 pi] that look for a sign change before the
+// bracketed root is refined; 8 keeps the medium case within a few planar solves per family.
+constexpr int kSearchSamples = 8;
+constexpr int kSearchMaxIterations = 80;
+// Bisections that locate where a word stops existing inside a sample interval.
+constexpr int kEdgeBisections = 48;
+// The refined horizontal length may exceed L* by this much [R] (never fall short: the angle
+// limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R).
+constexpr double kSearchTolerance = 1e-11;
+// Above this many helix turns the altitude difference is not a flight, it is a typo.
+constexpr double kMaxHelixTurns = 1e9;
+
+void requireFinite(const DubinsState& s, const char* which) {
+  if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z) || !std::isfinite(s.heading)) {
+    std::ostringstream msg;
+    msg.precision(17);
+    msg << "DubinsAirplane: " << which << " state (" << s.x << ", " << s.y << ", " << s.z << ", " << s.heading
+        << ") is not finite";
+    throw InvalidArgumentError(msg.str());
+  }
+}
+
+DubinsWord reversedWord(DubinsWord w) {
+  switch (w) {
+    case DubinsWord::kLsl:
+      return DubinsWord::kRsr;
+    case DubinsWord::kRsr:
+      return DubinsWord::kLsl;
+    case DubinsWord::kRlr:
+      return DubinsWord::kLrl;
+    case DubinsWord::kLrl:
+      return DubinsWord::kRlr;
+    default:
+      return w;  // LSR and RSL read the same backwards
+  }
+}
+
+void appendWord(AirplanePlan& plan, const WordSolution& w) {
+  const double lengths[3] = {w.t, w.p, w.q};
+  for (int i = 0; i < 3; ++i) {
+    const int turn = detail::dubinsLetter(w.word, i);
+    if (i == 1 && turn == 0) {
+      plan.pieces[plan.count++] = {0, false, lengths[i], 1.0};
+    } else {
+      plan.pieces[plan.count++] = {static_cast<std::int8_t>(turn), false, lengths[i], 1.0};
+    }
+  }
+}
+
+// Pose reached after turning `phi` [rad] on the turn circle of side `side` (+1 left) of `a`.
+UnitPose poseAfterTurn(const UnitPose& a, int side, double phi) {
+  const double heading = a.heading + side * phi;
+  const double c = std::cos(heading), s = std::sin(heading);
+  // centre = a + side * (-sin, cos); point = centre + side * (sin h, -cos h)
+  return {a.x + side * (s - a.sinHeading), a.y - side * (c - a.cosHeading), heading, c, s};
+}
+
+struct FamilyValue {
+  double g;  // horizontal length [R] of turn + word
+  bool feasible;
+  WordSolution word;
+};
+
+FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
+  const UnitPose q = poseAfterTurn(a, side, phi);
+  const WordSolution w = detail::solveWord(word, q, b);
+  return {phi + w.length(), w.feasible, w};
+}
+
+// Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends
+// (Illinois false position). Succeeds when the end with f >= 0 is within kSearchTolerance of
+// the target; fails on a jump of g (an arc wrapping through a whole turn) or infeasibility.
+bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double target, double lo,
+                   double flo, double hi, double fhi, double& phiOut, WordSolution& wordOut) {
+  FamilyValue best{0.0, false, {}};
+  double bestPhi = 0.0;
+  int retained = 0;
+  for (int it = 0; it < kSearchMaxIterations; ++it) {
+    double mid = (lo * fhi - hi * flo) / (fhi - flo);
+    if (!(mid > std::min(lo, hi) && mid < std::max(lo, hi))) mid = 0.5 * (lo + hi);
+    const FamilyValue v = evaluateFamily(a, b, side, word, mid);
+    if (!v.feasible) return false;
+    const double f = v.g - target;
+    if (f >= 0.0 && (!best.feasible || f < best.g - target)) {
+      best = v;
+      bestPhi = mid;
+    }
+    if (best.feasible && best.g - target <= kSearchTolerance * std::max(1.0, target)) {
+      phiOut = bestPhi;
+      wordOut = best.word;
+      return true;
+    }
+    if ((f < 0.0) == (flo < 0.0)) {
+      lo = mid;
+      flo = f;
+      if (retained == -1) fhi *= 0.5;
+      retained = -1;
+    } else {
+      hi = mid;
+      fhi = f;
+      if (retained == 1) flo *= 0.5;
+      retained = 1;
+    }
+    if (std::fabs(hi - lo) <= 1e-15 * kTwoPi) break;
+  }
+  return false;  // converged onto a discontinuity, not a root
+}
+
+// Owen et al.'s optimal medium-altitude case: a turn of angle phi on a start circle, then a
+// Dubins word, whose horizontal length g(phi) equals `target` [R]. Families (turn side, word)
+// are tried primary first: the turn opposite to the shortest word's first arc followed by that
+// word, for which g(0) = L and g(2 pi) = L + 2 pi. Each family is sampled on [0, 2 pi], every
+// sign change of g - target is refined, and a refined root is accepted only if it really hits
+// the target (g can jump by 2 pi where an arc wraps). False when no family brackets a root.
+bool stretchAtStart(const UnitPose& a, const UnitPose& b, DubinsWord primary, double target,
+                    AirplanePlan& plan) {
+  const int firstTurn = detail::dubinsLetter(primary, 0);
+  struct Family {
+    int side;
+    DubinsWord word;
+  };
+  Family families[2 * detail::kDubinsWordCount];
+  int n = 0;
+  families[n++] = {-firstTurn, primary};
+  for (int sideIndex = 0; sideIndex < 2; ++sideIndex) {
+    const int side = sideIndex == 0 ? -firstTurn : firstTurn;
+    for (int w = 0; w < detail::kDubinsWordCount; ++w) {
+      const auto word = static_cast<DubinsWord>(w);
+      if (side == -firstTurn && word == primary) continue;
+      families[n++] = {side, word};
+    }
+  }
+  auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
+    if ((vlo.g < target) == (vhi.g < target)) return false;
+    double root = 0.0;
+    WordSolution word{};
+    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo.g - target, hi, vhi.g - target, root,
+                       word)) {
+      return false;
+    }
+    plan.count = 0;
+    plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
+    appendWord(plan, word);
+    return true;
+  };
+  for (int f = 0; f < n; ++f) {
+    const Family& fam = families[f];
+    FamilyValue prev = evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    double prevPhi = 0.0;
+    for (int i = 1; i <= kSearchSamples; ++i) {
+      const double phi = kTwoPi * i / kSearchSamples;
+      const FamilyValue cur = evaluateFamily(a, b, fam.side, fam.word, phi);
+      if (prev.feasible && cur.feasible) {
+        if (accept(fam, prevPhi, prev, phi, cur)) return true;
+      } else if (prev.feasible != cur.feasible) {
+        // The word stops (or starts) existing inside the interval, where g stays finite
+        // (the straight or the middle arc shrinks to its limit): bracket against the edge.
+        double in = prev.feasible ? prevPhi : phi, out = prev.feasible ? phi : prevPhi;
+        for (int it = 0; it < kEdgeBisections; ++it) {
+          const double mid = 0.5 * (in + out);
+          (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+        }
+        const FamilyValue edge = evaluateFamily(a, b, fam.side, fam.word, in);
+        if (edge.feasible &&
+            (prev.feasible ? accept(fam, prevPhi, prev, in, edge) : accept(fam, in, edge, phi, cur))) {
+          return true;
+        }
+      }
+      prev = cur;
+      prevPhi = phi;
+    }
+  }
+  return false;
+}
+
+// Reverses a horizontal plan: the same curve flown backwards (order reversed, turns mirrored).
+void reversePieces(AirplanePlan& plan) {
+  std::reverse(plan.pieces, plan.pieces + plan.count);
+  for (int i = 0; i < plan.count; ++i) plan.pieces[i].turn = static_cast<std::int8_t>(-plan.pieces[i].turn);
+}
+
+}  // namespace
+
+DubinsAirplane::DubinsAirplane(const DubinsAirplaneLimits& limits, MediumAltitudeMode mediumMode,
+                               PlanarWordSearch wordSearch)
+    : limits_(limits), mediumMode_(mediumMode), wordSearch_(wordSearch) {
+  if (!std::isfinite(limits.turnRadius) || !(limits.turnRadius > 0.0)) {
+    throw InvalidArgumentError("DubinsAirplane: turn radius must be finite and > 0 m, got " +
+                               std::to_string(limits.turnRadius));
+  }
+  auto checkAngle = [](double angle, const char* name) {
+    if (!std::isfinite(angle) || !(angle > 0.0) || !(angle < kPi / 2.0)) {
+      throw InvalidArgumentError(std::string("DubinsAirplane: ") + name +
+                                 " must be in (0, pi/2) rad (a positive magnitude), got " +
+                                 std::to_string(angle));
+    }
+  };
+  checkAngle(limits.maxClimbAngle, "maxClimbAngle");
+  checkAngle(limits.maxDescentAngle, "maxDescentAngle");
+  tanClimb_ = std::tan(limits.maxClimbAngle);
+  tanDescent_ = std::tan(limits.maxDescentAngle);
+}
+
+detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsState& to) const {
+  requireFinite(from, "start");
+  requireFinite(to, "goal");
+  const double radius = limits_.turnRadius;
+  const double inv = 1.0 / radius;
+  // Planar problem in units of R, relative to the start so that large map coordinates keep
+  // their precision.
+  const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
+  const UnitPose b = detail::makeUnitPose((to.x - from.x) * inv, (to.y - from.y) * inv, to.heading);
+  const WordSolution shortest = wordSearch_ == PlanarWordSearch::kClassified
+                                    ? detail::shortestWordClassified(a, b)
+                                    : detail::shortestWordExhaustive(a, b);
+  const double planar = shortest.length();  // [R]
+  const double dz = to.z - from.z;
+  const bool climb = dz >= 0.0;
+  const double needed = std::fabs(dz) * inv / (climb ? tanClimb_ : tanDescent_);  // L* [R]
+  const double extra = needed - planar;
+
+  AirplanePlan plan;
+  if (extra <= 0.0) {
+    plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kLow);
+    appendWord(plan, shortest);
+  } else if (extra >= kTwoPi) {
+    plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kHigh);
+    const double turnsReal = std::floor(extra / kTwoPi);
+    if (turnsReal > kMaxHelixTurns) {
+      throw InvalidArgumentError("DubinsAirplane: altitude difference " + std::to_string(dz) +
+                                 " m needs more than 1e9 helix turns");
+    }
+    const int turns = static_cast<int>(turnsReal);
+    // k whole turns of radius rho >= R make the horizontal length exactly L*: the angle limit
+    // holds with equality, the optimum |dz| / sin(gamma) (Owen et al. enlarge the radius of the
+    // whole path instead; this keeps the planar word and needs no root finding).
+    const double rho = std::max(1.0, extra / (kTwoPi * turns));
+    const PlanPiece helix{static_cast<std::int8_t>(detail::dubinsLetter(shortest.word, climb ? 0 : 2)), true,
+                          kTwoPi * turns * rho, rho};
+    if (climb) plan.pieces[plan.count++] = helix;
+    appendWord(plan, shortest);
+    if (!climb) plan.pieces[plan.count++] = helix;
+    plan.helixTurns = turns;
+  } else {
+    plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kMedium);
+    bool found = false;
+    if (mediumMode_ == MediumAltitudeMode::kOptimal) {
+      if (climb) {
+        found = stretchAtStart(a, b, shortest.word, needed, plan);
+      } else {
+        // A descent stretches at the end: solve the reversed problem, then fly it backwards.
+        const UnitPose ra = detail::makeUnitPose(b.x, b.y, b.heading + kPi);
+        const UnitPose rb = detail::makeUnitPose(a.x, a.y, a.heading + kPi);
+        found = stretchAtStart(ra, rb, reversedWord(shortest.word), needed, plan);
+        if (found) reversePieces(plan);
+      }
+      plan.mediumFallback = !found;
+    }
+    if (!found) {
+      // Schneider (2016): one whole turn of radius R, flown at a shallower angle.
+      plan.count = 0;
+      const PlanPiece loop{static_cast<std::int8_t>(detail::dubinsLetter(shortest.word, climb ? 0 : 2)), true,
+                           kTwoPi, 1.0};
+      if (climb) plan.pieces[plan.count++] = loop;
+      appendWord(plan, shortest);
+      if (!climb) plan.pieces[plan.count++] = loop;
+      plan.helixTurns = 1;
+    }
+  }
+
+  double horizontal = 0.0;  // [R]
+  for (int i = 0; i < plan.count; ++i) horizontal += plan.pieces[i].length;
+  plan.horizontalLength = horizontal * radius;
+  if (plan.horizontalLength > 0.0) {
+    plan.flightPathAngle = std::atan2(dz, plan.horizontalLength);
+    // Each segment's 3D length is its horizontal length / cos(gamma); summed in pathOf's order.
+    const double secant = std::hypot(plan.horizontalLength, dz) / plan.horizontalLength;
+    double length = 0.0;
+    for (int i = 0; i < plan.count; ++i) length += plan.pieces[i].length * radius * secant;
+    plan.length = length;
+  }
+  return plan;
+}
+
+DubinsAirplaneSolution DubinsAirplane::pathOf(const detail::AirplanePlan& plan, const DubinsState& from,
+                                              const DubinsState& to) const {
+  DubinsPath::SegmentSpec specs[AirplanePlan::kMaxPieces];
+  const double radius = limits_.turnRadius;
+  const double secant = plan.horizontalLength > 0.0
+                            ? std::hypot(plan.horizontalLength, to.z - from.z) / plan.horizontalLength
+                            : 1.0;
+  for (int i = 0; i < plan.count; ++i) {
+    const PlanPiece& p = plan.pieces[i];
+    DubinsSegmentKind kind = DubinsSegmentKind::kStraight;
+    double curvature = 0.0;
+    if (p.turn != 0) {
+      kind = p.helix ? DubinsSegmentKind::kHelix
+                     : (p.turn > 0 ? DubinsSegmentKind::kLeftArc : DubinsSegmentKind::kRightArc);
+      curvature = p.turn / (p.radius * radius);
+    }
+    specs[i] = {kind, p.length * radius * secant, curvature, plan.flightPathAngle};
+  }
+  DubinsAirplaneSolution solution;
+  solution.path = DubinsPath(from, specs, static_cast<std::size_t>(plan.count), &to);
+  solution.altitudeCase = static_cast<AltitudeCase>(plan.altitudeCase);
+  solution.mediumFallback = plan.mediumFallback;
+  solution.helixTurns = plan.helixTurns;
+  return solution;
+}
+
+DubinsAirplaneSolution DubinsAirplane::solve(const DubinsState& from, const DubinsState& to) const {
+  return pathOf(plan(from, to), from, to);
+}
+
+double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to) const {
+  return plan(from, to).length;
+}
+
+double DubinsAirplane::planarDistance(const DubinsState& from, const DubinsState& to, bool classified) const {
+  requireFinite(from, "start");
+  requireFinite(to, "goal");
+  const double inv = 1.0 / limits_.turnRadius;
+  const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
+  const UnitPose b = detail::makeUnitPose((to.x - from.x) * inv, (to.y - from.y) * inv, to.heading);
+  const WordSolution w =
+      classified ? detail::shortestWordClassified(a, b) : detail::shortestWordExhaustive(a, b);
+  return w.length() * limits_.turnRadius;
+}
+
+}  // namespace stp

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "stp/Heading.hpp"
+#include "stp/dubins/detail/DubinsWords.hpp"
+#include "support/DubinsChecks.hpp"
+
+namespace stp::detail {
+namespace {
+
+TEST(DubinsWords, ClassificationEqualsExhaustiveOnRandomLongAndShortPairs) {
+  std::mt19937_64 rng(20240601);
+  std::uniform_real_distribution<double> pos(-12.0, 12.0), heading(-kPi, kPi);
+  const int n = stp::test::propertyPairCount() * 4;
+  int longPairs = 0, differing = 0;
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const UnitPose a = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    const UnitPose b = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    if ((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) > 16.0) ++longPairs;
+    const double c = shortestWordClassified(a, b).length();
+    const double e = shortestWordExhaustive(a, b).length();
+    if (c != e) ++differing;
+    worst = std::max(worst, std::fabs(c - e));
+  }
+  EXPECT_EQ(differing, 0) << "worst difference " << worst << " R";
+  EXPECT_GT(longPairs, n / 2);  // the classification really ran
+}
+
+TEST(DubinsWords, ClassificationEqualsExhaustiveOnQuadrantBoundaries) {
+  // Headings on multiples of pi/8 put alpha and beta exactly on the class boundaries.
+  int cases = 0;
+  for (int ia = 0; ia < 16; ++ia) {
+    for (int ib = 0; ib < 16; ++ib) {
+      for (int ip = 0; ip < 16; ++ip) {
+        for (double d : {4.0 + 1e-9, 4.5, 7.0, 20.0}) {
+          const double dir = ip * kPi / 8.0;
+          const UnitPose a = makeUnitPose(0.0, 0.0, ia * kPi / 8.0);
+          const UnitPose b = makeUnitPose(d * std::cos(dir), d * std::sin(dir), ib * kPi / 8.0);
+          const double c = shortestWordClassified(a, b).length();
+          const double e = shortestWordExhaustive(a, b).length();
+          EXPECT_NEAR(c, e, 1e-12 * e) << ia << " " << ib << " " << ip << " " << d;
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 16 * 16 * 16 * 4);
+}
+
+TEST(DubinsWords, StraightAheadIsTheDistance) {
+  const UnitPose a = makeUnitPose(0.0, 0.0, 0.3);
+  const UnitPose b = makeUnitPose(10.0 * std::cos(0.3), 10.0 * std::sin(0.3), 0.3);
+  EXPECT_NEAR(shortestWordExhaustive(a, b).length(), 10.0, 1e-12);
+  EXPECT_NEAR(shortestWordClassified(a, b).length(), 10.0, 1e-12);
+}
+
+TEST(DubinsWords, TurningAroundOnTheSpotIsSevenThirdsPi) {
+  // Same position, opposite heading: the three circle centres form an equilateral triangle of
+  // side 2, so the CCC word is pi/3 + 5 pi/3 + pi/3.
+  const UnitPose a = makeUnitPose(0.0, 0.0, 0.0);
+  const UnitPose b = makeUnitPose(0.0, 0.0, kPi);
+  const WordSolution w = shortestWordExhaustive(a, b);
+  EXPECT_NEAR(w.length(), 7.0 * kPi / 3.0, 1e-12);
+  EXPECT_TRUE(w.word == DubinsWord::kRlr || w.word == DubinsWord::kLrl);
+  EXPECT_NEAR(shortestWordClassified(a, b).length(), 7.0 * kPi / 3.0, 1e-12);
+}
+
+TEST(DubinsWords, ModTwoPiSnapsOnlyRoundingBelowTwoPi) {
+  EXPECT_EQ(mod2pi(-1e-14), 0.0);
+  EXPECT_EQ(mod2pi(kTwoPi), 0.0);
+  EXPECT_NEAR(mod2pi(-1e-9), kTwoPi - 1e-9, 1e-15);
+  EXPECT_NEAR(mod2pi(7.0), 7.0 - kTwoPi, 1e-15);
+}
+
+}  // namespace
+}  // namespace stp::detail
