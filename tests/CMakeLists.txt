@@ -58,3 +58,9 @@ target_include_directories(render_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(render_test PRIVATE GDAL::GDAL)
 
 stp_add_test_module(planner planner/BandCertifierTest.cpp)
+
+stp_add_test_module(dubins
+  dubins/DubinsWordsTest.cpp
+  dubins/DubinsPathTest.cpp
+  dubins/DubinsAirplaneTest.cpp
+)
