@@ -40,6 +40,10 @@ configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/ver
 add_library(safe_terrain_planner
   src/io/GeoTiff.cpp
   src/grid/SyntheticTerrain.cpp
+  src/surfaces/SurfaceKernels.cpp
+  src/surfaces/OffsetSurface.cpp
+  src/surfaces/HorizontalOffset.cpp
+  src/surfaces/SafetyMap.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
 target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)
@@ -57,6 +61,7 @@ if(STP_BUILD_CLI)
     src/cli/main.cpp
     src/cli/InfoCommand.cpp
     src/cli/SynthCommand.cpp
+    src/cli/SurfacesCommand.cpp
   )
   target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

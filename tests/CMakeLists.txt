@@ -23,3 +23,10 @@ stp_add_test_module(grid
   grid/GeoTiffTest.cpp
   grid/SyntheticTerrainTest.cpp
 )
+
+stp_add_test_module(surfaces
+  surfaces/OffsetSurfaceTest.cpp
+  surfaces/HorizontalOffsetTest.cpp
+  surfaces/ConservativeTerrainTest.cpp
+  surfaces/SafetyMapTest.cpp
+)

@@ -7,5 +7,6 @@ namespace stp::cli {
 // One function per subcommand, each in its own file.
 Command infoCommand();
 Command synthCommand();
+Command surfacesCommand();
 
 }  // namespace stp::cli

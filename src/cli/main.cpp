@@ -27,7 +27,7 @@ std::string commandHelp(const Command& command) {
 
 namespace {
 
-std::vector<Command> allCommands() { return {infoCommand(), synthCommand()}; }
+std::vector<Command> allCommands() { return {infoCommand(), synthCommand(), surfacesCommand()}; }
 
 std::string toolHelp(const std::vector<Command>& commands) {
   std::ostringstream out;

@@ -1,0 +1,144 @@
+#include "stp/surfaces/SafetyMap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "stp/surfaces/HorizontalOffset.hpp"
+#include "stp/surfaces/OffsetSurface.hpp"
+
+namespace stp {
+namespace {
+
+std::string point(double x, double y) {
+  std::ostringstream out;
+  out.precision(12);
+  out << "(" << x << ", " << y << ")";
+  return out.str();
+}
+
+const SurfaceParameters& validated(const SurfaceParameters& parameters) {
+  parameters.validate();
+  return parameters;
+}
+
+}  // namespace
+
+SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters)
+    : parameters_(validated(parameters)),
+      minSurface_(computeOffsetSurface(dem, parameters.minClearance, ClearanceBound::kFloor,
+                                       parameters.mapEdge, parameters.terrain, parameters.threads)),
+      maxSurface_(computeOffsetSurface(dem, parameters.maxClearance, ClearanceBound::kCeiling,
+                                       parameters.mapEdge, parameters.terrain, parameters.threads)),
+      loiterFloor_(computeLoiterFloor(minSurface_, parameters.loiterRadius, parameters.mapEdge,
+                                      parameters.loiterTest, parameters.threads)),
+      loiterCeiling_(computeLoiterCeiling(maxSurface_, parameters.loiterRadius, parameters.mapEdge,
+                                          parameters.loiterTest, parameters.threads)),
+      loiterAltitude_(dem.geometry(), std::numeric_limits<float>::quiet_NaN()),
+      valid_(dem.geometry(), 0) {
+  const float* floor = loiterFloor_.data();
+  const float* ceiling = loiterCeiling_.data();
+  float* altitude = loiterAltitude_.data();
+  std::uint8_t* valid = valid_.data();
+  for (std::size_t i = 0; i < valid_.size(); ++i) {
+    // Eq. valid_position; NaN compares false, so unknown layers are never valid.
+    if (ceiling[i] > floor[i]) {
+      valid[i] = 1;
+      ++validCount_;
+      // Eq. safe_goal_position_surface, in double so that the midpoint stays inside the band.
+      altitude[i] =
+          static_cast<float>(0.5 * (static_cast<double>(floor[i]) + static_cast<double>(ceiling[i])));
+    }
+  }
+}
+
+LoiterCircle SafetyMap::circleOf(CellIndex cell) const {
+  const GridGeometry& g = geometry();
+  return {g.cellCentreX(cell.col), g.cellCentreY(cell.row), loiterAltitude_(cell.col, cell.row),
+          parameters_.loiterRadius, cell};
+}
+
+bool SafetyMap::isValidLoiterCentre(double x, double y) const {
+  const auto cell = geometry().cellAt(x, y);
+  return cell && valid_(cell->col, cell->row) != 0;
+}
+
+std::optional<LoiterCircle> SafetyMap::loiterCircleAt(double x, double y) const {
+  const auto cell = geometry().cellAt(x, y);
+  if (!cell || valid_(cell->col, cell->row) == 0) return std::nullopt;
+  return circleOf(*cell);
+}
+
+double SafetyMap::loiterAltitude(double x, double y) const {
+  const auto cell = geometry().cellAt(x, y);
+  if (!cell) throw OffMapError("loiter centre " + point(x, y) + " is outside the safety map");
+  if (valid_(cell->col, cell->row) == 0) {
+    throw InvalidArgumentError("no safe loiter circle about the cell (" + std::to_string(cell->col) + ", " +
+                               std::to_string(cell->row) + ") containing " + point(x, y));
+  }
+  return loiterAltitude_(cell->col, cell->row);
+}
+
+std::optional<LoiterCircle> SafetyMap::nearestValidLoiterCentre(double x, double y) const {
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    throw InvalidArgumentError("nearest loiter centre query at a non-finite point " + point(x, y));
+  }
+  if (validCount_ == 0) return std::nullopt;
+  const GridGeometry& g = geometry();
+  const double fc = std::clamp(g.fractionalCol(x), 0.0, static_cast<double>(g.cols() - 1));
+  const double fr = std::clamp(g.fractionalRow(y), 0.0, static_cast<double>(g.rows() - 1));
+  const auto c0 = static_cast<std::ptrdiff_t>(std::lround(fc));
+  const auto r0 = static_cast<std::ptrdiff_t>(std::lround(fr));
+  // Square rings of growing Chebyshev radius k about the cell nearest to (x, y) clamped into the
+  // hull of the cell centres; stop when no closer cell can remain.
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<CellIndex> bestCell;
+  const std::ptrdiff_t maxK = std::max(g.cols(), g.rows());
+  auto consider = [&](std::ptrdiff_t c, std::ptrdiff_t r) {
+    if (c < 0 || r < 0 || c >= g.cols() || r >= g.rows() || valid_(c, r) == 0) return;
+    const double dx = g.cellCentreX(c) - x;
+    const double dy = g.cellCentreY(r) - y;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < best) {
+      best = d2;
+      bestCell = CellIndex{c, r};
+    }
+  };
+  for (std::ptrdiff_t k = 0; k <= maxK; ++k) {
+    if (bestCell) {
+      // Cells of ring k are at least (k - 0.5) cells from the clamped point, and the clamp only
+      // moves the point towards the grid, so the same lower bound holds for (x, y).
+      const double bound = (static_cast<double>(k) - 0.5) * g.cellSize();
+      if (bound > 0.0 && bound * bound > best) break;
+    }
+    for (std::ptrdiff_t c = c0 - k; c <= c0 + k; ++c) {
+      consider(c, r0 - k);
+      if (k > 0) consider(c, r0 + k);
+    }
+    for (std::ptrdiff_t r = r0 - k + 1; r <= r0 + k - 1; ++r) {
+      consider(c0 - k, r);
+      if (k > 0) consider(c0 + k, r);
+    }
+  }
+  if (!bestCell) return std::nullopt;
+  return circleOf(*bestCell);
+}
+
+double SafetyMap::surfaceOrThrow(const FloatGrid& layer, double x, double y, const char* what) const {
+  if (auto v = sampleBilinear(layer, x, y)) return *v;
+  if (!std::isfinite(x) || !std::isfinite(y) || !geometry().contains(x, y)) {
+    throw OffMapError(std::string(what) + " query " + point(x, y) + " is outside the safety map");
+  }
+  throw NodataError(std::string(what) + " at " + point(x, y) + " depends on an unknown cell");
+}
+
+double SafetyMap::minSurface(double x, double y) const {
+  return surfaceOrThrow(minSurface_, x, y, "min surface");
+}
+double SafetyMap::maxSurface(double x, double y) const {
+  return surfaceOrThrow(maxSurface_, x, y, "max surface");
+}
+
+}  // namespace stp

@@ -1,0 +1,356 @@
+#include "SurfaceKernels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "stp/detail/Check.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace stp::detail {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// Output columns are computed in blocks of this many floats (8 SSE registers of accumulators).
+constexpr std::ptrdiff_t kBlock = 32;
+
+std::ptrdiff_t roundUp(std::ptrdiff_t n, std::ptrdiff_t to) { return (n + to - 1) / to * to; }
+
+/// A layer copied into a frame of `px` columns and `py` rows of `fill` on every side (and to the
+/// right up to a whole number of blocks), with NaN replaced by `fill`.
+struct PaddedLayer {
+  std::vector<float> values;
+  std::ptrdiff_t px = 0;
+  std::ptrdiff_t py = 0;
+  std::ptrdiff_t width = 0;
+
+  PaddedLayer(const FloatGrid& src, std::ptrdiff_t padX, std::ptrdiff_t padY, float fill)
+      : px(padX), py(padY), width(padX + roundUp(src.cols(), kBlock) + padX) {
+    const std::ptrdiff_t rows = src.rows() + 2 * py;
+    values.assign(static_cast<std::size_t>(rows * width), fill);
+    for (std::ptrdiff_t r = 0; r < src.rows(); ++r) {
+      const float* in = src.row(r);
+      float* out = values.data() + (r + py) * width + px;
+      for (std::ptrdiff_t c = 0; c < src.cols(); ++c) out[c] = std::isnan(in[c]) ? fill : in[c];
+    }
+  }
+  /// Pointer to the sample of column 0 in source row r (r may be off the grid by up to py).
+  const float* row(std::ptrdiff_t r) const { return values.data() + (r + py) * width + px; }
+};
+
+template <typename Spans>
+void extents(const Spans& spans, std::ptrdiff_t& px, std::ptrdiff_t& py) {
+  px = 0;
+  py = 0;
+  for (const auto& s : spans) {
+    px = std::max<std::ptrdiff_t>(px, std::max(std::abs(s.dxLo), std::abs(s.dxHi)));
+    py = std::max<std::ptrdiff_t>(py, std::abs(s.dy));
+  }
+}
+
+/// Runs fn(rowBegin, rowEnd) on `threads` contiguous row blocks.
+template <typename Fn>
+void parallelRows(std::ptrdiff_t rows, int threads, const Fn& fn) {
+  const auto count = static_cast<std::ptrdiff_t>(std::max(1, std::min<int>(threads, static_cast<int>(rows))));
+  if (count <= 1) {
+    fn(std::ptrdiff_t{0}, rows);
+    return;
+  }
+  std::vector<std::thread> workers;
+  workers.reserve(static_cast<std::size_t>(count - 1));
+  const std::ptrdiff_t chunk = (rows + count - 1) / count;
+  for (std::ptrdiff_t t = 1; t < count; ++t) {
+    const std::ptrdiff_t begin = std::min(rows, t * chunk);
+    const std::ptrdiff_t end = std::min(rows, begin + chunk);
+    workers.emplace_back([&fn, begin, end] { fn(begin, end); });
+  }
+  fn(std::ptrdiff_t{0}, std::min(rows, chunk));
+  for (auto& w : workers) w.join();
+}
+
+float roundedWeight(double value, bool roundUp) {
+  auto f = static_cast<float>(value);
+  if (roundUp && static_cast<double>(f) < value) f = std::nextafter(f, kInf);
+  if (!roundUp && static_cast<double>(f) > value) f = std::nextafter(f, -kInf);
+  return f;
+}
+
+/// Converts a set of offsets per row (a boolean image of half-size n) into spans.
+Stencil spansFromMask(const std::vector<char>& mask, int n) {
+  Stencil out;
+  const int side = 2 * n + 1;
+  for (int dy = -n; dy <= n; ++dy) {
+    int dx = -n;
+    while (dx <= n) {
+      if (mask[static_cast<std::size_t>((dy + n) * side + (dx + n))] == 0) {
+        ++dx;
+        continue;
+      }
+      const int lo = dx;
+      while (dx <= n && mask[static_cast<std::size_t>((dy + n) * side + (dx + n))] != 0) ++dx;
+      out.push_back({dy, lo, dx - 1});
+    }
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// max-plus: brute force over precomputed offset rows, 32 output columns held in registers while
+// every weighted offset of the stencil is applied. Measured faster than a concave-envelope
+// sweep at the radii of the shared DEMs (see benchmarks/surfaces_benchmark.cpp).
+
+void maxPlusBlock(const PaddedLayer& pad, const std::vector<WeightedSpan>& spans, std::ptrdiff_t r,
+                  std::ptrdiff_t cb, float* acc) {
+#if defined(__SSE2__)
+  __m128 a0 = _mm_set1_ps(-kInf), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0;
+  for (const auto& span : spans) {
+    const float* s = pad.row(r + span.dy) + cb + span.dxLo;
+    const std::size_t n = span.weights.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const __m128 w = _mm_set1_ps(span.weights[k]);
+      const float* p = s + k;
+      a0 = _mm_max_ps(a0, _mm_add_ps(_mm_loadu_ps(p), w));
+      a1 = _mm_max_ps(a1, _mm_add_ps(_mm_loadu_ps(p + 4), w));
+      a2 = _mm_max_ps(a2, _mm_add_ps(_mm_loadu_ps(p + 8), w));
+      a3 = _mm_max_ps(a3, _mm_add_ps(_mm_loadu_ps(p + 12), w));
+      a4 = _mm_max_ps(a4, _mm_add_ps(_mm_loadu_ps(p + 16), w));
+      a5 = _mm_max_ps(a5, _mm_add_ps(_mm_loadu_ps(p + 20), w));
+      a6 = _mm_max_ps(a6, _mm_add_ps(_mm_loadu_ps(p + 24), w));
+      a7 = _mm_max_ps(a7, _mm_add_ps(_mm_loadu_ps(p + 28), w));
+    }
+  }
+  _mm_storeu_ps(acc, a0);
+  _mm_storeu_ps(acc + 4, a1);
+  _mm_storeu_ps(acc + 8, a2);
+  _mm_storeu_ps(acc + 12, a3);
+  _mm_storeu_ps(acc + 16, a4);
+  _mm_storeu_ps(acc + 20, a5);
+  _mm_storeu_ps(acc + 24, a6);
+  _mm_storeu_ps(acc + 28, a7);
+#else
+  float a[kBlock];
+  std::fill(a, a + kBlock, -kInf);
+  for (const auto& span : spans) {
+    const float* s = pad.row(r + span.dy) + cb + span.dxLo;
+    for (std::size_t k = 0; k < span.weights.size(); ++k) {
+      const float w = span.weights[k];
+      for (std::ptrdiff_t i = 0; i < kBlock; ++i) {
+        const float v = s[static_cast<std::ptrdiff_t>(k) + i] + w;
+        a[i] = a[i] > v ? a[i] : v;
+      }
+    }
+  }
+  std::copy(a, a + kBlock, acc);
+#endif
+}
+
+// ---------------------------------------------------------------------------------------------
+// Running extrema (van Herk / Gil-Werman): a window of width k over a row costs three passes
+// whatever k is.
+
+struct MaxOp {
+  static float apply(float a, float b) { return a > b ? a : b; }
+  static constexpr float identity() { return -kInf; }
+};
+struct MinOp {
+  static float apply(float a, float b) { return a < b ? a : b; }
+  static constexpr float identity() { return kInf; }
+};
+
+struct ReduceBuffers {
+  std::vector<float> prefix;
+  std::vector<float> suffix;
+  std::vector<float> window;
+};
+
+/// window[i] = op over x[i .. i + k - 1] for i in [0, n).
+template <typename Op>
+void runningExtremum(const float* x, std::ptrdiff_t n, std::ptrdiff_t k, ReduceBuffers& buf) {
+  const std::ptrdiff_t length = n + k - 1;
+  float* g = buf.prefix.data();
+  float* h = buf.suffix.data();
+  float* w = buf.window.data();
+  for (std::ptrdiff_t start = 0; start < length; start += k) {
+    const std::ptrdiff_t end = std::min(length, start + k);
+    float run = x[start];
+    g[start] = run;
+    for (std::ptrdiff_t i = start + 1; i < end; ++i) g[i] = run = Op::apply(run, x[i]);
+    run = x[end - 1];
+    h[end - 1] = run;
+    for (std::ptrdiff_t i = end - 2; i >= start; --i) h[i] = run = Op::apply(run, x[i]);
+  }
+  for (std::ptrdiff_t i = 0; i < n; ++i) w[i] = Op::apply(h[i], g[i + k - 1]);
+}
+
+template <typename Op>
+void reduceRows(const PaddedLayer& pad, const Stencil& stencil, std::ptrdiff_t cols, std::ptrdiff_t r0,
+                std::ptrdiff_t r1, FloatGrid& out) {
+  ReduceBuffers buf;
+  const std::size_t bufSize = static_cast<std::size_t>(pad.width + 1);
+  buf.prefix.resize(bufSize);
+  buf.suffix.resize(bufSize);
+  buf.window.resize(bufSize);
+  std::vector<float> acc(static_cast<std::size_t>(cols));
+  for (std::ptrdiff_t r = r0; r < r1; ++r) {
+    std::fill(acc.begin(), acc.end(), Op::identity());
+    std::size_t i = 0;
+    while (i < stencil.size()) {
+      // One stencil row: its spans share the source row; spans of equal width share one pass.
+      std::size_t j = i;
+      while (j < stencil.size() && stencil[j].dy == stencil[i].dy) ++j;
+      const float* s = pad.row(r + stencil[i].dy);
+      for (std::size_t a = i; a < j; ++a) {
+        const std::ptrdiff_t k = stencil[a].dxHi - stencil[a].dxLo + 1;
+        bool done = false;
+        for (std::size_t b = i; b < a; ++b) done = done || (stencil[b].dxHi - stencil[b].dxLo + 1 == k);
+        if (done) continue;
+        if (k <= 4) {
+          for (std::size_t b = a; b < j; ++b) {
+            if (stencil[b].dxHi - stencil[b].dxLo + 1 != k) continue;
+            for (int dx = stencil[b].dxLo; dx <= stencil[b].dxHi; ++dx) {
+              const float* p = s + dx;
+              for (std::ptrdiff_t c = 0; c < cols; ++c)
+                acc[static_cast<std::size_t>(c)] = Op::apply(acc[static_cast<std::size_t>(c)], p[c]);
+            }
+          }
+          continue;
+        }
+        int minLo = stencil[a].dxLo;
+        int maxLo = stencil[a].dxLo;
+        for (std::size_t b = a; b < j; ++b) {
+          if (stencil[b].dxHi - stencil[b].dxLo + 1 != k) continue;
+          minLo = std::min(minLo, stencil[b].dxLo);
+          maxLo = std::max(maxLo, stencil[b].dxLo);
+        }
+        runningExtremum<Op>(s + minLo, cols + maxLo - minLo, k, buf);
+        for (std::size_t b = a; b < j; ++b) {
+          if (stencil[b].dxHi - stencil[b].dxLo + 1 != k) continue;
+          const float* w = buf.window.data() + (stencil[b].dxLo - minLo);
+          for (std::ptrdiff_t c = 0; c < cols; ++c)
+            acc[static_cast<std::size_t>(c)] = Op::apply(acc[static_cast<std::size_t>(c)], w[c]);
+        }
+      }
+      i = j;
+    }
+    std::copy(acc.begin(), acc.end(), out.row(r));
+  }
+}
+
+}  // namespace
+
+Stencil diskStencil(double radius, double cellSize) {
+  const int n = static_cast<int>(std::floor(radius / cellSize)) + 1;
+  const int side = 2 * n + 1;
+  std::vector<char> mask(static_cast<std::size_t>(side * side), 0);
+  for (int dy = -n; dy <= n; ++dy) {
+    for (int dx = -n; dx <= n; ++dx) {
+      mask[static_cast<std::size_t>((dy + n) * side + (dx + n))] =
+          withinRadius(dx, dy, cellSize, radius) ? 1 : 0;
+    }
+  }
+  return spansFromMask(mask, n);
+}
+
+Stencil ringStencil(double radius, double cellSize) {
+  // A patch [a, a+1] x [b, b+1] (in cells) meets the circle iff its nearest point is within the
+  // radius and its farthest corner is not inside it.
+  const int n = static_cast<int>(std::floor(radius / cellSize)) + 2;
+  const int side = 2 * n + 1;
+  std::vector<char> mask(static_cast<std::size_t>(side * side), 0);
+  for (int b = -n; b < n; ++b) {
+    for (int a = -n; a < n; ++a) {
+      const long nearX = a > 0 ? a : (a + 1 < 0 ? -(a + 1) : 0);
+      const long nearY = b > 0 ? b : (b + 1 < 0 ? -(b + 1) : 0);
+      const long farX = std::max(std::abs(a), std::abs(a + 1));
+      const long farY = std::max(std::abs(b), std::abs(b + 1));
+      if (!withinRadius(nearX, nearY, cellSize, radius)) continue;
+      const double fx = static_cast<double>(farX) * cellSize;
+      const double fy = static_cast<double>(farY) * cellSize;
+      if (fx * fx + fy * fy < radius * radius) continue;
+      for (int cy = b; cy <= b + 1; ++cy) {
+        for (int cx = a; cx <= a + 1; ++cx) mask[static_cast<std::size_t>((cy + n) * side + (cx + n))] = 1;
+      }
+    }
+  }
+  return spansFromMask(mask, n);
+}
+
+Stencil squareStencil(int halfWidth) {
+  Stencil out;
+  for (int dy = -halfWidth; dy <= halfWidth; ++dy) out.push_back({dy, -halfWidth, halfWidth});
+  return out;
+}
+
+std::vector<WeightedSpan> offsetArcs(double clearance, double cellSize, bool shrunk, bool roundUp) {
+  std::vector<WeightedSpan> out;
+  const int n = static_cast<int>(std::floor(clearance / cellSize)) + 1;
+  const double d2 = clearance * clearance;
+  for (int dy = -n; dy <= n; ++dy) {
+    WeightedSpan span;
+    span.dy = dy;
+    bool any = false;
+    for (int dx = -n; dx <= n; ++dx) {
+      const long ex = shrunk ? std::abs(dx) + 1 : dx;
+      const long ey = shrunk ? std::abs(dy) + 1 : dy;
+      if (!withinRadius(ex, ey, cellSize, clearance)) {
+        STP_CHECK(!any || dx > 0);  // the offsets within d form one chord per row
+        continue;
+      }
+      if (!any) span.dxLo = dx;
+      any = true;
+      span.dxHi = dx;
+      const double x = static_cast<double>(ex) * cellSize;
+      const double y = static_cast<double>(ey) * cellSize;
+      span.weights.push_back(roundedWeight(std::sqrt(std::max(0.0, d2 - x * x - y * y)), roundUp));
+    }
+    if (any) out.push_back(std::move(span));
+  }
+  return out;
+}
+
+void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& spans, FloatGrid& out,
+             int threads) {
+  STP_CHECK(out.geometry() == src.geometry());
+  std::ptrdiff_t px = 0;
+  std::ptrdiff_t py = 0;
+  extents(spans, px, py);
+  const PaddedLayer pad(src, px, py, fill);
+  const std::ptrdiff_t cols = src.cols();
+  const std::ptrdiff_t blocks = roundUp(cols, kBlock);
+  parallelRows(src.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
+    std::vector<float> acc(static_cast<std::size_t>(blocks));
+    for (std::ptrdiff_t r = r0; r < r1; ++r) {
+      for (std::ptrdiff_t cb = 0; cb < blocks; cb += kBlock) maxPlusBlock(pad, spans, r, cb, acc.data() + cb);
+      std::copy(acc.begin(), acc.begin() + cols, out.row(r));
+    }
+  });
+}
+
+void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Reduction reduction,
+                   FloatGrid& out, int threads) {
+  STP_CHECK(out.geometry() == src.geometry());
+  std::ptrdiff_t px = 0;
+  std::ptrdiff_t py = 0;
+  extents(stencil, px, py);
+  const PaddedLayer pad(src, px, py, fill);
+  parallelRows(src.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
+    if (reduction == Reduction::kMax) {
+      reduceRows<MaxOp>(pad, stencil, src.cols(), r0, r1, out);
+    } else {
+      reduceRows<MinOp>(pad, stencil, src.cols(), r0, r1, out);
+    }
+  });
+}
+
+void infinitiesToNan(FloatGrid& layer) {
+  float* v = layer.data();
+  for (std::size_t i = 0; i < layer.size(); ++i) {
+    if (std::isinf(v[i])) v[i] = std::numeric_limits<float>::quiet_NaN();
+  }
+}
+
+}  // namespace stp::detail

@@ -1,0 +1,79 @@
+#pragma once
+
+// Private to src/surfaces: the numeric kernels behind the offset and horizontal surfaces.
+//
+// Every layer of the safety map is a reduction of one input layer over a fixed stencil of cell
+// offsets, decomposed into row spans (chords) so that the inner loops run over contiguous
+// columns. Unknown input (NaN) and off-map cells are replaced by one fill value before the
+// reduction, which selects the edge policy without a branch: the identity of the reduction
+// (-inf for a max) ignores them, the absorbing element (+inf for a max) makes every output
+// that reaches them infinite, and infinities become NaN ("unknown") at the end.
+
+#include <cstddef>
+#include <vector>
+
+#include "stp/grid/Grid.hpp"
+
+namespace stp::detail {
+
+/// Cell offsets dx in [dxLo, dxHi] of stencil row dy (row offset, towards south).
+struct Span {
+  int dy = 0;
+  int dxLo = 0;
+  int dxHi = 0;
+};
+
+/// A span with one additive weight per offset: weights[dx - dxLo].
+struct WeightedSpan {
+  int dy = 0;
+  int dxLo = 0;
+  int dxHi = 0;
+  std::vector<float> weights;
+};
+
+/// Spans sorted by dy, then dxLo; several spans per row allowed, none overlapping.
+using Stencil = std::vector<Span>;
+
+/// Whether a cell offset (dx, dy) [cells] lies within `radius` [m] at cell size `cellSize` [m].
+/// The one predicate every disk of the module uses, so that boundary samples (at exactly d) are
+/// taken consistently.
+inline bool withinRadius(long dx, long dy, double cellSize, double radius) {
+  const double x = static_cast<double>(dx) * cellSize;
+  const double y = static_cast<double>(dy) * cellSize;
+  return x * x + y * y <= radius * radius;
+}
+
+/// Offsets within `radius` [m] (the paper's disk of cell centres).
+Stencil diskStencil(double radius, double cellSize);
+
+/// Offsets that are a corner of a cell-centre square (bilinear patch) which the circle of
+/// `radius` [m] about the origin meets: the samples a bilinear interpolation along the circle
+/// depends on.
+Stencil ringStencil(double radius, double cellSize);
+
+/// The (2 halfWidth + 1)^2 square of offsets.
+Stencil squareStencil(int halfWidth);
+
+/// Weights of the offset collision surface (Def. distance_surface) for clearance d [m]:
+/// sqrt(d^2 - |v|^2) over the offsets v within d. With `shrunk`, |v| is replaced by the distance
+/// to the far corner of the square of half-width one cell about v, sqrt((|dx|+1)^2 + (|dy|+1)^2) g,
+/// the kernel of the conservative ceiling. Weights are rounded to float towards +inf when
+/// `roundUp`, else towards -inf, so that rounding never moves a floor down or a ceiling up.
+std::vector<WeightedSpan> offsetArcs(double clearance, double cellSize, bool shrunk, bool roundUp);
+
+/// out(c, r) = max over the spans and their offsets of src(c + dx, r + dy) + weight, with NaN and
+/// off-map samples replaced by `fill`. An output that no sample reaches is -inf.
+void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& spans, FloatGrid& out,
+             int threads);
+
+enum class Reduction { kMax, kMin };
+
+/// out(c, r) = max (or min) of src over the stencil about (c, r), with NaN and off-map samples
+/// replaced by `fill`; van Herk / Gil-Werman running extrema per chord.
+void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Reduction reduction,
+                   FloatGrid& out, int threads);
+
+/// Replaces +-inf by NaN (the module's "unknown").
+void infinitiesToNan(FloatGrid& layer);
+
+}  // namespace stp::detail
