@@ -1,0 +1,299 @@
+// Terrain safety layers: each layer and the full stack per DEM, in ns per cell, with the ratio
+// to a straightforward brute-force evaluation of the definitions (timed in the same run on a
+// band of rows when the whole grid would take too long) and to one plain streaming pass over
+// the same bytes (read a float layer, write a float layer: the memory-bound floor).
+//
+//   build/benchmarks/surfaces_benchmark [--stp_dem_dir=DIR] [google benchmark flags]
+//
+// Counters: ns_per_cell; x_brute = brute-force ns per cell / ours; x_stream = ours / streaming
+// pass (how many memory passes the layer costs).
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/io/GeoTiff.hpp"
+#include "stp/surfaces/HorizontalOffset.hpp"
+#include "stp/surfaces/OffsetSurface.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
+
+namespace {
+
+using namespace stp;
+using Clock = std::chrono::steady_clock;
+
+std::string demDir = STP_BENCH_DEM_DIR;
+
+struct Dataset {
+  std::string name;
+  std::unique_ptr<ElevationGrid> dem;
+  std::string error;
+};
+
+Dataset& dataset(const std::string& name) {
+  static std::map<std::string, Dataset> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Dataset d;
+  d.name = name;
+  try {
+    if (name == "synthetic_2m") {
+      // about 4 million cells of alpine terrain at 2 m
+      const GridGeometry g(2600000.0, 1200000.0, 2.0, 2000, 2000);
+      d.dem = std::make_unique<ElevationGrid>(makeTerrain(g, AlpineTerrain{5, 1500.0, 700.0}));
+    } else {
+      const std::string path = (std::filesystem::path(demDir) / (name + ".tif")).string();
+      d.dem = std::make_unique<ElevationGrid>(readElevationGrid(path));
+    }
+  } catch (const std::exception& e) {
+    d.error = e.what();
+  }
+  return cache.emplace(name, std::move(d)).first->second;
+}
+
+// --- Straightforward brute force, straight from the definitions ---------------------------------
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+double bruteOffsetAt(const FloatGrid& h, long c, long r, double d) {
+  const GridGeometry& g = h.geometry();
+  const double cs = g.cellSize();
+  const long n = static_cast<long>(d / cs);
+  double best = -std::numeric_limits<double>::infinity();
+  for (long dy = -n; dy <= n; ++dy) {
+    for (long dx = -n; dx <= n; ++dx) {
+      const long x = c + dx;
+      const long y = r + dy;
+      if (x < 0 || y < 0 || x >= g.cols() || y >= g.rows()) continue;
+      const double ex = static_cast<double>(dx) * cs;
+      const double ey = static_cast<double>(dy) * cs;
+      const double dist2 = ex * ex + ey * ey;
+      if (dist2 > d * d) continue;
+      const double v = h(x, y);
+      if (std::isnan(v)) continue;
+      best = std::max(best, v + std::sqrt(d * d - dist2));
+    }
+  }
+  return std::isinf(best) ? kNan : best;
+}
+
+double bruteDiskAt(const FloatGrid& layer, long c, long r, double radius, bool takeMax) {
+  const GridGeometry& g = layer.geometry();
+  const double cs = g.cellSize();
+  const long n = static_cast<long>(radius / cs);
+  double best = takeMax ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  for (long dy = -n; dy <= n; ++dy) {
+    for (long dx = -n; dx <= n; ++dx) {
+      const long x = c + dx;
+      const long y = r + dy;
+      if (x < 0 || y < 0 || x >= g.cols() || y >= g.rows()) continue;
+      const double ex = static_cast<double>(dx) * cs;
+      const double ey = static_cast<double>(dy) * cs;
+      if (ex * ex + ey * ey > radius * radius) continue;
+      const double v = layer(x, y);
+      if (std::isnan(v)) continue;
+      best = takeMax ? std::max(best, v) : std::min(best, v);
+    }
+  }
+  return std::isinf(best) ? kNan : best;
+}
+
+enum class Layer { kMinSurface, kMaxSurface, kLoiterFloor, kLoiterCeiling, kFullStack };
+
+/// Brute-force ns per cell of a layer on a band of rows in the middle of the grid (at least
+/// ~40 ms of work), cached per dataset and layer.
+double bruteNsPerCell(const std::string& name, Layer layer) {
+  static std::map<std::pair<std::string, int>, double> cache;
+  const auto key = std::make_pair(name, static_cast<int>(layer));
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  const ElevationGrid& dem = *dataset(name).dem;
+  const SurfaceParameters p;
+  double ns = 0.0;
+  if (layer == Layer::kFullStack) {
+    ns = bruteNsPerCell(name, Layer::kMinSurface) + bruteNsPerCell(name, Layer::kMaxSurface) +
+         bruteNsPerCell(name, Layer::kLoiterFloor) + bruteNsPerCell(name, Layer::kLoiterCeiling);
+  } else {
+    FloatGrid input = dem.heights();
+    if (layer == Layer::kLoiterFloor) {
+      input = computeOffsetSurface(dem, p.minClearance, ClearanceBound::kFloor, MapEdge::kIgnore,
+                                   TerrainModel::kSamples);
+    } else if (layer == Layer::kLoiterCeiling) {
+      input = computeOffsetSurface(dem, p.maxClearance, ClearanceBound::kCeiling, MapEdge::kIgnore,
+                                   TerrainModel::kSamples);
+    }
+    const long cols = dem.geometry().cols();
+    const long rows = dem.geometry().rows();
+    long r = rows / 2;
+    std::size_t cells = 0;
+    double sink = 0.0;
+    const auto start = Clock::now();
+    double elapsed = 0.0;
+    while (elapsed < 0.04 && r < rows) {
+      for (long c = 0; c < cols; ++c) {
+        double v = 0.0;
+        switch (layer) {
+          case Layer::kMinSurface:
+            v = bruteOffsetAt(input, c, r, p.minClearance);
+            break;
+          case Layer::kMaxSurface:
+            v = bruteOffsetAt(input, c, r, p.maxClearance);
+            break;
+          case Layer::kLoiterFloor:
+            v = bruteDiskAt(input, c, r, p.loiterRadius, true);
+            break;
+          default:
+            v = bruteDiskAt(input, c, r, p.loiterRadius, false);
+            break;
+        }
+        sink += std::isnan(v) ? 0.0 : v;
+      }
+      cells += static_cast<std::size_t>(cols);
+      ++r;
+      elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    }
+    benchmark::DoNotOptimize(sink);
+    ns = elapsed * 1e9 / static_cast<double>(cells);
+  }
+  cache[key] = ns;
+  return ns;
+}
+
+/// One streaming pass: read every float of the layer, write one float per cell.
+double streamNsPerCell(const std::string& name) {
+  static std::map<std::string, double> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  const FloatGrid& h = dataset(name).dem->heights();
+  std::vector<float> out(h.size());
+  double best = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < 20; ++rep) {
+    const auto start = Clock::now();
+    const float* in = h.data();
+    for (std::size_t i = 0; i < h.size(); ++i) out[i] = in[i] + 1.0f;
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  cache[name] = best * 1e9 / static_cast<double>(h.size());
+  return cache[name];
+}
+
+SurfaceParameters parametersFor(int mode, int threads) {
+  SurfaceParameters p;
+  p.threads = threads;
+  if (mode == 0) {  // the paper's definitions (what the reference implementation computes)
+    p.mapEdge = MapEdge::kIgnore;
+    p.terrain = TerrainModel::kSamples;
+  }  // mode 1: the library defaults (forbid, bilinear, disk)
+  return p;
+}
+
+void runLayer(benchmark::State& state, const std::string& name, Layer layer) {
+  Dataset& d = dataset(name);
+  if (!d.dem) {
+    state.SkipWithError(("no DEM " + name + ": " + d.error).c_str());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  const int mode = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const SurfaceParameters p = parametersFor(mode, threads);
+  const ElevationGrid& dem = *d.dem;
+  FloatGrid dMin;
+  FloatGrid dMax;
+  if (layer == Layer::kLoiterFloor) {
+    dMin = computeOffsetSurface(dem, p.minClearance, ClearanceBound::kFloor, p.mapEdge, p.terrain, threads);
+  }
+  if (layer == Layer::kLoiterCeiling) {
+    dMax = computeOffsetSurface(dem, p.maxClearance, ClearanceBound::kCeiling, p.mapEdge, p.terrain, threads);
+  }
+  double seconds = 0.0;
+  std::size_t iterations = 0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    switch (layer) {
+      case Layer::kMinSurface:
+        benchmark::DoNotOptimize(
+            computeOffsetSurface(dem, p.minClearance, ClearanceBound::kFloor, p.mapEdge, p.terrain, threads)
+                .data());
+        break;
+      case Layer::kMaxSurface:
+        benchmark::DoNotOptimize(
+            computeOffsetSurface(dem, p.maxClearance, ClearanceBound::kCeiling, p.mapEdge, p.terrain, threads)
+                .data());
+        break;
+      case Layer::kLoiterFloor:
+        benchmark::DoNotOptimize(
+            computeLoiterFloor(dMin, p.loiterRadius, p.mapEdge, p.loiterTest, threads).data());
+        break;
+      case Layer::kLoiterCeiling:
+        benchmark::DoNotOptimize(
+            computeLoiterCeiling(dMax, p.loiterRadius, p.mapEdge, p.loiterTest, threads).data());
+        break;
+      case Layer::kFullStack: {
+        const SafetyMap map(dem, p);
+        benchmark::DoNotOptimize(map.validLoiterCount());
+        break;
+      }
+    }
+    seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    ++iterations;
+  }
+  const double cells = static_cast<double>(dem.geometry().cellCount());
+  const double ns = seconds * 1e9 / (static_cast<double>(iterations) * cells);
+  state.counters["cells"] = cells;
+  state.counters["ms"] = seconds * 1e3 / static_cast<double>(iterations);
+  state.counters["ns_per_cell"] = ns;
+  state.counters["x_brute"] = bruteNsPerCell(name, layer) / ns;
+  state.counters["x_stream"] = ns / streamNsPerCell(name);
+}
+
+void registerAll() {
+  const char* names[] = {"davosdorf", "sertig_valley", "fluela", "synthetic_2m"};
+  const std::pair<const char*, Layer> layers[] = {{"min_surface", Layer::kMinSurface},
+                                                  {"max_surface", Layer::kMaxSurface},
+                                                  {"loiter_floor", Layer::kLoiterFloor},
+                                                  {"loiter_ceiling", Layer::kLoiterCeiling},
+                                                  {"full_stack", Layer::kFullStack}};
+  for (const char* name : names) {
+    for (const auto& [layerName, layer] : layers) {
+      auto* b = benchmark::RegisterBenchmark(
+          (std::string(layerName) + "/" + name).c_str(),
+          [n = std::string(name), l = layer](benchmark::State& s) { runLayer(s, n, l); });
+      b->ArgNames({"defaults", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+      b->Args({0, 1})->Args({1, 1});
+      if (layer == Layer::kFullStack) b->Args({0, 2})->Args({1, 2});
+      if (std::string(name) == "synthetic_2m") b->Iterations(1);
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--stp_dem_dir=", 0) == 0) {
+      demDir = arg.substr(14);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(rest.size());
+  registerAll();
+  benchmark::Initialize(&count, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
