@@ -51,6 +51,10 @@ add_library(safe_terrain_planner
   src/grid/SyntheticTerrain.cpp
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
+  src/surfaces/SurfaceKernels.cpp
+  src/surfaces/OffsetSurface.cpp
+  src/surfaces/HorizontalOffset.cpp
+  src/surfaces/SafetyMap.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
 target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)
@@ -69,6 +73,7 @@ if(STP_BUILD_CLI)
     src/cli/InfoCommand.cpp
     src/cli/SynthCommand.cpp
     src/cli/RenderCommand.cpp
+    src/cli/SurfacesCommand.cpp
   )
   target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,3 +8,4 @@ function(stp_add_benchmark module)
 endfunction()
 
 stp_add_benchmark(grid)
+stp_add_benchmark(surfaces)

@@ -64,3 +64,10 @@ stp_add_test_module(dubins
   dubins/DubinsPathTest.cpp
   dubins/DubinsAirplaneTest.cpp
 )
+
+stp_add_test_module(surfaces
+  surfaces/OffsetSurfaceTest.cpp
+  surfaces/HorizontalOffsetTest.cpp
+  surfaces/ConservativeTerrainTest.cpp
+  surfaces/SafetyMapTest.cpp
+)

@@ -8,5 +8,6 @@ namespace stp::cli {
 Command infoCommand();
 Command synthCommand();
 Command renderCommand();
+Command surfacesCommand();
 
 }  // namespace stp::cli
