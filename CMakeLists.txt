@@ -51,6 +51,8 @@ add_library(safe_terrain_planner
   src/grid/SyntheticTerrain.cpp
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
+  src/path/FlightPath.cpp
+  src/planner/PathAudit.cpp
   src/surfaces/SurfaceKernels.cpp
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp

@@ -57,7 +57,13 @@ stp_add_test_module(render render/ImageTest.cpp)
 target_include_directories(render_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(render_test PRIVATE GDAL::GDAL)
 
-stp_add_test_module(planner planner/BandCertifierTest.cpp)
+stp_add_test_module(planner
+  planner/BandCertifierTest.cpp
+  planner/LoiterTest.cpp
+  planner/PathAuditTest.cpp
+)
+
+stp_add_test_module(path path/FlightPathTest.cpp)
 
 stp_add_test_module(dubins
   dubins/DubinsWordsTest.cpp

@@ -5,7 +5,11 @@
 #include <random>
 
 #include "stp/Heading.hpp"
+#include "stp/dubins/DubinsAirplane.hpp"
+#include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/path/FlightPath.hpp"
 #include "stp/planner/BandCertifier.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
 
 namespace stp {
 namespace {
@@ -193,6 +197,73 @@ TEST(BandCertifier, RejectsInconsistentInput) {
   const StraightPath path{{50.0, 50.0, 5.0}, 0.0, 10.0, 0.0};
   EXPECT_THROW((void)certifier.certify(path, -0.1), InvalidArgumentError);
   EXPECT_THROW((void)certifier.certify(path, std::nan("")), InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace stp
+
+namespace stp {
+namespace {
+
+/// The certifier on what it will really check: Dubins airplane paths between random states in
+/// the band of a procedural alpine map, against samples every 5 cm along each path.
+TEST(BandCertifier, DubinsPathsOverAlpineTerrainAreCertifiedOnlyWhenInsideEverywhere) {
+  const ElevationGrid dem = makeTerrain(GridGeometry(2600000.0, 1200000.0, 10.0, 200, 200), AlpineTerrain{3});
+  const SafetyMap map(dem, SurfaceParameters{});
+  const BandCertifier certifier(map.minSurfaceLayer(), map.maxSurfaceLayer());
+  const DubinsAirplane airplane(DubinsAirplaneLimits{66.67, 0.15, 0.15});
+  std::mt19937_64 rng(99);
+  const Bounds b = map.geometry().bounds();
+  std::uniform_real_distribution<double> ux(b.minX, b.maxX);
+  std::uniform_real_distribution<double> uy(b.minY, b.maxY);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto randomBandState = [&]() {
+    for (;;) {
+      const double x = ux(rng);
+      const double y = uy(rng);
+      const auto lo = map.tryMinSurface(x, y);
+      const auto hi = map.tryMaxSurface(x, y);
+      if (lo && hi && *hi > *lo)
+        return DubinsState{x, y, *lo + unit(rng) * (*hi - *lo), kTwoPi * unit(rng) - kPi};
+    }
+  };
+  int certified = 0;
+  int refusedInside = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const DubinsState from = randomBandState();
+    DubinsState to = randomBandState();
+    // Short hops, as a planner's tree edges are; some long ones too.
+    const double reach = trial % 4 == 0 ? 1500.0 : 300.0;
+    const double dx = to.x - from.x;
+    const double dy = to.y - from.y;
+    const double d = std::hypot(dx, dy);
+    if (d > reach) {
+      to = {from.x + dx * reach / d, from.y + dy * reach / d, to.z, to.heading};
+      const auto lo = map.tryMinSurface(to.x, to.y);
+      const auto hi = map.tryMaxSurface(to.x, to.y);
+      if (!lo || !hi || !(*hi > *lo)) continue;
+      to.z = *lo + unit(rng) * (*hi - *lo);
+    }
+    FlightPath path;
+    path.append(airplane.solve(from, to).path);
+    const auto result = certifier.certify(path, path.maxVerticalSlope());
+    double worst = std::numeric_limits<double>::infinity();
+    for (double s = 0.0; s <= path.length(); s += 0.05) {
+      const DubinsState p = path.stateAt(s);
+      const auto lo = map.tryMinSurface(p.x, p.y);
+      const auto hi = map.tryMaxSurface(p.x, p.y);
+      worst = (!lo || !hi) ? -1.0 : std::min({worst, p.z - *lo, *hi - p.z});
+      if (worst < 0.0) break;
+    }
+    if (result.safe) {
+      ++certified;
+      ASSERT_GT(worst, 0.0) << "trial " << trial << ": certified but leaves the band";
+    } else if (worst > 0.5) {
+      ++refusedInside;
+    }
+  }
+  EXPECT_GT(certified, 40);
+  EXPECT_EQ(refusedInside, 0);
 }
 
 }  // namespace
