@@ -29,3 +29,8 @@ stp_add_test_module(dubins
   dubins/DubinsPathTest.cpp
   dubins/DubinsAirplaneTest.cpp
 )
+
+stp_add_test_module(ompl
+  ompl/DubinsAirplaneStateSpaceTest.cpp
+  ompl/PlannerIntegrationTest.cpp
+)
