@@ -57,6 +57,7 @@ add_library(safe_terrain_planner
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp
   src/surfaces/SafetyMap.cpp
+  src/ompl/DubinsAirplaneStateSpace.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
 target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)

@@ -77,3 +77,8 @@ stp_add_test_module(surfaces
   surfaces/ConservativeTerrainTest.cpp
   surfaces/SafetyMapTest.cpp
 )
+
+stp_add_test_module(ompl
+  ompl/DubinsAirplaneStateSpaceTest.cpp
+  ompl/PlannerIntegrationTest.cpp
+)
