@@ -74,22 +74,21 @@ int runSurfaces(const ParsedArgs& args) {
 }  // namespace
 
 Command surfacesCommand() {
-  return {
-      "surfaces",
-      "compute the terrain safety layers (offset surfaces, loiter floor/ceiling, valid loiter map)",
-      "stp surfaces DEM --out DIR [options]",
-      {{"out", "DIR",
-        "folder for min_surface.tif max_surface.tif loiter_floor.tif loiter_ceiling.tif "
-        "loiter_altitude.tif valid_loiter.tif (required)"},
-       {"min-clearance", "M", "minimum distance to terrain in metres (default 50)"},
-       {"max-clearance", "M", "maximum distance to terrain in metres (default 120)"},
-       {"loiter-radius", "M", "loiter circle radius in metres (default 66.67)"},
-       {"map-edge", "POLICY", "forbid (default: off-map and nodata are unsafe) or ignore (the paper's)"},
-       {"terrain", "MODEL",
-        "bilinear (default: clearance from the interpolated ground) or samples (the paper's)"},
-       {"loiter-test", "TEST", "disk (default, the paper's) or ring (only the cells the circle passes over)"},
-       {"threads", "N", "worker threads (default 1)"}},
-      &runSurfaces};
+  return {"surfaces",
+          "compute the terrain safety layers (offset surfaces, loiter floor/ceiling, valid loiter map)",
+          "stp surfaces DEM --out DIR [options]",
+          {{"out", "DIR",
+            "folder for min_surface.tif max_surface.tif loiter_floor.tif loiter_ceiling.tif "
+            "loiter_altitude.tif valid_loiter.tif (required)"},
+           {"min-clearance", "M", "minimum distance to terrain in metres (default 50)"},
+           {"max-clearance", "M", "maximum distance to terrain in metres (default 120)"},
+           {"loiter-radius", "M", "loiter circle radius in metres (default 66.67)"},
+           {"map-edge", "POLICY", "forbid (default: off-map and nodata are unsafe) or ignore (the paper's)"},
+           {"terrain", "MODEL",
+            "bilinear (default: clearance from the interpolated ground) or samples (the paper's)"},
+           {"loiter-test", "TEST", "ring (default: the cells the circle passes over) or disk (the paper's)"},
+           {"threads", "N", "worker threads (default 1)"}},
+          &runSurfaces};
 }
 
 }  // namespace stp::cli

@@ -50,6 +50,7 @@ TEST(SafetyMap, FlatGroundUnderForbidIsValidExactlyAwayFromTheEdge) {
   const ElevationGrid dem = makeTerrain(test::localGeometry(50, 40, 10.0), FlatTerrain{700.0});
   SurfaceParameters p;
   p.terrain = TerrainModel::kSamples;
+  p.loiterTest = LoiterTest::kDisk;
   const SafetyMap map(dem, p);
   // valid iff every disk cell (6 cells for R = 66.67 m along the axes) has a floor whose 50 m
   // disk (5 cells) stays on the map
@@ -109,6 +110,49 @@ TEST(SafetyMap, LoiterAltitudeIsTheMidpointInsideTheBand) {
       EXPECT_EQ(circle->centreX, x);
       EXPECT_EQ(circle->altitude, z);
     }
+  }
+}
+
+/// Valid centres whose circle (sampled every half degree) leaves the open band (H-, H+) of the
+/// interpolated layers somewhere: a point where minSurface > H- or maxSurface < H+.
+std::size_t circlesLeavingTheBand(const SafetyMap& map) {
+  const GridGeometry& g = map.geometry();
+  const double radius = map.parameters().loiterRadius;
+  std::size_t leaving = 0;
+  for (long r = 0; r < g.rows(); ++r) {
+    for (long c = 0; c < g.cols(); ++c) {
+      if (map.validLoiterMask()(c, r) == 0) continue;
+      const double floor = map.loiterFloorLayer()(c, r);
+      const double ceiling = map.loiterCeilingLayer()(c, r);
+      for (int i = 0; i < 720; ++i) {
+        const double t = 2.0 * kPi * i / 720.0;
+        const double x = g.cellCentreX(c) + radius * std::cos(t);
+        const double y = g.cellCentreY(r) + radius * std::sin(t);
+        const auto low = map.tryMinSurface(x, y);
+        const auto high = map.tryMaxSurface(x, y);
+        if (!low || !high || *low > floor + 1e-9 || *high < ceiling - 1e-9) {
+          ++leaving;
+          break;
+        }
+      }
+    }
+  }
+  return leaving;
+}
+
+TEST(SafetyMap, ValidRingCircleStaysInsideTheInterpolatedBandAllRound) {
+  const ElevationGrid dem = test::randomTerrain(70, 70, 10.0, 31, 7.0, 0.0);
+  for (const auto terrain : {TerrainModel::kSamples, TerrainModel::kBilinear}) {
+    SurfaceParameters p;
+    p.terrain = terrain;
+    p.loiterTest = LoiterTest::kRing;
+    const SafetyMap ring(dem, p);
+    ASSERT_GT(ring.validLoiterCount(), 100u);
+    EXPECT_EQ(circlesLeavingTheBand(ring), 0u);
+    // the paper's disk does not give this guarantee
+    p.loiterTest = LoiterTest::kDisk;
+    const SafetyMap disk(dem, p);
+    EXPECT_GT(circlesLeavingTheBand(disk), 0u);
   }
 }
 
@@ -236,27 +280,31 @@ TEST(SafetyMapRealDem, LayersEqualTheBruteForceReferenceOnWindows) {
             k.cellSize == win.geometry().cellSize() ? win : test::withCellSize(win, k.cellSize);
         for (const auto edge : {MapEdge::kForbid, MapEdge::kIgnore}) {
           for (const auto terrain : {TerrainModel::kSamples, TerrainModel::kBilinear}) {
-            if (full && &win == &windows.back() && terrain == TerrainModel::kBilinear && k.cellSize < 5.0)
-              continue;
-            SurfaceParameters p;
-            p.minClearance = k.dMin;
-            p.maxClearance = k.dMax;
-            p.loiterRadius = k.radius;
-            p.mapEdge = edge;
-            p.terrain = terrain;
-            const SafetyMap map(dem, p);
-            const FloatGrid dMin =
-                test::bruteOffsetSurface(dem, k.dMin, ClearanceBound::kFloor, edge, terrain);
-            const FloatGrid dMax =
-                test::bruteOffsetSurface(dem, k.dMax, ClearanceBound::kCeiling, edge, terrain);
-            const FloatGrid hMin = test::bruteLoiterSurface(dMin, k.radius, true, edge, LoiterTest::kDisk);
-            const FloatGrid hMax = test::bruteLoiterSurface(dMax, k.radius, false, edge, LoiterTest::kDisk);
-            for (const auto& [fast, slow] :
-                 {std::pair{&map.minSurfaceLayer(), &dMin}, std::pair{&map.maxSurfaceLayer(), &dMax},
-                  std::pair{&map.loiterFloorLayer(), &hMin}, std::pair{&map.loiterCeilingLayer(), &hMax}}) {
-              const auto diff = test::compareLayers(*fast, *slow);
-              EXPECT_EQ(diff.nanMismatches, 0u) << path << " " << toString(edge) << " " << toString(terrain);
-              EXPECT_LE(diff.maxAbs, 1e-3) << path << " " << toString(edge) << " " << toString(terrain);
+            for (const auto loiter : {LoiterTest::kDisk, LoiterTest::kRing}) {
+              if (full && &win == &windows.back() && terrain == TerrainModel::kBilinear && k.cellSize < 5.0)
+                continue;
+              SurfaceParameters p;
+              p.minClearance = k.dMin;
+              p.maxClearance = k.dMax;
+              p.loiterRadius = k.radius;
+              p.mapEdge = edge;
+              p.terrain = terrain;
+              p.loiterTest = loiter;
+              const SafetyMap map(dem, p);
+              const FloatGrid dMin =
+                  test::bruteOffsetSurface(dem, k.dMin, ClearanceBound::kFloor, edge, terrain);
+              const FloatGrid dMax =
+                  test::bruteOffsetSurface(dem, k.dMax, ClearanceBound::kCeiling, edge, terrain);
+              const FloatGrid hMin = test::bruteLoiterSurface(dMin, k.radius, true, edge, loiter);
+              const FloatGrid hMax = test::bruteLoiterSurface(dMax, k.radius, false, edge, loiter);
+              for (const auto& [fast, slow] :
+                   {std::pair{&map.minSurfaceLayer(), &dMin}, std::pair{&map.maxSurfaceLayer(), &dMax},
+                    std::pair{&map.loiterFloorLayer(), &hMin}, std::pair{&map.loiterCeilingLayer(), &hMax}}) {
+                const auto diff = test::compareLayers(*fast, *slow);
+                EXPECT_EQ(diff.nanMismatches, 0u)
+                    << path << " " << toString(edge) << " " << toString(terrain);
+                EXPECT_LE(diff.maxAbs, 1e-3) << path << " " << toString(edge) << " " << toString(terrain);
+              }
             }
           }
         }
@@ -273,6 +321,7 @@ TEST(SafetyMapRealDem, DiskInvariantsHoldOnEveryCell) {
       SurfaceParameters p;
       p.mapEdge = edge;
       p.terrain = TerrainModel::kSamples;
+      p.loiterTest = LoiterTest::kDisk;
       const SafetyMap map(dem, p);
       p.terrain = TerrainModel::kBilinear;
       const SafetyMap conservative(dem, p);

@@ -14,12 +14,12 @@ namespace stp {
 /// input; with kIgnore those cells are skipped (NaN only when none is left).
 /// Throws InvalidArgumentError for a non-finite or non-positive radius or threads < 1.
 FloatGrid computeLoiterFloor(const FloatGrid& minSurface, double loiterRadius,
-                             MapEdge mapEdge = MapEdge::kForbid, LoiterTest test = LoiterTest::kDisk,
+                             MapEdge mapEdge = MapEdge::kForbid, LoiterTest test = LoiterTest::kRing,
                              int threads = 1);
 
 /// See computeLoiterFloor; the minimum of the maximum-clearance surface D+.
 FloatGrid computeLoiterCeiling(const FloatGrid& maxSurface, double loiterRadius,
-                               MapEdge mapEdge = MapEdge::kForbid, LoiterTest test = LoiterTest::kDisk,
+                               MapEdge mapEdge = MapEdge::kForbid, LoiterTest test = LoiterTest::kRing,
                                int threads = 1);
 
 }  // namespace stp

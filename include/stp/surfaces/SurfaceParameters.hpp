@@ -35,11 +35,18 @@ enum class TerrainModel {
 
 /// Which cells a loiter circle of radius R is checked against (Eq. loiter_position_surface).
 enum class LoiterTest {
-  /// Every cell centre within R of the loiter centre (the paper's disk).
+  /// Every cell centre within R of the loiter centre (the paper's disk). With kBilinear terrain
+  /// the continuous circle keeps the clearance from the interpolated ground (every circle point
+  /// lies in the square of half-width g about some disk cell, which that cell's layer value
+  /// bounds), but a circle point's bilinearly interpolated D-/D+ also weighs cells up to g / sqrt(2)
+  /// outside R, so the circle can leave the band that minSurface/maxSurface report there.
   kDisk,
-  /// Only the cells the circle itself passes over, with their bilinear neighbours: exactly the
-  /// samples the bilinearly interpolated D-/D+ depend on along the circle. Admits more loiter
-  /// positions than the disk (the inside of the circle is never flown).
+  /// Only the cells the circle itself passes over, with their bilinear neighbours: the corners of
+  /// every cell-centre square the circle meets, exactly the samples the interpolated D-/D+ depend
+  /// on along the circle. A valid centre then guarantees minSurface(p) <= H- and
+  /// maxSurface(p) >= H+ at every point p of the circle, so every altitude strictly between H- and
+  /// H+ is inside the band that the planner checks, all the way round. The ring reaches up to
+  /// R + sqrt(2) g from the centre, so at R of a few cells it admits fewer centres than the disk.
   kRing,
 };
 
@@ -52,7 +59,9 @@ struct SurfaceParameters {
   /// Default kBilinear: it is the only mode whose clearance holds for the ground the aircraft
   /// actually flies over (between samples) and for the interpolated layers the planner queries.
   TerrainModel terrain = TerrainModel::kBilinear;
-  LoiterTest loiterTest = LoiterTest::kDisk;
+  /// Default kRing: the only test under which a valid loiter circle stays inside the band that
+  /// SafetyMap::minSurface / maxSurface report, at every point of the circle.
+  LoiterTest loiterTest = LoiterTest::kRing;
   /// Worker threads used while building the layers (1 = single-threaded; results are identical
   /// for every count).
   int threads = 1;
