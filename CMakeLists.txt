@@ -53,6 +53,10 @@ add_library(safe_terrain_planner
   src/dubins/DubinsAirplane.cpp
   src/path/FlightPath.cpp
   src/planner/PathAudit.cpp
+  src/planner/SafePlanner.cpp
+  src/ompl/TerrainValidity.cpp
+  src/ompl/BandStateSampler.cpp
+  src/ompl/CircleGoalRegion.cpp
   src/surfaces/SurfaceKernels.cpp
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp

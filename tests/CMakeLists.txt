@@ -61,6 +61,7 @@ stp_add_test_module(planner
   planner/BandCertifierTest.cpp
   planner/LoiterTest.cpp
   planner/PathAuditTest.cpp
+  planner/SafePlannerTest.cpp
 )
 
 stp_add_test_module(path path/FlightPathTest.cpp)
@@ -81,4 +82,5 @@ stp_add_test_module(surfaces
 stp_add_test_module(ompl
   ompl/DubinsAirplaneStateSpaceTest.cpp
   ompl/PlannerIntegrationTest.cpp
+  ompl/NearestNeighborsDubinsTest.cpp
 )

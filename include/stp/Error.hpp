@@ -14,6 +14,7 @@ enum class ErrorCode {
   kOffMap,             ///< a coordinate lies outside the grid
   kNodata,             ///< a query touches a cell without data
   kResourceLimit,      ///< the input would exceed a configured budget (cells, memory)
+  kUnsafeLoiter,       ///< a requested loiter centre has no safe circle (LoiterPlacementError)
 };
 
 /// Human-readable name of an error code, stable for logs and tests.
@@ -33,6 +34,8 @@ inline const char* toString(ErrorCode code) {
       return "nodata";
     case ErrorCode::kResourceLimit:
       return "resource-limit";
+    case ErrorCode::kUnsafeLoiter:
+      return "unsafe-loiter";
   }
   return "unknown";
 }

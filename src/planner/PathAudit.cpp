@@ -78,10 +78,10 @@ class Auditor {
   AuditReport& report_;
 };
 
-}  // namespace
-
-AuditReport auditFlightPath(const FlightPath& path, const Loiter& start, const Loiter& goal,
-                            const SafetyMap& map, const DubinsAirplaneLimits& limits, double spacing) {
+/// The audit; exactly one of startLoiter and startState is given.
+AuditReport auditPath(const FlightPath& path, const Loiter* startLoiter, const DubinsState* startState,
+                      const Loiter& goal, const SafetyMap& map, const DubinsAirplaneLimits& limits,
+                      double spacing) {
   if (!std::isfinite(spacing) || spacing <= 0.0) {
     throw InvalidArgumentError("auditFlightPath: spacing must be finite and positive [m]");
   }
@@ -92,6 +92,8 @@ AuditReport auditFlightPath(const FlightPath& path, const Loiter& start, const L
   Auditor audit(map, report);
   if (path.empty()) {
     audit.violation("the path is empty");
+    report.minLowerMargin = 0.0;
+    report.minUpperMargin = 0.0;
     return report;
   }
 
@@ -128,11 +130,36 @@ AuditReport auditFlightPath(const FlightPath& path, const Loiter& start, const L
   }
   if (segments.empty()) audit.checkBand(path.startState(), "the start state");
 
-  audit.checkOnLoiter(path.startState(), start, "start");
+  if (startLoiter != nullptr) {
+    audit.checkOnLoiter(path.startState(), *startLoiter, "start");
+    audit.checkCircle(*startLoiter, spacing, "start");
+  }
+  if (startState != nullptr) {
+    const DubinsState& a = path.startState();
+    const double gap = std::sqrt((a.x - startState->x) * (a.x - startState->x) +
+                                 (a.y - startState->y) * (a.y - startState->y) +
+                                 (a.z - startState->z) * (a.z - startState->z));
+    if (!(gap <= kJoinTolerance) ||
+        !(std::abs(normalizeHeading(a.heading - startState->heading)) <= kHeadingTolerance)) {
+      audit.violation("the path does not start at the given start state (" + Auditor::number(gap) +
+                      " m away)");
+    }
+  }
   audit.checkOnLoiter(path.endState(), goal, "end");
-  audit.checkCircle(start, spacing, "start");
   audit.checkCircle(goal, spacing, "goal");
   return report;
+}
+
+}  // namespace
+
+AuditReport auditFlightPath(const FlightPath& path, const Loiter& start, const Loiter& goal,
+                            const SafetyMap& map, const DubinsAirplaneLimits& limits, double spacing) {
+  return auditPath(path, &start, nullptr, goal, map, limits, spacing);
+}
+
+AuditReport auditFlightPath(const FlightPath& path, const DubinsState& start, const Loiter& goal,
+                            const SafetyMap& map, const DubinsAirplaneLimits& limits, double spacing) {
+  return auditPath(path, nullptr, &start, goal, map, limits, spacing);
 }
 
 }  // namespace stp

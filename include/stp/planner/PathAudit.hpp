@@ -30,4 +30,9 @@ struct AuditReport {
 AuditReport auditFlightPath(const FlightPath& path, const Loiter& start, const Loiter& goal,
                             const SafetyMap& map, const DubinsAirplaneLimits& limits, double spacing = 1.0);
 
+/// The same audit for a path replanned from a state part-way along an earlier path: it must start
+/// exactly at `start` (1e-6 m, 1e-9 rad) instead of on a start circle.
+AuditReport auditFlightPath(const FlightPath& path, const DubinsState& start, const Loiter& goal,
+                            const SafetyMap& map, const DubinsAirplaneLimits& limits, double spacing = 1.0);
+
 }  // namespace stp

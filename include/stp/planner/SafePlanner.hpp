@@ -1,0 +1,127 @@
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stp/Error.hpp"
+#include "stp/dubins/DubinsAirplane.hpp"
+#include "stp/planner/Loiter.hpp"
+#include "stp/planner/PlanResult.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
+
+/// The one header autopilot and ground-station code includes to plan: no OMPL, no GDAL.
+namespace stp {
+
+/// Tuning of the sampling-based planner. Lengths in metres.
+struct PlannerOptions {
+  /// "rrtstar" (the paper's, default) or "rrt"; see SafePlanner::availablePlanners().
+  std::string planner = "rrtstar";
+  std::uint64_t seed = 1;  ///< same seed, same map, same query and an iteration budget: same path
+  double goalBias = 0.05;  ///< probability of steering to a goal-circle state, in [0, 1]
+  double range = 600.0;    ///< longest tree edge [m] (RRT's maximum distance), > 0
+  /// N: discrete states per loiter circle and direction (start: N in the vehicle's direction;
+  /// goal: N in each direction), >= 1.
+  std::size_t circleStates = 16;
+};
+
+/// What a planning query may spend.
+struct PlanBudget {
+  double seconds = 5.0;              ///< wall-clock limit [s], > 0
+  std::size_t maxIterations = 0;     ///< 0 = no iteration limit (RRT*-family planners only)
+  bool stopAtFirstSolution = false;  ///< return as soon as one safe path exists
+};
+
+/// Lets another thread stop a running plan(); plan() then returns promptly with kCancelled, or
+/// kSolved when a safe path already exists.
+class CancellationToken {
+ public:
+  CancellationToken() : flag_(std::make_shared<std::atomic<bool>>(false)) {}
+  void cancel() const { flag_->store(true); }
+  bool cancelled() const { return flag_->load(); }
+
+ private:
+  std::shared_ptr<std::atomic<bool>> flag_;
+};
+
+/// Optional observers of a query.
+struct PlanCallbacks {
+  /// Called on the planning thread each time a shorter safe path is found (any-time refinement);
+  /// the path has passed the audit.
+  std::function<void(const FlightPath& path, double lengthMetres)> onImprovedSolution;
+  std::optional<CancellationToken> cancellation;
+};
+
+/// Why makeLoiter refused a centre.
+enum class LoiterRefusal {
+  kOffMap,          ///< the centre is outside the map
+  kUnknownTerrain,  ///< the circle reaches the map edge or a nodata hole (MapEdge::kForbid)
+  kBandTooNarrow,   ///< the circle does not fit between the loiter floor H- and ceiling H+
+};
+
+/// A loiter centre without a safe circle: says why and where the nearest valid centre is.
+class LoiterPlacementError : public Error {
+ public:
+  LoiterPlacementError(const std::string& message, LoiterRefusal reason, std::optional<Loiter> nearest)
+      : Error(ErrorCode::kUnsafeLoiter, message), reason_(reason), nearest_(nearest) {}
+  LoiterRefusal reason() const { return reason_; }
+  /// The nearest valid loiter (same direction), if the map has any.
+  const std::optional<Loiter>& nearestValid() const { return nearest_; }
+
+ private:
+  LoiterRefusal reason_;
+  std::optional<Loiter> nearest_;
+};
+
+/// Plans safe paths over one SafetyMap (paper Sec. V): from a start loiter circle (or a state on
+/// a previously planned path) to a goal loiter circle, through the band between D- and D+, with
+/// the Dubins airplane limits. Every returned path begins on the start circle, ends on the goal
+/// circle, stays strictly inside the band along its whole length (certified, see BandCertifier)
+/// and has passed an independent audit; the goal circle itself is safe, so the aircraft can
+/// circle there indefinitely (and replan meanwhile).
+///
+/// plan() is const and may run concurrently on several threads over one planner or over several
+/// planners that share one map.
+class SafePlanner {
+ public:
+  /// Throws InvalidArgumentError for a null map, bad limits (see DubinsAirplane), bad options,
+  /// or a turn radius larger than the map's loiter radius (the loiter could not be flown).
+  SafePlanner(std::shared_ptr<const SafetyMap> map, const DubinsAirplaneLimits& limits,
+              PlannerOptions options = {});
+  ~SafePlanner();
+  SafePlanner(SafePlanner&&) noexcept;
+  SafePlanner& operator=(SafePlanner&&) noexcept;
+
+  const SafetyMap& map() const;
+  const DubinsAirplaneLimits& limits() const;
+  const PlannerOptions& options() const;
+
+  /// The safe loiter about the cell centre containing (x, y) [m], at the automatic loiter
+  /// altitude (H+ + H-) / 2 (paper Eq. safe_goal_position_surface). Throws LoiterPlacementError
+  /// (off the map, unknown terrain nearby, band too narrow; with the nearest valid centre) and
+  /// InvalidArgumentError for non-finite input.
+  Loiter makeLoiter(double x, double y, LoiterDirection direction) const;
+
+  /// Plans from a start loiter (built by makeLoiter) to a goal loiter (either direction may be
+  /// joined). Never throws for planning outcomes; throws InvalidArgumentError for a bad budget.
+  [[nodiscard]] PlanResult plan(const Loiter& start, const Loiter& goal, const PlanBudget& budget = {},
+                                const PlanCallbacks& callbacks = {}) const;
+
+  /// Replanning from a state part-way along a flown path (it must be inside the band).
+  [[nodiscard]] PlanResult plan(const DubinsState& start, const Loiter& goal, const PlanBudget& budget = {},
+                                const PlanCallbacks& callbacks = {}) const;
+
+  /// Names accepted by PlannerOptions::planner.
+  static std::vector<std::string> availablePlanners();
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace stp

@@ -1,0 +1,439 @@
+#include "stp/planner/SafePlanner.hpp"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+#include "stp/Heading.hpp"
+#include "stp/ompl/BandStateSampler.hpp"
+#include "stp/ompl/CircleGoalRegion.hpp"
+#include "stp/ompl/DubinsAirplaneStateSpace.hpp"
+#include "stp/ompl/NearestNeighborsDubins.hpp"
+#include "stp/ompl/TerrainValidity.hpp"
+#include "stp/planner/TerrainBand.hpp"
+
+namespace stp {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kCentreTolerance = 1e-6;  // [m] a loiter centre must be a cell centre
+
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// OMPL's planners draw their goal-bias decisions from a protected RNG; these subclasses seed it,
+/// so that a query is reproducible.
+class SeededRrtStar : public og::RRTstar {
+ public:
+  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRTstar(si) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+  }
+};
+
+class SeededRrt : public og::RRT {
+ public:
+  SeededRrt(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRT(si) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+  }
+};
+
+std::string metres(double v, int precision = 1) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+void validateOptions(const PlannerOptions& o) {
+  const auto names = SafePlanner::availablePlanners();
+  if (std::find(names.begin(), names.end(), o.planner) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw InvalidArgumentError("unknown planner '" + o.planner + "' (available: " + list + ")");
+  }
+  if (!(o.goalBias >= 0.0 && o.goalBias <= 1.0)) throw InvalidArgumentError("goal bias must be in [0, 1]");
+  if (!std::isfinite(o.range) || o.range <= 0.0)
+    throw InvalidArgumentError("planner range must be positive [m]");
+  if (o.circleStates == 0 || o.circleStates > 4096) {
+    throw InvalidArgumentError("circle states per direction must be in [1, 4096]");
+  }
+}
+
+void validateBudget(const PlanBudget& b) {
+  if (!std::isfinite(b.seconds) || b.seconds <= 0.0) {
+    throw InvalidArgumentError("planning budget must be a positive number of seconds");
+  }
+}
+
+}  // namespace
+
+class SafePlanner::Impl {
+  // Declared first: the band is built before everything that reads it.
+  std::shared_ptr<const TerrainBand> band_;
+  std::shared_ptr<const BandCells> cells_;
+  PositionBox box_;
+
+ public:
+  Impl(std::shared_ptr<const SafetyMap> map, const DubinsAirplaneLimits& limits, PlannerOptions options)
+      : band_(std::make_shared<TerrainBand>(std::move(map))),
+        cells_(std::make_shared<BandCells>(band_)),
+        airplane_(limits),
+        options_(std::move(options)) {
+    validateOptions(options_);
+    const double loiterRadius = band_->map().parameters().loiterRadius;
+    if (limits.turnRadius > loiterRadius * (1.0 + 1e-12)) {
+      throw InvalidArgumentError("turn radius " + metres(limits.turnRadius, 2) +
+                                 " m is larger than the map's loiter radius " + metres(loiterRadius, 2) +
+                                 " m: the loiter circles could not be flown");
+    }
+    box_ = planningBox();
+    // The library never prints: OMPL's console output is off (ompl::msg::setLogLevel can undo it).
+    static std::once_flag quiet;
+    std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+  }
+
+  const SafetyMap& map() const { return band_->map(); }
+
+  Loiter makeLoiter(double x, double y, LoiterDirection direction) const {
+    if (!std::isfinite(x) || !std::isfinite(y)) throw InvalidArgumentError("loiter centre must be finite");
+    const SafetyMap& m = map();
+    auto nearest = [&]() -> std::optional<Loiter> {
+      const auto circle = m.nearestValidLoiterCentre(x, y);
+      if (!circle) return std::nullopt;
+      return Loiter{circle->centreX, circle->centreY, circle->altitude, circle->radius, direction};
+    };
+    auto describeNearest = [](const std::optional<Loiter>& l) {
+      return l ? "; the nearest valid centre is (" + metres(l->centreX) + ", " + metres(l->centreY) + ")"
+               : std::string("; the map has no valid loiter centre");
+    };
+    const std::string where = "(" + metres(x) + ", " + metres(y) + ")";
+    const auto cell = m.geometry().cellAt(x, y);
+    if (!cell) {
+      const auto n = nearest();
+      throw LoiterPlacementError("loiter centre " + where + " is off the map" + describeNearest(n),
+                                 LoiterRefusal::kOffMap, n);
+    }
+    if (const auto circle = m.loiterCircleAt(x, y)) {
+      return {circle->centreX, circle->centreY, circle->altitude, circle->radius, direction};
+    }
+    const double floor = m.loiterFloorLayer()(cell->col, cell->row);
+    const double ceiling = m.loiterCeilingLayer()(cell->col, cell->row);
+    const auto n = nearest();
+    if (std::isnan(floor) || std::isnan(ceiling)) {
+      throw LoiterPlacementError("the loiter circle about " + where +
+                                     " reaches unknown terrain (the map edge or a nodata hole)" +
+                                     describeNearest(n),
+                                 LoiterRefusal::kUnknownTerrain, n);
+    }
+    throw LoiterPlacementError("the loiter circle about " + where +
+                                   " does not fit in the band: its floor H- is " + metres(floor) +
+                                   " m and its ceiling H+ " + metres(ceiling) + " m" + describeNearest(n),
+                               LoiterRefusal::kBandTooNarrow, n);
+  }
+
+  /// Why a loiter cannot be a start or goal, or nullopt when it can.
+  std::optional<std::string> loiterProblem(const Loiter& l) const {
+    const SafetyMap& m = map();
+    if (!std::isfinite(l.centreX) || !std::isfinite(l.centreY) || !std::isfinite(l.altitude)) {
+      return std::string("its centre or altitude is not finite");
+    }
+    if (!(std::abs(l.radius - m.parameters().loiterRadius) <= 1e-9 * m.parameters().loiterRadius)) {
+      return "its radius " + metres(l.radius, 2) + " m is not the map's loiter radius " +
+             metres(m.parameters().loiterRadius, 2) + " m";
+    }
+    const auto cell = m.geometry().cellAt(l.centreX, l.centreY);
+    if (!cell) return std::string("its centre is off the map");
+    if (std::abs(m.geometry().cellCentreX(cell->col) - l.centreX) > kCentreTolerance ||
+        std::abs(m.geometry().cellCentreY(cell->row) - l.centreY) > kCentreTolerance) {
+      return std::string("its centre is not a cell centre (build it with SafePlanner::makeLoiter)");
+    }
+    if (m.validLoiterMask()(cell->col, cell->row) == 0)
+      return std::string("its centre is not a valid loiter centre");
+    const double floor = m.loiterFloorLayer()(cell->col, cell->row);
+    const double ceiling = m.loiterCeilingLayer()(cell->col, cell->row);
+    if (!(l.altitude > floor && l.altitude < ceiling)) {
+      return "its altitude " + metres(l.altitude) + " m is outside the safe range (" + metres(floor) + ", " +
+             metres(ceiling) + ") m";
+    }
+    return std::nullopt;
+  }
+
+  PlanResult planFromLoiter(const Loiter& start, const Loiter& goal, const PlanBudget& budget,
+                            const PlanCallbacks& callbacks) const {
+    validateBudget(budget);
+    PlanResult result;
+    result.start = start;
+    result.goal = goal;
+    result.planner = options_.planner;
+    fillGeometry(result.diagnostics, start.centreX, start.centreY, start.altitude, goal);
+    if (const auto problem = loiterProblem(start)) {
+      result.status = PlanStatus::kInvalidStart;
+      result.diagnostics.message = "the start loiter is not safe: " + *problem;
+      return result;
+    }
+    if (const auto problem = loiterProblem(goal)) {
+      result.status = PlanStatus::kInvalidGoal;
+      result.diagnostics.message = "the goal loiter is not safe: " + *problem;
+      return result;
+    }
+    return solve(start.discretize(options_.circleStates), &start, nullptr, goal, budget, callbacks, result);
+  }
+
+  PlanResult planFromState(const DubinsState& start, const Loiter& goal, const PlanBudget& budget,
+                           const PlanCallbacks& callbacks) const {
+    validateBudget(budget);
+    PlanResult result;
+    result.start = Loiter{start.x, start.y, start.z, 0.0, LoiterDirection::kCounterClockwise};
+    result.goal = goal;
+    result.planner = options_.planner;
+    fillGeometry(result.diagnostics, start.x, start.y, start.z, goal);
+    if (!std::isfinite(start.heading) || !band_->contains(start.x, start.y, start.z)) {
+      result.status = PlanStatus::kInvalidStart;
+      result.diagnostics.message = "the start state is not strictly inside the band between D- and D+";
+      return result;
+    }
+    if (const auto problem = loiterProblem(goal)) {
+      result.status = PlanStatus::kInvalidGoal;
+      result.diagnostics.message = "the goal loiter is not safe: " + *problem;
+      return result;
+    }
+    return solve({start}, nullptr, &start, goal, budget, callbacks, result);
+  }
+
+  DubinsAirplane airplane_;
+  PlannerOptions options_;
+
+ private:
+  void fillGeometry(PlanDiagnostics& d, double x, double y, double z, const Loiter& goal) const {
+    d.horizontalDistance = std::hypot(goal.centreX - x, goal.centreY - y);
+    d.altitudeChange = goal.altitude - z;
+    const double limit =
+        d.altitudeChange >= 0.0 ? airplane_.limits().maxClimbAngle : airplane_.limits().maxDescentAngle;
+    d.directClimbWithinLimit = std::abs(d.altitudeChange) <= std::tan(limit) * d.horizontalDistance;
+  }
+
+  PositionBox planningBox() const {
+    const Bounds b = map().geometry().bounds();
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    const FloatGrid& lower = map().minSurfaceLayer();
+    const FloatGrid& upper = map().maxSurfaceLayer();
+    for (std::size_t i = 0; i < lower.size(); ++i) {
+      if (!std::isnan(lower.data()[i])) lo = std::min(lo, static_cast<double>(lower.data()[i]));
+      if (!std::isnan(upper.data()[i])) hi = std::max(hi, static_cast<double>(upper.data()[i]));
+    }
+    if (!(lo < hi)) {
+      lo = 0.0;
+      hi = 1.0;  // no band anywhere: every query is refused before the box matters
+    }
+    return {b.minX, b.maxX, b.minY, b.maxY, lo - 1.0, hi + 1.0};
+  }
+
+  ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si) const {
+    const std::uint64_t seed = mix(options_.seed ^ 0x5a5a5a5aULL);
+    if (options_.planner == "rrt") {
+      auto planner = std::make_shared<SeededRrt>(si, seed);
+      planner->setRange(options_.range);
+      planner->setGoalBias(options_.goalBias);
+      planner->setNearestNeighbors<NearestNeighborsDubins>();
+      return planner;
+    }
+    auto planner = std::make_shared<SeededRrtStar>(si, seed);
+    planner->setRange(options_.range);
+    planner->setGoalBias(options_.goalBias);
+    // Exact neighbours: GNAT (OMPL's default) assumes the triangle inequality, which the Dubins
+    // airplane quasi-metric does not satisfy; see NearestNeighborsDubins.
+    planner->setNearestNeighbors<NearestNeighborsDubins>();
+    return planner;
+  }
+
+  /// Joins the solution's waypoints with the space's Dubins airplane paths.
+  static FlightPath flightPathOf(const og::PathGeometric& solution, const DubinsAirplaneStateSpace& space) {
+    FlightPath path;
+    if (solution.getStateCount() == 1)
+      path.append(DubinsPath(DubinsAirplaneStateSpace::toDubinsState(solution.getState(0))));
+    for (std::size_t i = 0; i + 1 < solution.getStateCount(); ++i) {
+      path.append(space.path(solution.getState(static_cast<unsigned>(i)),
+                             solution.getState(static_cast<unsigned>(i + 1))));
+    }
+    return path;
+  }
+
+  PlanResult solve(const std::vector<DubinsState>& startStates, const Loiter* startLoiter,
+                   const DubinsState* startState, const Loiter& goal, const PlanBudget& budget,
+                   const PlanCallbacks& callbacks, PlanResult& result) const {
+    const auto began = Clock::now();
+    const auto deadline =
+        began + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget.seconds));
+    auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
+
+    auto space = std::make_shared<DubinsAirplaneStateSpace>(airplane_.limits(), box_);
+    space->setLongestValidSegmentLength(map().geometry().cellSize());
+    std::uint64_t samplerSeed = mix(options_.seed);
+    auto cells = cells_;
+    space->setStateSamplerAllocator([cells, samplerSeed](const ob::StateSpace* s) mutable {
+      samplerSeed = mix(samplerSeed);
+      return std::make_shared<BandStateSampler>(s, cells, samplerSeed);
+    });
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<TerrainValidityChecker>(si, band_));
+    si->setMotionValidator(std::make_shared<TerrainMotionValidator>(si, band_));
+    si->setup();
+
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    for (const DubinsState& s : startStates) {
+      ob::ScopedState<DubinsAirplaneStateSpace> state(space);
+      state->set(s);
+      if (si->isValid(state.get())) pdef->addStartState(state);
+    }
+    if (pdef->getStartStateCount() == 0) {
+      result.status = PlanStatus::kInvalidStart;
+      result.diagnostics.message = "no state of the start circle is inside the band";
+      return result;
+    }
+    auto goalRegion =
+        std::make_shared<CircleGoalRegion>(si, goal, options_.circleStates, mix(options_.seed + 7));
+    pdef->setGoal(goalRegion);
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+    pdef->setIntermediateSolutionCallback(
+        [&](const ob::Planner*, const std::vector<const ob::State*>&, ob::Cost) {
+          if (!result.timeToFirstSolution) result.timeToFirstSolution = elapsed();
+        });
+
+    const ob::PlannerPtr planner = makePlanner(si);
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    auto* rrtStar = dynamic_cast<og::RRTstar*>(planner.get());
+    auto iterations = [&]() -> std::size_t { return rrtStar != nullptr ? rrtStar->numIterations() : 0; };
+    auto cancelled = [&] { return callbacks.cancellation && callbacks.cancellation->cancelled(); };
+    auto outOfBudget = [&] {
+      return cancelled() || Clock::now() >= deadline ||
+             (budget.maxIterations > 0 && rrtStar != nullptr && iterations() >= budget.maxIterations);
+    };
+
+    double bestLength = std::numeric_limits<double>::infinity();
+    // Plan in slices (RRT*: a fixed number of iterations, so that an iteration budget gives the
+    // same result on any machine), and look at the best path after each: that is where improved
+    // paths are audited and reported.
+    constexpr std::size_t kSliceIterations = 200;
+    while (true) {
+      const std::size_t sliceEnd = iterations() + kSliceIterations;
+      const ob::PlannerTerminationCondition ptc(
+          [&] { return outOfBudget() || (rrtStar != nullptr && iterations() >= sliceEnd); });
+      planner->solve(ptc);
+      if (pdef->hasExactSolution()) {
+        if (!result.timeToFirstSolution) result.timeToFirstSolution = elapsed();
+        const auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
+        FlightPath path = flightPathOf(*geometric, *space);
+        if (path.length() < bestLength - 1e-9) {
+          const Loiter joined = goalRegion->loiterFor(path.endState());
+          AuditReport audit = startLoiter != nullptr
+                                  ? auditFlightPath(path, *startLoiter, joined, map(), airplane_.limits())
+                                  : auditFlightPath(path, *startState, joined, map(), airplane_.limits());
+          if (!audit.passed) {
+            result.status = PlanStatus::kRejectedByAudit;
+            result.audit = std::move(audit);
+            result.path = FlightPath();
+            result.diagnostics.message =
+                "internal error: the planner produced a path the audit refused (" +
+                (result.audit.violations.empty() ? std::string("?") : result.audit.violations.front()) +
+                "); nothing is returned";
+            break;
+          }
+          bestLength = path.length();
+          ++result.improvements;
+          result.path = std::move(path);
+          result.goal = joined;
+          result.audit = std::move(audit);
+          if (callbacks.onImprovedSolution) callbacks.onImprovedSolution(result.path, bestLength);
+        }
+        if (budget.stopAtFirstSolution || rrtStar == nullptr) break;
+      } else if (rrtStar == nullptr && !outOfBudget()) {
+        continue;  // a non-optimising planner returned without a path: keep going within budget
+      }
+      if (outOfBudget()) break;
+    }
+
+    result.iterations = iterations();
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    result.diagnostics.treeStates = data.numVertices();
+    result.planningTime = elapsed();
+    if (result.status == PlanStatus::kRejectedByAudit) return result;
+    if (!result.path.empty()) {
+      result.status = PlanStatus::kSolved;
+      result.length = result.path.length();
+      result.diagnostics.message = "safe path of " + metres(result.length) + " m";
+      return result;
+    }
+    result.status = cancelled() ? PlanStatus::kCancelled : PlanStatus::kNoSolutionWithinBudget;
+    if (pdef->hasApproximateSolution()) result.diagnostics.closestApproach = pdef->getSolutionDifference();
+    std::ostringstream message;
+    message << (cancelled() ? "cancelled" : "no safe path within the budget") << " after "
+            << metres(result.planningTime, 2) << " s (" << result.iterations << " iterations, "
+            << result.diagnostics.treeStates << " tree states)";
+    if (result.diagnostics.closestApproach) {
+      message << "; the closest tree state is " << metres(*result.diagnostics.closestApproach)
+              << " m from the goal circle";
+    }
+    if (!result.diagnostics.directClimbWithinLimit) {
+      message << "; the goal is " << metres(std::abs(result.diagnostics.altitudeChange)) << " m "
+              << (result.diagnostics.altitudeChange > 0 ? "higher" : "lower") << " over "
+              << metres(result.diagnostics.horizontalDistance) << " m, steeper than the "
+              << (result.diagnostics.altitudeChange > 0 ? "climb" : "descent")
+              << " limit: only spiralling or a detour can make up the height";
+    }
+    result.diagnostics.message = message.str();
+    return result;
+  }
+};
+
+SafePlanner::SafePlanner(std::shared_ptr<const SafetyMap> map, const DubinsAirplaneLimits& limits,
+                         PlannerOptions options)
+    : impl_(std::make_unique<Impl>(std::move(map), limits, std::move(options))) {}
+SafePlanner::~SafePlanner() = default;
+SafePlanner::SafePlanner(SafePlanner&&) noexcept = default;
+SafePlanner& SafePlanner::operator=(SafePlanner&&) noexcept = default;
+
+const SafetyMap& SafePlanner::map() const { return impl_->map(); }
+const DubinsAirplaneLimits& SafePlanner::limits() const { return impl_->airplane_.limits(); }
+const PlannerOptions& SafePlanner::options() const { return impl_->options_; }
+
+Loiter SafePlanner::makeLoiter(double x, double y, LoiterDirection direction) const {
+  return impl_->makeLoiter(x, y, direction);
+}
+
+PlanResult SafePlanner::plan(const Loiter& start, const Loiter& goal, const PlanBudget& budget,
+                             const PlanCallbacks& callbacks) const {
+  return impl_->planFromLoiter(start, goal, budget, callbacks);
+}
+
+PlanResult SafePlanner::plan(const DubinsState& start, const Loiter& goal, const PlanBudget& budget,
+                             const PlanCallbacks& callbacks) const {
+  return impl_->planFromState(start, goal, budget, callbacks);
+}
+
+std::vector<std::string> SafePlanner::availablePlanners() { return {"rrtstar", "rrt"}; }
+
+}  // namespace stp

@@ -1,0 +1,264 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/planner/SafePlanner.hpp"
+
+namespace stp {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+const DubinsAirplaneLimits kLimits{66.67, 8.6 * kDeg, 8.6 * kDeg};
+
+std::shared_ptr<const SafetyMap> mapOf(const GridGeometry& g, const TerrainShape& shape) {
+  return std::make_shared<const SafetyMap>(makeTerrain(g, shape), SurfaceParameters{});
+}
+
+std::shared_ptr<const SafetyMap> flatMap() {
+  static const auto map = mapOf(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0});
+  return map;
+}
+
+PlanBudget iterationBudget(std::size_t iterations, double seconds = 20.0) {
+  PlanBudget budget;
+  budget.seconds = seconds;
+  budget.maxIterations = iterations;
+  return budget;
+}
+
+TEST(SafePlanner, FlatGroundPathIsCloseToTheDirectDubinsBound) {
+  const SafePlanner planner(flatMap(), kLimits);
+  const Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
+  const PlanResult result = planner.plan(start, goal, iterationBudget(3000));
+  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.diagnostics.message;
+  EXPECT_TRUE(result.audit.passed);
+  // The bound: the shortest Dubins airplane path from any start-circle state to any goal state.
+  const DubinsAirplane airplane(kLimits);
+  double bound = std::numeric_limits<double>::infinity();
+  Loiter other = goal;
+  for (const auto direction : {LoiterDirection::kCounterClockwise, LoiterDirection::kClockwise}) {
+    other.direction = direction;
+    for (const DubinsState& a : start.discretize(64)) {
+      for (const DubinsState& b : other.discretize(64)) bound = std::min(bound, airplane.distance(a, b));
+    }
+  }
+  EXPECT_GE(result.length, bound * (1.0 - 1e-9) - 2.0 * kTwoPi * 66.67 / 16.0);
+  EXPECT_LE(result.length, 1.1 * bound);
+  EXPECT_TRUE(result.timeToFirstSolution.has_value());
+  EXPECT_GT(result.iterations, 0u);
+  EXPECT_EQ(result.planner, "rrtstar");
+}
+
+TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
+  const SafePlanner planner(flatMap(), kLimits, PlannerOptions{"rrtstar", 42});
+  const Loiter start = planner.makeLoiter(600.0, 2400.0, LoiterDirection::kClockwise);
+  const Loiter goal = planner.makeLoiter(2400.0, 700.0, LoiterDirection::kClockwise);
+  const PlanResult a = planner.plan(start, goal, iterationBudget(800));
+  const PlanResult b = planner.plan(start, goal, iterationBudget(800));
+  ASSERT_EQ(a.status, PlanStatus::kSolved);
+  ASSERT_EQ(b.status, PlanStatus::kSolved);
+  ASSERT_EQ(a.path.segmentCount(), b.path.segmentCount());
+  for (std::size_t i = 0; i < a.path.segmentCount(); ++i) {
+    const DubinsSegment& x = a.path.segments()[i];
+    const DubinsSegment& y = b.path.segments()[i];
+    EXPECT_EQ(x.start.x, y.start.x);
+    EXPECT_EQ(x.start.y, y.start.y);
+    EXPECT_EQ(x.start.z, y.start.z);
+    EXPECT_EQ(x.start.heading, y.start.heading);
+    EXPECT_EQ(x.length, y.length);
+    EXPECT_EQ(x.curvature, y.curvature);
+    EXPECT_EQ(x.flightPathAngle, y.flightPathAngle);
+  }
+  const PlanResult c =
+      SafePlanner(flatMap(), kLimits, PlannerOptions{"rrtstar", 43}).plan(start, goal, iterationBudget(800));
+  ASSERT_EQ(c.status, PlanStatus::kSolved);
+  EXPECT_NE(a.length, c.length);
+}
+
+TEST(SafePlanner, WallHigherThanTheBandHasNoSolution) {
+  // A 1000 m cliff across the whole map: nothing flies up a vertical wall within 120 m of it.
+  const auto map = mapOf(GridGeometry(0.0, 2000.0, 10.0, 300, 200), VerticalStep{1000.0, 2000.0, 0.0});
+  const SafePlanner planner(map, kLimits);
+  const Loiter start = planner.makeLoiter(500.0, 1000.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2500.0, 1000.0, LoiterDirection::kCounterClockwise);
+  PlanBudget budget;
+  budget.seconds = 1.0;
+  const PlanResult result = planner.plan(start, goal, budget);
+  EXPECT_EQ(result.status, PlanStatus::kNoSolutionWithinBudget);
+  EXPECT_TRUE(result.path.empty());
+  EXPECT_GT(result.diagnostics.treeStates, 10u);
+  ASSERT_TRUE(result.diagnostics.closestApproach.has_value());
+  EXPECT_GT(*result.diagnostics.closestApproach, 100.0);
+  EXPECT_FALSE(result.diagnostics.directClimbWithinLimit);
+  EXPECT_NE(result.diagnostics.message.find("higher"), std::string::npos) << result.diagnostics.message;
+}
+
+/// An L-shaped valley 400 m wide whose 45 deg walls rise 600 m to a plateau.
+std::shared_ptr<const SafetyMap> lValleyMap() {
+  const GridGeometry g(0.0, 4000.0, 10.0, 400, 400);
+  FloatGrid heights(g);
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      const double x = g.cellCentreX(c);
+      const double y = g.cellCentreY(r);
+      // Channel: x in [300, 700] (south-north leg) for y in [300, 3700], and y in [300, 700]
+      // (west-east leg) for x in [300, 3700].
+      const double dVertical = std::max({300.0 - x, x - 700.0, 300.0 - y, y - 3700.0, 0.0});
+      const double dHorizontal = std::max({300.0 - y, y - 700.0, 300.0 - x, x - 3700.0, 0.0});
+      heights(c, r) = static_cast<float>(1000.0 + std::min(600.0, std::min(dVertical, dHorizontal)));
+    }
+  }
+  return std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), SurfaceParameters{});
+}
+
+TEST(SafePlanner, ValleyForcesTheDetourAndThePathStaysInIt) {
+  const auto map = lValleyMap();
+  const SafePlanner planner(map, kLimits);
+  const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
+  const PlanResult result = planner.plan(start, goal, iterationBudget(4000, 30.0));
+  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.diagnostics.message;
+  // The straight line is 4.1 km; the valley route via the corner is about 5.8 km.
+  EXPECT_GT(result.length, 5000.0);
+  for (double s = 0.0; s <= result.length; s += 5.0) {
+    const DubinsState p = result.path.stateAt(s);
+    const bool inChannel = (p.x >= 250.0 && p.x <= 750.0) || (p.y >= 250.0 && p.y <= 750.0);
+    ASSERT_TRUE(inChannel) << "at s = " << s << " the path is over the plateau at (" << p.x << ", " << p.y
+                           << ")";
+  }
+}
+
+TEST(SafePlanner, UnsafeStartAndGoalAreStatusesNotExceptions) {
+  const SafePlanner planner(flatMap(), kLimits);
+  const Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
+  Loiter tooHigh = start;
+  tooHigh.altitude += 100.0;
+  EXPECT_EQ(planner.plan(tooHigh, goal).status, PlanStatus::kInvalidStart);
+  Loiter offCentre = goal;
+  offCentre.centreX += 3.0;
+  EXPECT_EQ(planner.plan(start, offCentre).status, PlanStatus::kInvalidGoal);
+  Loiter wrongRadius = goal;
+  wrongRadius.radius = 80.0;
+  const PlanResult r = planner.plan(start, wrongRadius);
+  EXPECT_EQ(r.status, PlanStatus::kInvalidGoal);
+  EXPECT_NE(r.diagnostics.message.find("radius"), std::string::npos);
+  EXPECT_EQ(planner.plan(DubinsState{600.0, 600.0, 900.0, 0.0}, goal).status, PlanStatus::kInvalidStart);
+}
+
+TEST(SafePlanner, MakeLoiterSaysWhyAndWhereTheNearestValidCentreIs) {
+  const SafePlanner planner(flatMap(), kLimits);
+  try {
+    (void)planner.makeLoiter(20.0, 1500.0, LoiterDirection::kClockwise);  // the circle leaves the map
+    FAIL();
+  } catch (const LoiterPlacementError& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kUnsafeLoiter);
+    EXPECT_EQ(e.reason(), LoiterRefusal::kUnknownTerrain);
+    ASSERT_TRUE(e.nearestValid().has_value());
+    EXPECT_TRUE(planner.map().isValidLoiterCentre(e.nearestValid()->centreX, e.nearestValid()->centreY));
+    EXPECT_EQ(e.nearestValid()->direction, LoiterDirection::kClockwise);
+  }
+  try {
+    (void)planner.makeLoiter(-500.0, 1500.0, LoiterDirection::kClockwise);
+    FAIL();
+  } catch (const LoiterPlacementError& e) {
+    EXPECT_EQ(e.reason(), LoiterRefusal::kOffMap);
+  }
+  const auto steep = mapOf(GridGeometry(0.0, 2000.0, 10.0, 200, 200), InclinedPlane{1000.0, 0.6, 0.0});
+  try {
+    (void)SafePlanner(steep, kLimits).makeLoiter(1000.0, 1000.0, LoiterDirection::kClockwise);
+    FAIL();
+  } catch (const LoiterPlacementError& e) {
+    EXPECT_EQ(e.reason(), LoiterRefusal::kBandTooNarrow);
+    EXPECT_FALSE(e.nearestValid().has_value());
+  }
+  EXPECT_THROW((void)planner.makeLoiter(std::nan(""), 0.0, LoiterDirection::kClockwise),
+               InvalidArgumentError);
+}
+
+TEST(SafePlanner, EveryImprovementIsReportedShorterThanTheLast) {
+  const SafePlanner planner(flatMap(), kLimits);
+  const Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
+  std::vector<double> lengths;
+  PlanCallbacks callbacks;
+  callbacks.onImprovedSolution = [&](const FlightPath& path, double length) {
+    EXPECT_DOUBLE_EQ(path.length(), length);
+    lengths.push_back(length);
+  };
+  const PlanResult result = planner.plan(start, goal, iterationBudget(2000), callbacks);
+  ASSERT_EQ(result.status, PlanStatus::kSolved);
+  ASSERT_EQ(lengths.size(), result.improvements);
+  for (std::size_t i = 1; i < lengths.size(); ++i) EXPECT_LT(lengths[i], lengths[i - 1]);
+  EXPECT_DOUBLE_EQ(lengths.back(), result.length);
+}
+
+TEST(SafePlanner, CancellationStopsALongQuery) {
+  const auto map = mapOf(GridGeometry(0.0, 2000.0, 10.0, 300, 200), VerticalStep{1000.0, 2000.0, 0.0});
+  const SafePlanner planner(map, kLimits);
+  const Loiter start = planner.makeLoiter(500.0, 1000.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2500.0, 1000.0, LoiterDirection::kCounterClockwise);
+  PlanCallbacks callbacks;
+  callbacks.cancellation = CancellationToken();
+  std::thread canceller([token = *callbacks.cancellation] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    token.cancel();
+  });
+  PlanBudget budget;
+  budget.seconds = 60.0;
+  const PlanResult result = planner.plan(start, goal, budget, callbacks);
+  canceller.join();
+  EXPECT_EQ(result.status, PlanStatus::kCancelled);
+  EXPECT_LT(result.planningTime, 30.0);  // functional: it stopped long before the budget
+}
+
+TEST(SafePlanner, ReplansFromAStatePartWayAlongAPath) {
+  const SafePlanner planner(flatMap(), kLimits);
+  const Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
+  const PlanResult first = planner.plan(start, goal, iterationBudget(600));
+  ASSERT_EQ(first.status, PlanStatus::kSolved);
+  const DubinsState midway = first.path.stateAt(first.length / 3.0);
+  const Loiter newGoal = planner.makeLoiter(600.0, 2400.0, LoiterDirection::kCounterClockwise);
+  const PlanResult second = planner.plan(midway, newGoal, iterationBudget(600));
+  ASSERT_EQ(second.status, PlanStatus::kSolved) << second.diagnostics.message;
+  EXPECT_NEAR(second.path.startState().x, midway.x, 1e-9);
+  EXPECT_NEAR(second.path.startState().y, midway.y, 1e-9);
+  EXPECT_TRUE(auditFlightPath(second.path, midway, second.goal, planner.map(), kLimits, 0.5).passed);
+}
+
+TEST(SafePlanner, ReplansFromTheCurrentLoiterWhileCircling) {
+  // The vehicle circles the goal of its last plan and asks for a new goal: the new path leaves
+  // that circle in the direction it is flying.
+  const SafePlanner planner(flatMap(), kLimits);
+  const Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
+  const PlanResult first = planner.plan(start, goal, iterationBudget(400));
+  ASSERT_EQ(first.status, PlanStatus::kSolved);
+  const Loiter circling = first.goal;
+  const PlanResult second = planner.plan(
+      circling, planner.makeLoiter(800.0, 2300.0, LoiterDirection::kClockwise), iterationBudget(400));
+  ASSERT_EQ(second.status, PlanStatus::kSolved);
+  EXPECT_TRUE(auditFlightPath(second.path, circling, second.goal, planner.map(), kLimits, 0.5).passed);
+}
+
+TEST(SafePlanner, RejectsBadConfiguration) {
+  EXPECT_THROW(SafePlanner(nullptr, kLimits), InvalidArgumentError);
+  EXPECT_THROW(SafePlanner(flatMap(), kLimits, PlannerOptions{"prmstar"}), InvalidArgumentError);
+  DubinsAirplaneLimits wide = kLimits;
+  wide.turnRadius = 100.0;  // larger than the 66.67 m loiter circles
+  EXPECT_THROW(SafePlanner(flatMap(), wide), InvalidArgumentError);
+  const SafePlanner planner(flatMap(), kLimits);
+  const Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
+  PlanBudget none;
+  none.seconds = 0.0;
+  EXPECT_THROW((void)planner.plan(start, start, none), InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace stp
