@@ -9,3 +9,4 @@ endfunction()
 
 stp_add_benchmark(grid)
 stp_add_benchmark(surfaces)
+stp_add_benchmark(planner)
