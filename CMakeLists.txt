@@ -80,6 +80,7 @@ if(STP_BUILD_CLI)
     src/cli/InfoCommand.cpp
     src/cli/SynthCommand.cpp
     src/cli/RenderCommand.cpp
+    src/cli/PlanCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
   target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)

@@ -36,12 +36,17 @@ if(TARGET stp)
   set(_demo ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif)
   stp_cli_test(info_summarises_the_demo_dem 0 "500 x 500 cells.*CH1903\\+ / LV95" info ${_demo})
   stp_cli_test(info_json_is_machine_readable 0 "\"cols\": 500" info ${_demo} --json)
-  stp_cli_test(help_lists_the_commands 0 "info.*synth.*render" --help)
+  stp_cli_test(help_lists_the_commands 0 "info.*synth.*surfaces.*plan.*render" --help)
   stp_cli_test(render_writes_a_png 0 "wrote .*demo.png" render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
   stp_cli_test(missing_file_is_a_bad_input 3 "no such file" info ${CMAKE_CURRENT_BINARY_DIR}/missing.tif)
   stp_cli_test(unknown_command_is_a_usage_error 2 "unknown command" frobnicate)
   stp_cli_test(unknown_option_is_a_usage_error 2 "unknown option --bogus" info ${_demo} --bogus)
   stp_cli_test(non_numeric_value_is_a_usage_error 2 "finite number" synth flat --out x.tif --height abc)
+  stp_cli_test(plan_finds_a_safe_path_on_the_demo 0 "status: +solved.*margin:" plan ${_demo}
+    --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1 --snap)
+  stp_cli_test(plan_refuses_an_unsafe_centre_and_names_the_nearest 3 "nearest valid centre" plan ${_demo}
+    --start 2604255,1197495 --goal 2603335,1195145 --budget 1)
+  stp_cli_test(plan_rejects_a_malformed_centre 2 "expects X,Y" plan ${_demo} --start 12 --goal 1,2)
   stp_cli_test(geographic_crs_is_a_bad_input 3 "geographic" synth flat --crs EPSG:4326
     --out ${CMAKE_CURRENT_BINARY_DIR}/geo.tif)
 
@@ -62,6 +67,7 @@ stp_add_test_module(planner
   planner/LoiterTest.cpp
   planner/PathAuditTest.cpp
   planner/SafePlannerTest.cpp
+  planner/PlannerPropertyTest.cpp
 )
 
 stp_add_test_module(path path/FlightPathTest.cpp)

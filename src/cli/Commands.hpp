@@ -8,6 +8,7 @@ namespace stp::cli {
 Command infoCommand();
 Command synthCommand();
 Command renderCommand();
+Command planCommand();
 Command surfacesCommand();
 
 }  // namespace stp::cli

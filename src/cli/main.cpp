@@ -27,7 +27,9 @@ std::string commandHelp(const Command& command) {
 
 namespace {
 
-std::vector<Command> allCommands() { return {infoCommand(), synthCommand(), surfacesCommand(), renderCommand()}; }
+std::vector<Command> allCommands() {
+  return {infoCommand(), synthCommand(), surfacesCommand(), planCommand(), renderCommand()};
+}
 
 std::string toolHelp(const std::vector<Command>& commands) {
   std::ostringstream out;
