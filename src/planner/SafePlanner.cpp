@@ -43,17 +43,17 @@ std::uint64_t mix(std::uint64_t z) {
 
 /// OMPL's planners draw their goal-bias decisions from a protected RNG; these subclasses seed it,
 /// so that a query is reproducible.
-class SeededRrtStar : public og::RRTstar {
+/// They also install NearestNeighborsDubins with the climb bound (the tree is a protected member).
+template <typename Planner>
+class SeededPlanner : public Planner {
  public:
-  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRTstar(si) {
-    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
-  }
-};
-
-class SeededRrt : public og::RRT {
- public:
-  SeededRrt(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRT(si) {
-    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+  SeededPlanner(const ob::SpaceInformationPtr& si, std::uint64_t seed, double maxVerticalSlope) : Planner(si) {
+    this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
+    // Exact neighbours: GNAT (OMPL's default) assumes the triangle inequality, which the Dubins
+    // airplane quasi-metric does not satisfy.
+    this->template setNearestNeighbors<NearestNeighborsDubins>();
+    using Motion = typename Planner::Motion;
+    dynamic_cast<NearestNeighborsDubins<Motion*>&>(*this->nn_).setMaxVerticalSlope(maxVerticalSlope);
   }
 };
 
@@ -252,19 +252,16 @@ class SafePlanner::Impl {
 
   ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si) const {
     const std::uint64_t seed = mix(options_.seed ^ 0x5a5a5a5aULL);
+    const double slope = std::sin(std::max(airplane_.limits().maxClimbAngle, airplane_.limits().maxDescentAngle));
     if (options_.planner == "rrt") {
-      auto planner = std::make_shared<SeededRrt>(si, seed);
+      auto planner = std::make_shared<SeededPlanner<og::RRT>>(si, seed, slope);
       planner->setRange(options_.range);
       planner->setGoalBias(options_.goalBias);
-      planner->setNearestNeighbors<NearestNeighborsDubins>();
       return planner;
     }
-    auto planner = std::make_shared<SeededRrtStar>(si, seed);
+    auto planner = std::make_shared<SeededPlanner<og::RRTstar>>(si, seed, slope);
     planner->setRange(options_.range);
     planner->setGoalBias(options_.goalBias);
-    // Exact neighbours: GNAT (OMPL's default) assumes the triangle inequality, which the Dubins
-    // airplane quasi-metric does not satisfy; see NearestNeighborsDubins.
-    planner->setNearestNeighbors<NearestNeighborsDubins>();
     return planner;
   }
 

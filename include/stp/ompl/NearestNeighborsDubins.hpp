@@ -19,11 +19,12 @@ namespace stp {
 /// structures are slow or wrong: GNAT assumes the triangle inequality; NearestNeighborsLinear is
 /// exact but evaluates the distance O(n log k) times per k-nearest query.
 ///
-/// The one fact it uses: a Dubins airplane path is never shorter than the horizontal distance
-/// between its end points, in either direction. Elements are kept in square buckets of the
-/// horizontal plane; a query visits rings of buckets outwards and stops once the nearest ring
-/// is farther (horizontally) than the k-th best Dubins distance found, skipping the exact
-/// distance for every element that is horizontally too far. Results are exact and sorted.
+/// The facts it uses: a Dubins airplane path is never shorter than the horizontal distance
+/// between its end points, nor than |dz| / sin(gamma) for the steepest flight-path angle gamma
+/// (set with setMaxVerticalSlope), in either direction. Elements are kept in square buckets of
+/// the horizontal plane; a query visits rings of buckets outwards and stops once the nearest
+/// ring is farther (horizontally) than the k-th best Dubins distance found, and skips the exact
+/// distance for every element whose lower bound is already too far. Results are exact and sorted.
 ///
 /// `T` is a planner's motion pointer with a public `state` member holding a
 /// DubinsAirplaneStateSpace state (OMPL's RRT, RRT* and their relatives), as in
@@ -34,6 +35,13 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
  public:
   /// Bucket edge [m]; about the turn-radius scale of typical neighbour distances.
   explicit NearestNeighborsDubins(double bucketSize = 100.0) : bucketSize_(bucketSize) {}
+
+  /// sin of the steepest climb or descent angle, in (0, 1]; 1 (the default) disables the
+  /// vertical bound. Throws ompl::Exception outside (0, 1].
+  void setMaxVerticalSlope(double sinGamma) {
+    if (!(sinGamma > 0.0 && sinGamma <= 1.0)) throw ompl::Exception("NearestNeighborsDubins: slope outside (0, 1]");
+    inverseSlope_ = 1.0 / sinGamma;
+  }
 
   void clear() override {
     buckets_.clear();
@@ -123,13 +131,14 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
   }
 
   /// Visits buckets in square rings about the query's bucket. `done(h)` says whether every
-  /// element at horizontal distance >= h can be skipped; `visit(element, h)` sees each element of
-  /// a visited bucket with its horizontal distance to the query.
+  /// element at horizontal distance >= h can be skipped; `visit(element, bound)` sees each
+  /// element of a visited bucket with a lower bound of its distance to the query.
   template <typename Done, typename Visit>
   void search(const T& data, Done done, Visit visit) const {
     const auto* q = stateOf(data);
     const double qx = q->getX();
     const double qy = q->getY();
+    const double qz = q->getZ();
     const std::int64_t cx = cellOf(qx);
     const std::int64_t cy = cellOf(qy);
     std::size_t seen = 0;
@@ -145,7 +154,8 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
           for (const T& element : it->second) {
             ++seen;
             const auto* s = stateOf(element);
-            visit(element, std::hypot(s->getX() - qx, s->getY() - qy));
+            const double horizontal = std::hypot(s->getX() - qx, s->getY() - qy);
+            visit(element, std::max(horizontal, std::abs(s->getZ() - qz) * inverseSlope_));
           }
         }
       }
@@ -153,6 +163,7 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
   }
 
   double bucketSize_;
+  double inverseSlope_ = 1.0;
   std::unordered_map<Key, std::vector<T>> buckets_;
   std::size_t size_ = 0;
 };
