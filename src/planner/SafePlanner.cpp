@@ -47,7 +47,8 @@ std::uint64_t mix(std::uint64_t z) {
 template <typename Planner>
 class SeededPlanner : public Planner {
  public:
-  SeededPlanner(const ob::SpaceInformationPtr& si, std::uint64_t seed, double maxVerticalSlope) : Planner(si) {
+  SeededPlanner(const ob::SpaceInformationPtr& si, std::uint64_t seed, double maxVerticalSlope)
+      : Planner(si) {
     this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed));
     // Exact neighbours: GNAT (OMPL's default) assumes the triangle inequality, which the Dubins
     // airplane quasi-metric does not satisfy.
@@ -252,7 +253,8 @@ class SafePlanner::Impl {
 
   ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si) const {
     const std::uint64_t seed = mix(options_.seed ^ 0x5a5a5a5aULL);
-    const double slope = std::sin(std::max(airplane_.limits().maxClimbAngle, airplane_.limits().maxDescentAngle));
+    const double slope =
+        std::sin(std::max(airplane_.limits().maxClimbAngle, airplane_.limits().maxDescentAngle));
     if (options_.planner == "rrt") {
       auto planner = std::make_shared<SeededPlanner<og::RRT>>(si, seed, slope);
       planner->setRange(options_.range);

@@ -31,6 +31,8 @@ class NearestNeighborsDubinsTest : public ::testing::Test {
     }
     nn_.setDistanceFunction(
         [this](const Motion* a, const Motion* b) { return space_->distance(a->state, b->state); });
+    // The space climbs and descends at most 0.15 rad: the vertical bound applies.
+    nn_.setMaxVerticalSlope(std::sin(0.15));
     for (auto& m : motions_) nn_.add(&m);
   }
   void TearDown() override {

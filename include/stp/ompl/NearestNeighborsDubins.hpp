@@ -39,7 +39,8 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
   /// sin of the steepest climb or descent angle, in (0, 1]; 1 (the default) disables the
   /// vertical bound. Throws ompl::Exception outside (0, 1].
   void setMaxVerticalSlope(double sinGamma) {
-    if (!(sinGamma > 0.0 && sinGamma <= 1.0)) throw ompl::Exception("NearestNeighborsDubins: slope outside (0, 1]");
+    if (!(sinGamma > 0.0 && sinGamma <= 1.0))
+      throw ompl::Exception("NearestNeighborsDubins: slope outside (0, 1]");
     inverseSlope_ = 1.0 / sinGamma;
   }
 
