@@ -53,8 +53,8 @@ class SeededPlanner : public Planner {
     // Exact neighbours: GNAT (OMPL's default) assumes the triangle inequality, which the Dubins
     // airplane quasi-metric does not satisfy.
     this->template setNearestNeighbors<NearestNeighborsDubins>();
-    using Motion = typename Planner::Motion;
-    dynamic_cast<NearestNeighborsDubins<Motion*>&>(*this->nn_).setMaxVerticalSlope(maxVerticalSlope);
+    dynamic_cast<NearestNeighborsDubins<typename Planner::Motion*>&>(*this->nn_)
+        .setMaxVerticalSlope(maxVerticalSlope);
   }
 };
 
