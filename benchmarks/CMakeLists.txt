@@ -6,3 +6,5 @@ function(stp_add_benchmark module)
   target_compile_definitions(${module}_benchmark PRIVATE STP_BENCH_DEM_DIR="${PROJECT_SOURCE_DIR}/../shared/dems")
 endfunction()
 
+
+stp_add_benchmark(dubins)

@@ -23,19 +23,28 @@ using detail::WordSolution;
 constexpr int kSearchSamples = 8;
 constexpr int kSearchMaxIterations = 80;
 // Bisections that locate where a word stops existing inside a sample interval.
-constexpr int kEdgeBisections = 48;
-// The refined horizontal length may exceed L* by this much [R] (never fall short: the angle
-// limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R).
-constexpr double kSearchTolerance = 1e-11;
+constexpr int kEdgeBisections = 12;
+// A refined bracket narrower than kJumpWidth [rad] with both ends more than kJumpGap [R]
+// from the target is a discontinuity: a slope above 1e3 would be needed otherwise.
+constexpr double kJumpWidth = 1e-4;
+constexpr double kJumpGap = 0.1;
+// The refined horizontal length may exceed L* by this much relative (never fall short: the
+// angle limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R) and
+// far below the 1e-9 the length is tested to.
+constexpr double kSearchTolerance = 1e-10;
 // Above this many helix turns the altitude difference is not a flight, it is a typo.
 constexpr double kMaxHelixTurns = 1e9;
+// Coordinates beyond this [m] are not on Earth (its circumference is 4e7 m); rejecting them
+// keeps every squared distance finite.
+constexpr double kMaxCoordinate = 1e9;
 
 void requireFinite(const DubinsState& s, const char* which) {
-  if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z) || !std::isfinite(s.heading)) {
+  if (!(std::fabs(s.x) <= kMaxCoordinate) || !(std::fabs(s.y) <= kMaxCoordinate) ||
+      !(std::fabs(s.z) <= kMaxCoordinate) || !std::isfinite(s.heading)) {
     std::ostringstream msg;
     msg.precision(17);
     msg << "DubinsAirplane: " << which << " state (" << s.x << ", " << s.y << ", " << s.z << ", " << s.heading
-        << ") is not finite";
+        << ") is not finite or beyond 1e9 m";
     throw InvalidArgumentError(msg.str());
   }
 }
@@ -94,7 +103,8 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
                    double flo, double hi, double fhi, double& phiOut, WordSolution& wordOut) {
   FamilyValue best{0.0, false, {}};
   double bestPhi = 0.0;
-  int retained = 0;
+  const double tolerance = kSearchTolerance * std::max(1.0, target);
+  // (lo, flo) is the older end, (hi, fhi) the newest point; their f have opposite signs.
   for (int it = 0; it < kSearchMaxIterations; ++it) {
     double mid = (lo * fhi - hi * flo) / (fhi - flo);
     if (!(mid > std::min(lo, hi) && mid < std::max(lo, hi))) mid = 0.5 * (lo + hi);
@@ -105,23 +115,28 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
       best = v;
       bestPhi = mid;
     }
-    if (best.feasible && best.g - target <= kSearchTolerance * std::max(1.0, target)) {
+    if (best.feasible && best.g - target <= tolerance) {
       phiOut = bestPhi;
       wordOut = best.word;
       return true;
     }
-    if ((f < 0.0) == (flo < 0.0)) {
-      lo = mid;
-      flo = f;
-      if (retained == -1) fhi *= 0.5;
-      retained = -1;
+    if ((f < 0.0) != (fhi < 0.0)) {
+      lo = hi;
+      flo = fhi;
     } else {
-      hi = mid;
-      fhi = f;
-      if (retained == 1) flo *= 0.5;
-      retained = 1;
+      // Anderson-Bjorck: shrink the kept end's value so the next secant moves past the root.
+      const double m = 1.0 - f / fhi;
+      flo *= m > 0.0 ? m : 0.5;
     }
-    if (std::fabs(hi - lo) <= 1e-15 * kTwoPi) break;
+    hi = mid;
+    fhi = f;
+    // A bracket this narrow whose ends are still far from the target holds a jump of g (an arc
+    // wrapping through a whole turn), not a root: g's slope is bounded away from the edges
+    // where a word stops existing, and those are bracketed separately.
+    const double width = std::fabs(hi - lo);
+    if (width <= kJumpWidth && std::min(std::fabs(flo), std::fabs(fhi)) > kJumpGap * std::max(1.0, target))
+      break;
+    if (width <= 1e-15 * kTwoPi) break;
   }
   return false;  // converged onto a discontinuity, not a root
 }
@@ -132,8 +147,9 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
 // word, for which g(0) = L and g(2 pi) = L + 2 pi. Each family is sampled on [0, 2 pi], every
 // sign change of g - target is refined, and a refined root is accepted only if it really hits
 // the target (g can jump by 2 pi where an arc wraps). False when no family brackets a root.
-bool stretchAtStart(const UnitPose& a, const UnitPose& b, DubinsWord primary, double target,
+bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& shortest, double target,
                     AirplanePlan& plan) {
+  const DubinsWord primary = shortest.word;
   const int firstTurn = detail::dubinsLetter(primary, 0);
   struct Family {
     int side;
@@ -142,12 +158,18 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, DubinsWord primary, do
   Family families[2 * detail::kDubinsWordCount];
   int n = 0;
   families[n++] = {-firstTurn, primary};
-  for (int sideIndex = 0; sideIndex < 2; ++sideIndex) {
-    const int side = sideIndex == 0 ? -firstTurn : firstTurn;
-    for (int w = 0; w < detail::kDubinsWordCount; ++w) {
-      const auto word = static_cast<DubinsWord>(w);
-      if (side == -firstTurn && word == primary) continue;
-      families[n++] = {side, word};
+  // Then words that reverse the intermediate turn (first letter opposite to it), CSC before
+  // CCC, which is where the root lies when the primary family loses its word or wraps
+  // (measured: ~90 % of those pairs); the same-direction words last.
+  static constexpr DubinsWord kLeftFirst[3] = {DubinsWord::kLsl, DubinsWord::kLsr, DubinsWord::kLrl};
+  static constexpr DubinsWord kRightFirst[3] = {DubinsWord::kRsr, DubinsWord::kRsl, DubinsWord::kRlr};
+  for (int side : {-firstTurn, firstTurn}) {
+    for (const DubinsWord* group :
+         {side < 0 ? kLeftFirst : kRightFirst, side < 0 ? kRightFirst : kLeftFirst}) {
+      for (int w = 0; w < 3; ++w) {
+        if (side == -firstTurn && group[w] == primary) continue;
+        families[n++] = {side, group[w]};
+      }
     }
   }
   auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
@@ -165,10 +187,15 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, DubinsWord primary, do
   };
   for (int f = 0; f < n; ++f) {
     const Family& fam = families[f];
-    FamilyValue prev = evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    // The primary family starts at the shortest word itself (g(0) = L exactly) and first tries
+    // phi = L* - L, which brackets the root whenever g climbs at least as fast as the turn.
+    FamilyValue prev = f == 0 ? FamilyValue{shortest.length(), true, shortest}
+                              : evaluateFamily(a, b, fam.side, fam.word, 0.0);
     double prevPhi = 0.0;
-    for (int i = 1; i <= kSearchSamples; ++i) {
-      const double phi = kTwoPi * i / kSearchSamples;
+    const double guess = f == 0 ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
+    for (int i = guess > 0.0 ? 0 : 1; i <= kSearchSamples; ++i) {
+      const double phi = i == 0 ? guess : kTwoPi * i / kSearchSamples;
+      if (phi <= prevPhi) continue;
       const FamilyValue cur = evaluateFamily(a, b, fam.side, fam.word, phi);
       if (prev.feasible && cur.feasible) {
         if (accept(fam, prevPhi, prev, phi, cur)) return true;
@@ -266,12 +293,13 @@ detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsS
     bool found = false;
     if (mediumMode_ == MediumAltitudeMode::kOptimal) {
       if (climb) {
-        found = stretchAtStart(a, b, shortest.word, needed, plan);
+        found = stretchAtStart(a, b, shortest, needed, plan);
       } else {
         // A descent stretches at the end: solve the reversed problem, then fly it backwards.
         const UnitPose ra = detail::makeUnitPose(b.x, b.y, b.heading + kPi);
         const UnitPose rb = detail::makeUnitPose(a.x, a.y, a.heading + kPi);
-        found = stretchAtStart(ra, rb, reversedWord(shortest.word), needed, plan);
+        const WordSolution reversed{reversedWord(shortest.word), shortest.q, shortest.p, shortest.t, true};
+        found = stretchAtStart(ra, rb, reversed, needed, plan);
         if (found) reversePieces(plan);
       }
       plan.mediumFallback = !found;
@@ -291,10 +319,11 @@ detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsS
   double horizontal = 0.0;  // [R]
   for (int i = 0; i < plan.count; ++i) horizontal += plan.pieces[i].length;
   plan.horizontalLength = horizontal * radius;
+  plan.dz = dz;
   if (plan.horizontalLength > 0.0) {
-    plan.flightPathAngle = std::atan2(dz, plan.horizontalLength);
     // Each segment's 3D length is its horizontal length / cos(gamma); summed in pathOf's order.
-    const double secant = std::hypot(plan.horizontalLength, dz) / plan.horizontalLength;
+    const double secant =
+        std::sqrt(plan.horizontalLength * plan.horizontalLength + dz * dz) / plan.horizontalLength;
     double length = 0.0;
     for (int i = 0; i < plan.count; ++i) length += plan.pieces[i].length * radius * secant;
     plan.length = length;
@@ -306,9 +335,11 @@ DubinsAirplaneSolution DubinsAirplane::pathOf(const detail::AirplanePlan& plan, 
                                               const DubinsState& to) const {
   DubinsPath::SegmentSpec specs[AirplanePlan::kMaxPieces];
   const double radius = limits_.turnRadius;
-  const double secant = plan.horizontalLength > 0.0
-                            ? std::hypot(plan.horizontalLength, to.z - from.z) / plan.horizontalLength
-                            : 1.0;
+  const double h = plan.horizontalLength;
+  const double secant = h > 0.0 ? std::sqrt(h * h + plan.dz * plan.dz) / h : 1.0;
+  // The constant flight-path angle that spreads dz over the horizontal length; never steeper
+  // than the limit because h >= L* = |dz| / tan(limit).
+  const double gamma = h > 0.0 ? std::atan2(plan.dz, h) : 0.0;
   for (int i = 0; i < plan.count; ++i) {
     const PlanPiece& p = plan.pieces[i];
     DubinsSegmentKind kind = DubinsSegmentKind::kStraight;
@@ -318,7 +349,7 @@ DubinsAirplaneSolution DubinsAirplane::pathOf(const detail::AirplanePlan& plan, 
                      : (p.turn > 0 ? DubinsSegmentKind::kLeftArc : DubinsSegmentKind::kRightArc);
       curvature = p.turn / (p.radius * radius);
     }
-    specs[i] = {kind, p.length * radius * secant, curvature, plan.flightPathAngle};
+    specs[i] = {kind, p.length * radius * secant, curvature, gamma};
   }
   DubinsAirplaneSolution solution;
   solution.path = DubinsPath(from, specs, static_cast<std::size_t>(plan.count), &to);

@@ -373,6 +373,10 @@ TEST(DubinsAirplane, RejectsInvalidLimitsAndStates) {
   EXPECT_THROW(airplane.solve(ok, {0.0, 0.0, -inf, 0.0}), InvalidArgumentError);
   EXPECT_THROW(airplane.distance(ok, {0.0, 0.0, 0.0, nan}), InvalidArgumentError);
   EXPECT_THROW(airplane.distance(ok, {0.0, 0.0, 1e300, 0.0}), InvalidArgumentError);
+  EXPECT_THROW(airplane.distance(ok, {2e9, 0.0, 0.0, 0.0}), InvalidArgumentError);
+  // A climb that would need more than 1e9 helix turns is refused, not looped forever.
+  const DubinsAirplane tiny({1e-3, 0.2, 0.2});
+  EXPECT_THROW(tiny.distance(ok, {0.0, 0.0, 1e9, 0.0}), InvalidArgumentError);
 }
 
 }  // namespace

@@ -73,7 +73,8 @@ class DubinsAirplane {
   PlanarWordSearch wordSearch() const { return wordSearch_; }
 
   /// Length [m] of the shortest path from `from` to `to` (states in the map frame, any finite
-  /// heading). Throws InvalidArgumentError for a non-finite coordinate or heading.
+  /// heading). Throws InvalidArgumentError for a non-finite heading or a coordinate that is not
+  /// finite or beyond +-1e9 m.
   double distance(const DubinsState& from, const DubinsState& to) const;
 
   /// The path itself, with its altitude case. Same preconditions as distance().

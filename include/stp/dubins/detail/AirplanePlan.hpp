@@ -20,7 +20,7 @@ struct AirplanePlan {
   PlanPiece pieces[kMaxPieces];
   int count = 0;
   double horizontalLength = 0.0;  // [m]
-  double flightPathAngle = 0.0;   // [rad]
+  double dz = 0.0;                // altitude difference [m]
   double length = 0.0;            // 3D length [m], the sum of the segment lengths
   std::uint8_t altitudeCase = 0;  // stp::AltitudeCase
   bool mediumFallback = false;

@@ -62,7 +62,10 @@ struct WordSolution {
 inline constexpr double kArcSnap = 1e-12;
 
 inline double mod2pi(double angle) {
-  double m = angle - kTwoPi * std::floor(angle / kTwoPi);
+  // Fast path for the differences of two normalised angles this kernel produces.
+  double m = angle;
+  if (m < 0.0) m += kTwoPi;
+  if (!(m >= 0.0 && m < kTwoPi)) m = angle - kTwoPi * std::floor(angle / kTwoPi);
   if (m >= kTwoPi - kArcSnap || m < 0.0) m = 0.0;
   return m;
 }
