@@ -29,7 +29,6 @@ using stp::PlanarWordSearch;
 
 constexpr double kDeg = stp::kPi / 180.0;
 const DubinsAirplaneLimits kLimits{66.67, 15.0 * kDeg, 20.0 * kDeg};
-constexpr std::size_t kPairs = 200000;
 
 struct Pair {
   DubinsState from, to;
@@ -39,28 +38,33 @@ struct PairSets {
   std::vector<Pair> all, low, medium, high, longRange;
 };
 
+// Per set; small enough to stay in cache, so the numbers are compute, not memory latency.
+constexpr std::size_t kSetSize = 8192;
+
 const PairSets& pairSets() {
   static const PairSets sets = [] {
     PairSets s;
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> xy(-600.0, 600.0), z(-250.0, 250.0), h(-stp::kPi, stp::kPi);
     const DubinsAirplane airplane(kLimits);
-    while (s.all.size() < kPairs) {
+    auto add = [](std::vector<Pair>& v, const Pair& p) {
+      if (v.size() < kSetSize) v.push_back(p);
+    };
+    while (s.all.size() < kSetSize || s.medium.size() < kSetSize || s.high.size() < kSetSize) {
       const Pair p{{xy(rng), xy(rng), z(rng), h(rng)}, {xy(rng), xy(rng), z(rng), h(rng)}};
-      s.all.push_back(p);
+      add(s.all, p);
       switch (airplane.solve(p.from, p.to).altitudeCase) {
         case AltitudeCase::kLow:
-          s.low.push_back(p);
+          add(s.low, p);
           break;
         case AltitudeCase::kMedium:
-          s.medium.push_back(p);
+          add(s.medium, p);
           break;
         case AltitudeCase::kHigh:
-          s.high.push_back(p);
+          add(s.high, p);
           break;
       }
-      if (std::hypot(p.to.x - p.from.x, p.to.y - p.from.y) > 4.0 * kLimits.turnRadius)
-        s.longRange.push_back(p);
+      if (std::hypot(p.to.x - p.from.x, p.to.y - p.from.y) > 4.0 * kLimits.turnRadius) add(s.longRange, p);
     }
     return s;
   }();
@@ -170,7 +174,7 @@ void BM_SpaceDistanceThenInterpolate(benchmark::State& state) {
   space->setPathCaching(caching);
   const auto& pairs = setOf(0);
   std::vector<ob::State*> from, to;
-  for (std::size_t k = 0; k < 20000; ++k) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
     ob::State* a = space->allocState();
     ob::State* b = space->allocState();
     a->as<stp::DubinsAirplaneStateSpace::StateType>()->set(pairs[k].from);

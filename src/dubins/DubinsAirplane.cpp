@@ -220,6 +220,45 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
   return false;
 }
 
+// Closed-form medium case for a CSC word whose straight is long enough: an S-shaped detour
+// (left theta, right 2 theta, left theta) inside the straight spans a chord of 4 sin(theta)
+// and adds 4 (theta - sin(theta)) [R], which covers every gain in (0, 2 pi) as theta goes
+// from 0 to ~2.31 rad. Solving 4 (theta - sin theta) = extra is a monotone 1D problem
+// (Newton from the right of the root never leaves [0, pi]). Climbs fly the detour at the
+// start of the straight, descents at its end. False when the straight is too short.
+bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePlan& plan) {
+  if (w.word != DubinsWord::kLsl && w.word != DubinsWord::kRsr && w.word != DubinsWord::kLsr &&
+      w.word != DubinsWord::kRsl) {
+    return false;
+  }
+  if (!(extra > 0.0 && extra < kTwoPi) || w.p <= 0.0) return false;
+  // theta - sin(theta) <= theta^3 / 6, so this start lies at or right of the root.
+  double theta = std::min(kPi, std::cbrt(1.5 * extra) * 1.5 + 1e-3);
+  for (int it = 0; it < kSearchMaxIterations; ++it) {
+    const double h = 4.0 * (theta - std::sin(theta)) - extra;
+    if (h >= 0.0 && h <= kSearchTolerance * std::max(1.0, extra)) break;
+    const double slope = 4.0 * (1.0 - std::cos(theta));
+    if (!(slope > 0.0)) return false;
+    const double next = theta - h / slope;
+    if (!(next > 0.0 && next <= kPi) || next == theta) break;
+    theta = next;
+  }
+  const double gain = 4.0 * (theta - std::sin(theta));
+  if (!(gain >= extra) || gain > extra + kSearchTolerance * std::max(1.0, extra) + 1e-12) return false;
+  const double chord = 4.0 * std::sin(theta);
+  if (chord > w.p) return false;
+  const int side = climb ? 1 : 1;
+  plan.count = 0;
+  plan.pieces[plan.count++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 0)), false, w.t, 1.0};
+  if (!climb) plan.pieces[plan.count++] = {0, false, w.p - chord, 1.0};
+  plan.pieces[plan.count++] = {static_cast<std::int8_t>(side), false, theta, 1.0};
+  plan.pieces[plan.count++] = {static_cast<std::int8_t>(-side), false, 2.0 * theta, 1.0};
+  plan.pieces[plan.count++] = {static_cast<std::int8_t>(side), false, theta, 1.0};
+  if (climb) plan.pieces[plan.count++] = {0, false, w.p - chord, 1.0};
+  plan.pieces[plan.count++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 2)), false, w.q, 1.0};
+  return true;
+}
+
 // Reverses a horizontal plan: the same curve flown backwards (order reversed, turns mirrored).
 void reversePieces(AirplanePlan& plan) {
   std::reverse(plan.pieces, plan.pieces + plan.count);
@@ -291,7 +330,8 @@ detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsS
   } else {
     plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kMedium);
     bool found = false;
-    if (mediumMode_ == MediumAltitudeMode::kOptimal) {
+    if (mediumMode_ == MediumAltitudeMode::kOptimal) found = bumpInStraight(shortest, extra, climb, plan);
+    if (mediumMode_ == MediumAltitudeMode::kOptimal && !found) {
       if (climb) {
         found = stretchAtStart(a, b, shortest, needed, plan);
       } else {

@@ -14,8 +14,9 @@ namespace stp {
 /// Arc length s [m] runs from 0 at the start state to length() at the end state.
 class DubinsPath {
  public:
-  /// At most this many segments: helix or intermediate turn + the three of a Dubins word.
-  static constexpr std::size_t kMaxSegments = 5;
+  /// At most this many segments: a Dubins word (3) with a helix or an intermediate turn before
+  /// or after it, or with a three-arc detour inside its straight (6).
+  static constexpr std::size_t kMaxSegments = 6;
 
   /// An empty path at the origin (length 0).
   DubinsPath() = default;

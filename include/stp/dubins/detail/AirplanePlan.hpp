@@ -16,7 +16,7 @@ struct PlanPiece {
 /// flight-path angle and the 3D length. Cheap to copy, no heap; DubinsAirplane::pathOf turns it
 /// into a DubinsPath.
 struct AirplanePlan {
-  static constexpr int kMaxPieces = 5;
+  static constexpr int kMaxPieces = 6;
   PlanPiece pieces[kMaxPieces];
   int count = 0;
   double horizontalLength = 0.0;  // [m]

@@ -257,8 +257,35 @@ inline int quadrant(double c, double s) {
   return c < 0.0 ? 2 : 3;
 }
 
+// Straight length of a CSC word (no trigonometry): the centre distance for LSL/RSR, the
+// inner-tangent length for LSR/RSL; negative when the word does not exist.
+inline double cscStraight(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+  double ax, ay, bx, by;
+  const bool leftFirst = word == DubinsWord::kLsl || word == DubinsWord::kLsr;
+  const bool leftLast = word == DubinsWord::kLsl || word == DubinsWord::kRsl;
+  if (leftFirst) {
+    leftCentre(a, ax, ay);
+  } else {
+    rightCentre(a, ax, ay);
+  }
+  if (leftLast) {
+    leftCentre(b, bx, by);
+  } else {
+    rightCentre(b, bx, by);
+  }
+  const double d2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
+  if (leftFirst == leftLast) return std::sqrt(d2);
+  return d2 < 4.0 ? -1.0 : std::sqrt(d2 - 4.0);
+}
+
 /// Shortest word: classification in the long-distance case, exhaustive otherwise.
 /// Always equal to shortestWordExhaustive (tested on random pairs).
+///
+/// Among the class's candidates a word is only solved (atan2) when a lower bound of its
+/// length can beat the best so far: its straight plus the least its two arcs can sum to,
+/// given that they must turn the heading by Delta = heading_b - heading_a (mod 2 pi): exactly
+/// Delta (+ 2 pi) for LSL, 2 pi - Delta (+ 2 pi) for RSR, at least min(Delta, 2 pi - Delta) for
+/// LSR and RSL. The bound is compared with a margin, so pruning never changes the result.
 inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double d2 = dx * dx + dy * dy;
@@ -267,9 +294,29 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
   const int qa = quadrant(a.cosHeading * dx + a.sinHeading * dy, a.sinHeading * dx - a.cosHeading * dy);
   const int qb = quadrant(b.cosHeading * dx + b.sinHeading * dy, b.sinHeading * dx - b.cosHeading * dy);
   const std::uint8_t mask = classCandidates(qa, qb);
-  WordSolution best{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
+  const double delta = mod2pi(b.heading - a.heading);
+  const double turnBound[4] = {delta, delta > 0.0 ? kTwoPi - delta : 0.0, std::fmin(delta, kTwoPi - delta),
+                               std::fmin(delta, kTwoPi - delta)};
+  double bound[4];
+  int order[4];
+  int n = 0;
   for (int w = 0; w < 4; ++w) {
     if ((mask & wordBit(static_cast<DubinsWord>(w))) == 0) continue;
+    const double p = cscStraight(static_cast<DubinsWord>(w), a, b);
+    if (p < 0.0) continue;
+    bound[w] = p + turnBound[w];
+    // Insertion sort by bound: the likeliest winner is solved first.
+    int i = n++;
+    while (i > 0 && bound[order[i - 1]] > bound[w]) {
+      order[i] = order[i - 1];
+      --i;
+    }
+    order[i] = w;
+  }
+  WordSolution best{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
+  for (int i = 0; i < n; ++i) {
+    const int w = order[i];
+    if (best.feasible && bound[w] > best.length() + 1e-12 * (1.0 + best.length())) break;
     const WordSolution s = solveWord(static_cast<DubinsWord>(w), a, b);
     if (s.feasible && (!best.feasible || s.length() < best.length())) best = s;
   }
