@@ -30,3 +30,7 @@ stp_add_test_module(surfaces
   surfaces/ConservativeTerrainTest.cpp
   surfaces/SafetyMapTest.cpp
 )
+# The same kernels without the run-time AVX2 path (baseline x86-64 / SSE2), for bit-identical results.
+add_test(NAME surfaces_test.baseline_kernels
+  COMMAND surfaces_test --gtest_filter=OffsetSurface.*:HorizontalOffset.*:ConservativeTerrain.*:SafetyMap.*)
+set_tests_properties(surfaces_test.baseline_kernels PROPERTIES ENVIRONMENT STP_BASELINE_KERNELS=1 TIMEOUT 600)

@@ -6,39 +6,52 @@
 #include "SurfaceKernels.hpp"
 
 namespace stp {
-namespace {
+
+namespace detail {
 
 FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, LoiterTest test, int threads,
-                        detail::Reduction reduction) {
+                        Reduction reduction, Workspace& workspace) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const double g = layer.geometry().cellSize();
+  const Stencil stencil = test == LoiterTest::kDisk ? diskStencil(radius, g) : ringStencil(radius, g);
+  // The absorbing element of the reduction (Forbid) or its identity (Ignore).
+  const bool isMax = reduction == Reduction::kMax;
+  const float fill = (mapEdge == MapEdge::kForbid) == isMax ? kInf : -kInf;
+  FloatGrid out(layer.geometry());
+  stencilReduce(layer, fill, stencil, reduction, out, threads, workspace);
+  infinitiesToNan(out);
+  return out;
+}
+
+}  // namespace detail
+
+namespace {
+
+void requireLoiterArguments(double radius, int threads) {
   if (!std::isfinite(radius) || radius <= 0.0) {
     throw InvalidArgumentError("loiter radius must be finite and positive, got " + std::to_string(radius) +
                                " m");
   }
   if (threads < 1)
     throw InvalidArgumentError("thread count must be at least 1, got " + std::to_string(threads));
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  const double g = layer.geometry().cellSize();
-  const detail::Stencil stencil =
-      test == LoiterTest::kDisk ? detail::diskStencil(radius, g) : detail::ringStencil(radius, g);
-  // The absorbing element of the reduction (Forbid) or its identity (Ignore).
-  const bool isMax = reduction == detail::Reduction::kMax;
-  const float fill = (mapEdge == MapEdge::kForbid) == isMax ? kInf : -kInf;
-  FloatGrid out(layer.geometry());
-  detail::stencilReduce(layer, fill, stencil, reduction, out, threads);
-  detail::infinitiesToNan(out);
-  return out;
 }
 
 }  // namespace
 
 FloatGrid computeLoiterFloor(const FloatGrid& minSurface, double loiterRadius, MapEdge mapEdge,
                              LoiterTest test, int threads) {
-  return loiterSurface(minSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMax);
+  requireLoiterArguments(loiterRadius, threads);
+  detail::Workspace workspace;
+  return detail::loiterSurface(minSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMax,
+                               workspace);
 }
 
 FloatGrid computeLoiterCeiling(const FloatGrid& maxSurface, double loiterRadius, MapEdge mapEdge,
                                LoiterTest test, int threads) {
-  return loiterSurface(maxSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMin);
+  requireLoiterArguments(loiterRadius, threads);
+  detail::Workspace workspace;
+  return detail::loiterSurface(maxSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMin,
+                               workspace);
 }
 
 }  // namespace stp

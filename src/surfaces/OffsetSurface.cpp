@@ -7,6 +7,39 @@
 
 namespace stp {
 
+namespace detail {
+
+FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,
+                        TerrainModel terrain, int threads, Workspace& workspace) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const double g = dem.geometry().cellSize();
+  const FloatGrid& heights = dem.heights();
+  FloatGrid out(dem.geometry());
+  if (ceiling) {
+    // Unknown samples only ever raise a ceiling: the known ones give a safe lower bound.
+    const auto arcs = offsetArcs(clearance, g, terrain == TerrainModel::kBilinear, false);
+    maxPlus(heights, -kInf, arcs, out, threads, workspace);
+  } else {
+    // Forbid: +inf absorbs the max, so every floor that reaches unknown ground becomes unknown.
+    const float fill = mapEdge == MapEdge::kForbid ? kInf : -kInf;
+    const auto arcs = offsetArcs(clearance, g, false, true);
+    if (terrain == TerrainModel::kSamples) {
+      maxPlus(heights, fill, arcs, out, threads, workspace);
+    } else {
+      // patch tops (3 x 3 maximum) -> offset of the boxes under the patches -> 3 x 3 maximum
+      const Stencil square = squareStencil(1);
+      if (!(workspace.layer.geometry() == dem.geometry())) workspace.layer = FloatGrid(dem.geometry());
+      stencilReduce(heights, fill, square, Reduction::kMax, out, threads, workspace);
+      maxPlus(out, fill, arcs, workspace.layer, threads, workspace);
+      stencilReduce(workspace.layer, fill, square, Reduction::kMax, out, threads, workspace);
+    }
+  }
+  infinitiesToNan(out);
+  return out;
+}
+
+}  // namespace detail
+
 FloatGrid computeOffsetSurface(const ElevationGrid& dem, double clearance, ClearanceBound bound,
                                MapEdge mapEdge, TerrainModel terrain, int threads) {
   if (!std::isfinite(clearance) || clearance <= 0.0) {
@@ -15,31 +48,9 @@ FloatGrid computeOffsetSurface(const ElevationGrid& dem, double clearance, Clear
   }
   if (threads < 1)
     throw InvalidArgumentError("thread count must be at least 1, got " + std::to_string(threads));
-  constexpr float kInf = std::numeric_limits<float>::infinity();
-  const double g = dem.geometry().cellSize();
-  const FloatGrid& heights = dem.heights();
-  FloatGrid out(dem.geometry());
-  if (bound == ClearanceBound::kCeiling) {
-    // Unknown samples only ever raise a ceiling: the known ones give a safe lower bound.
-    const auto arcs = detail::offsetArcs(clearance, g, terrain == TerrainModel::kBilinear, false);
-    detail::maxPlus(heights, -kInf, arcs, out, threads);
-  } else {
-    // Forbid: +inf absorbs the max, so every floor that reaches unknown ground becomes unknown.
-    const float fill = mapEdge == MapEdge::kForbid ? kInf : -kInf;
-    const auto arcs = detail::offsetArcs(clearance, g, false, true);
-    if (terrain == TerrainModel::kSamples) {
-      detail::maxPlus(heights, fill, arcs, out, threads);
-    } else {
-      const detail::Stencil square = detail::squareStencil(1);
-      FloatGrid patchTops(dem.geometry());
-      detail::stencilReduce(heights, fill, square, detail::Reduction::kMax, patchTops, threads);
-      FloatGrid boxes(dem.geometry());
-      detail::maxPlus(patchTops, fill, arcs, boxes, threads);
-      detail::stencilReduce(boxes, fill, square, detail::Reduction::kMax, out, threads);
-    }
-  }
-  detail::infinitiesToNan(out);
-  return out;
+  detail::Workspace workspace;
+  return detail::offsetSurface(dem, clearance, bound == ClearanceBound::kCeiling, mapEdge, terrain, threads,
+                               workspace);
 }
 
 }  // namespace stp

@@ -6,8 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "stp/surfaces/HorizontalOffset.hpp"
-#include "stp/surfaces/OffsetSurface.hpp"
+#include "SurfaceKernels.hpp"
 
 namespace stp {
 namespace {
@@ -28,16 +27,17 @@ const SurfaceParameters& validated(const SurfaceParameters& parameters) {
 
 SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters)
     : parameters_(validated(parameters)),
-      minSurface_(computeOffsetSurface(dem, parameters.minClearance, ClearanceBound::kFloor,
-                                       parameters.mapEdge, parameters.terrain, parameters.threads)),
-      maxSurface_(computeOffsetSurface(dem, parameters.maxClearance, ClearanceBound::kCeiling,
-                                       parameters.mapEdge, parameters.terrain, parameters.threads)),
-      loiterFloor_(computeLoiterFloor(minSurface_, parameters.loiterRadius, parameters.mapEdge,
-                                      parameters.loiterTest, parameters.threads)),
-      loiterCeiling_(computeLoiterCeiling(maxSurface_, parameters.loiterRadius, parameters.mapEdge,
-                                          parameters.loiterTest, parameters.threads)),
       loiterAltitude_(dem.geometry(), std::numeric_limits<float>::quiet_NaN()),
       valid_(dem.geometry(), 0) {
+  // One workspace for every kernel: only the kept layers touch fresh memory.
+  detail::Workspace workspace;
+  const SurfaceParameters& p = parameters_;
+  minSurface_ = detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, workspace);
+  maxSurface_ = detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, workspace);
+  loiterFloor_ = detail::loiterSurface(minSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
+                                       detail::Reduction::kMax, workspace);
+  loiterCeiling_ = detail::loiterSurface(maxSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
+                                         detail::Reduction::kMin, workspace);
   const float* floor = loiterFloor_.data();
   const float* ceiling = loiterCeiling_.data();
   float* altitude = loiterAltitude_.data();

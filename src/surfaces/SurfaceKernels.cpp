@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <thread>
 
@@ -10,26 +11,32 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#define STP_HAVE_AVX2_DISPATCH 1
+#endif
 
 namespace stp::detail {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-// Output columns are computed in blocks of this many floats (8 SSE registers of accumulators).
-constexpr std::ptrdiff_t kBlock = 32;
+// Output columns are computed in blocks of this many floats: 8 AVX2 registers of accumulators
+// (or twice 8 SSE registers on CPUs without AVX2).
+constexpr std::ptrdiff_t kBlock = 64;
 
 std::ptrdiff_t roundUp(std::ptrdiff_t n, std::ptrdiff_t to) { return (n + to - 1) / to * to; }
 
 /// A layer copied into a frame of `px` columns and `py` rows of `fill` on every side (and to the
 /// right up to a whole number of blocks), with NaN replaced by `fill`.
 struct PaddedLayer {
-  std::vector<float> values;
+  std::vector<float>& values;
   std::ptrdiff_t px = 0;
   std::ptrdiff_t py = 0;
   std::ptrdiff_t width = 0;
 
-  PaddedLayer(const FloatGrid& src, std::ptrdiff_t padX, std::ptrdiff_t padY, float fill)
-      : px(padX), py(padY), width(padX + roundUp(src.cols(), kBlock) + padX) {
+  PaddedLayer(const FloatGrid& src, std::ptrdiff_t padX, std::ptrdiff_t padY, float fill,
+              std::vector<float>& storage)
+      : values(storage), px(padX), py(padY), width(padX + roundUp(src.cols(), kBlock) + padX) {
     const std::ptrdiff_t rows = src.rows() + 2 * py;
     values.assign(static_cast<std::size_t>(rows * width), fill);
     for (std::ptrdiff_t r = 0; r < src.rows(); ++r) {
@@ -72,6 +79,15 @@ void parallelRows(std::ptrdiff_t rows, int threads, const Fn& fn) {
   for (auto& w : workers) w.join();
 }
 
+/// STP_BASELINE_KERNELS=1 in the environment disables the AVX2 path (for tests and benchmarks).
+bool forceBaselineKernels() {
+  static const bool force = [] {
+    const char* v = std::getenv("STP_BASELINE_KERNELS");
+    return v != nullptr && v[0] == '1';
+  }();
+  return force;
+}
+
 float roundedWeight(double value, bool roundUp) {
   auto f = static_cast<float>(value);
   if (roundUp && static_cast<double>(f) < value) f = std::nextafter(f, kInf);
@@ -103,8 +119,8 @@ Stencil spansFromMask(const std::vector<char>& mask, int n) {
 // every weighted offset of the stencil is applied. Measured faster than a concave-envelope
 // sweep at the radii of the shared DEMs (see benchmarks/surfaces_benchmark.cpp).
 
-void maxPlusBlock(const PaddedLayer& pad, const std::vector<WeightedSpan>& spans, std::ptrdiff_t r,
-                  std::ptrdiff_t cb, float* acc) {
+void maxPlusBlock32(const PaddedLayer& pad, const std::vector<WeightedSpan>& spans, std::ptrdiff_t r,
+                    std::ptrdiff_t cb, float* acc) {
 #if defined(__SSE2__)
   __m128 a0 = _mm_set1_ps(-kInf), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0;
   for (const auto& span : spans) {
@@ -132,34 +148,114 @@ void maxPlusBlock(const PaddedLayer& pad, const std::vector<WeightedSpan>& spans
   _mm_storeu_ps(acc + 24, a6);
   _mm_storeu_ps(acc + 28, a7);
 #else
-  float a[kBlock];
-  std::fill(a, a + kBlock, -kInf);
+  constexpr std::ptrdiff_t kHalf = 32;
+  float a[kHalf];
+  std::fill(a, a + kHalf, -kInf);
   for (const auto& span : spans) {
     const float* s = pad.row(r + span.dy) + cb + span.dxLo;
     for (std::size_t k = 0; k < span.weights.size(); ++k) {
       const float w = span.weights[k];
-      for (std::ptrdiff_t i = 0; i < kBlock; ++i) {
+      for (std::ptrdiff_t i = 0; i < kHalf; ++i) {
         const float v = s[static_cast<std::ptrdiff_t>(k) + i] + w;
         a[i] = a[i] > v ? a[i] : v;
       }
     }
   }
-  std::copy(a, a + kBlock, acc);
+  std::copy(a, a + kHalf, acc);
 #endif
+}
+
+#if defined(STP_HAVE_AVX2_DISPATCH)
+// The same operations (IEEE add and max, in the same order per column) on 8 lanes: results are
+// bit-identical to the SSE path. Chosen at run time, so the library still runs on baseline x86-64.
+__attribute__((target("avx2"))) void maxPlusBlock64Avx2(const PaddedLayer& pad,
+                                                        const std::vector<WeightedSpan>& spans,
+                                                        std::ptrdiff_t r, std::ptrdiff_t cb, float* acc) {
+  __m256 a0 = _mm256_set1_ps(-kInf), a1 = a0, a2 = a0, a3 = a0, a4 = a0, a5 = a0, a6 = a0, a7 = a0;
+  for (const auto& span : spans) {
+    const float* s = pad.row(r + span.dy) + cb + span.dxLo;
+    const std::size_t n = span.weights.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const __m256 w = _mm256_set1_ps(span.weights[k]);
+      const float* p = s + k;
+      a0 = _mm256_max_ps(a0, _mm256_add_ps(_mm256_loadu_ps(p), w));
+      a1 = _mm256_max_ps(a1, _mm256_add_ps(_mm256_loadu_ps(p + 8), w));
+      a2 = _mm256_max_ps(a2, _mm256_add_ps(_mm256_loadu_ps(p + 16), w));
+      a3 = _mm256_max_ps(a3, _mm256_add_ps(_mm256_loadu_ps(p + 24), w));
+      a4 = _mm256_max_ps(a4, _mm256_add_ps(_mm256_loadu_ps(p + 32), w));
+      a5 = _mm256_max_ps(a5, _mm256_add_ps(_mm256_loadu_ps(p + 40), w));
+      a6 = _mm256_max_ps(a6, _mm256_add_ps(_mm256_loadu_ps(p + 48), w));
+      a7 = _mm256_max_ps(a7, _mm256_add_ps(_mm256_loadu_ps(p + 56), w));
+    }
+  }
+  _mm256_storeu_ps(acc, a0);
+  _mm256_storeu_ps(acc + 8, a1);
+  _mm256_storeu_ps(acc + 16, a2);
+  _mm256_storeu_ps(acc + 24, a3);
+  _mm256_storeu_ps(acc + 32, a4);
+  _mm256_storeu_ps(acc + 40, a5);
+  _mm256_storeu_ps(acc + 48, a6);
+  _mm256_storeu_ps(acc + 56, a7);
+}
+
+bool cpuHasAvx2() {
+  static const bool has = __builtin_cpu_supports("avx2") != 0;
+  return has;
+}
+#endif
+
+void maxPlusBlock(const PaddedLayer& pad, const std::vector<WeightedSpan>& spans, std::ptrdiff_t r,
+                  std::ptrdiff_t cb, float* acc) {
+#if defined(STP_HAVE_AVX2_DISPATCH)
+  if (cpuHasAvx2() && !forceBaselineKernels()) {
+    maxPlusBlock64Avx2(pad, spans, r, cb, acc);
+    return;
+  }
+#endif
+  maxPlusBlock32(pad, spans, r, cb, acc);
+  maxPlusBlock32(pad, spans, r, cb + 32, acc + 32);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Running extrema (van Herk / Gil-Werman): a window of width k over a row costs three passes
 // whatever k is.
 
+// Extrema with exactly the semantics of maxps/minps (a > b ? a : b), so that the scalar scans and
+// the 4-lane combines agree bit for bit.
 struct MaxOp {
   static float apply(float a, float b) { return a > b ? a : b; }
+#if defined(__SSE2__)
+  static __m128 apply4(__m128 a, __m128 b) { return _mm_max_ps(a, b); }
+#endif
   static constexpr float identity() { return -kInf; }
 };
 struct MinOp {
   static float apply(float a, float b) { return a < b ? a : b; }
+#if defined(__SSE2__)
+  static __m128 apply4(__m128 a, __m128 b) { return _mm_min_ps(a, b); }
+#endif
   static constexpr float identity() { return kInf; }
 };
+
+/// acc[c] = op(acc[c], x[c]) for c in [0, n).
+template <typename Op>
+void combineInto(float* acc, const float* x, std::ptrdiff_t n) {
+  std::ptrdiff_t c = 0;
+#if defined(__SSE2__)
+  for (; c + 4 <= n; c += 4) _mm_storeu_ps(acc + c, Op::apply4(_mm_loadu_ps(acc + c), _mm_loadu_ps(x + c)));
+#endif
+  for (; c < n; ++c) acc[c] = Op::apply(acc[c], x[c]);
+}
+
+/// out[c] = op(a[c], b[c]) for c in [0, n).
+template <typename Op>
+void combine(float* out, const float* a, const float* b, std::ptrdiff_t n) {
+  std::ptrdiff_t c = 0;
+#if defined(__SSE2__)
+  for (; c + 4 <= n; c += 4) _mm_storeu_ps(out + c, Op::apply4(_mm_loadu_ps(a + c), _mm_loadu_ps(b + c)));
+#endif
+  for (; c < n; ++c) out[c] = Op::apply(a[c], b[c]);
+}
 
 struct ReduceBuffers {
   std::vector<float> prefix;
@@ -183,7 +279,7 @@ void runningExtremum(const float* x, std::ptrdiff_t n, std::ptrdiff_t k, ReduceB
     h[end - 1] = run;
     for (std::ptrdiff_t i = end - 2; i >= start; --i) h[i] = run = Op::apply(run, x[i]);
   }
-  for (std::ptrdiff_t i = 0; i < n; ++i) w[i] = Op::apply(h[i], g[i + k - 1]);
+  combine<Op>(w, h, g + (k - 1), n);
 }
 
 template <typename Op>
@@ -211,11 +307,8 @@ void reduceRows(const PaddedLayer& pad, const Stencil& stencil, std::ptrdiff_t c
         if (k <= 4) {
           for (std::size_t b = a; b < j; ++b) {
             if (stencil[b].dxHi - stencil[b].dxLo + 1 != k) continue;
-            for (int dx = stencil[b].dxLo; dx <= stencil[b].dxHi; ++dx) {
-              const float* p = s + dx;
-              for (std::ptrdiff_t c = 0; c < cols; ++c)
-                acc[static_cast<std::size_t>(c)] = Op::apply(acc[static_cast<std::size_t>(c)], p[c]);
-            }
+            for (int dx = stencil[b].dxLo; dx <= stencil[b].dxHi; ++dx)
+              combineInto<Op>(acc.data(), s + dx, cols);
           }
           continue;
         }
@@ -229,9 +322,7 @@ void reduceRows(const PaddedLayer& pad, const Stencil& stencil, std::ptrdiff_t c
         runningExtremum<Op>(s + minLo, cols + maxLo - minLo, k, buf);
         for (std::size_t b = a; b < j; ++b) {
           if (stencil[b].dxHi - stencil[b].dxLo + 1 != k) continue;
-          const float* w = buf.window.data() + (stencil[b].dxLo - minLo);
-          for (std::ptrdiff_t c = 0; c < cols; ++c)
-            acc[static_cast<std::size_t>(c)] = Op::apply(acc[static_cast<std::size_t>(c)], w[c]);
+          combineInto<Op>(acc.data(), buf.window.data() + (stencil[b].dxLo - minLo), cols);
         }
       }
       i = j;
@@ -313,12 +404,12 @@ std::vector<WeightedSpan> offsetArcs(double clearance, double cellSize, bool shr
 }
 
 void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& spans, FloatGrid& out,
-             int threads) {
+             int threads, Workspace& workspace) {
   STP_CHECK(out.geometry() == src.geometry());
   std::ptrdiff_t px = 0;
   std::ptrdiff_t py = 0;
   extents(spans, px, py);
-  const PaddedLayer pad(src, px, py, fill);
+  const PaddedLayer pad(src, px, py, fill, workspace.padded);
   const std::ptrdiff_t cols = src.cols();
   const std::ptrdiff_t blocks = roundUp(cols, kBlock);
   parallelRows(src.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
@@ -331,12 +422,12 @@ void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& 
 }
 
 void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Reduction reduction,
-                   FloatGrid& out, int threads) {
+                   FloatGrid& out, int threads, Workspace& workspace) {
   STP_CHECK(out.geometry() == src.geometry());
   std::ptrdiff_t px = 0;
   std::ptrdiff_t py = 0;
   extents(stencil, px, py);
-  const PaddedLayer pad(src, px, py, fill);
+  const PaddedLayer pad(src, px, py, fill, workspace.padded);
   parallelRows(src.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
     if (reduction == Reduction::kMax) {
       reduceRows<MaxOp>(pad, stencil, src.cols(), r0, r1, out);

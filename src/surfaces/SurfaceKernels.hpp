@@ -12,7 +12,9 @@
 #include <cstddef>
 #include <vector>
 
+#include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/Grid.hpp"
+#include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp::detail {
 
@@ -61,19 +63,33 @@ Stencil squareStencil(int halfWidth);
 /// `roundUp`, else towards -inf, so that rounding never moves a floor down or a ceiling up.
 std::vector<WeightedSpan> offsetArcs(double clearance, double cellSize, bool shrunk, bool roundUp);
 
+/// Scratch memory reused across kernel calls, so that building a whole safety map touches fresh
+/// pages only for the layers it keeps (page faults cost as much as the arithmetic here).
+struct Workspace {
+  std::vector<float> padded;  ///< the input layer in its frame of fill values
+  FloatGrid layer;            ///< an intermediate layer (the conservative floor's box offset)
+};
+
 /// out(c, r) = max over the spans and their offsets of src(c + dx, r + dy) + weight, with NaN and
 /// off-map samples replaced by `fill`. An output that no sample reaches is -inf.
 void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& spans, FloatGrid& out,
-             int threads);
+             int threads, Workspace& workspace);
 
 enum class Reduction { kMax, kMin };
 
 /// out(c, r) = max (or min) of src over the stencil about (c, r), with NaN and off-map samples
 /// replaced by `fill`; van Herk / Gil-Werman running extrema per chord.
 void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Reduction reduction,
-                   FloatGrid& out, int threads);
+                   FloatGrid& out, int threads, Workspace& workspace);
 
 /// Replaces +-inf by NaN (the module's "unknown").
 void infinitiesToNan(FloatGrid& layer);
+
+/// computeOffsetSurface / computeLoiterFloor / computeLoiterCeiling on a caller's workspace
+/// (parameters already validated).
+FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,
+                        TerrainModel terrain, int threads, Workspace& workspace);
+FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, LoiterTest test, int threads,
+                        Reduction reduction, Workspace& workspace);
 
 }  // namespace stp::detail
