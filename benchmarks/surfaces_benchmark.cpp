@@ -6,7 +6,8 @@
 //   build/benchmarks/surfaces_benchmark [--stp_dem_dir=DIR] [google benchmark flags]
 //
 // Counters: ns_per_cell; x_brute = brute-force ns per cell / ours; x_stream = ours / streaming
-// pass (how many memory passes the layer costs).
+// pass over warm memory (how many memory passes the layer costs); x_fresh_stream = ours / the same
+// pass writing freshly allocated memory (page faults included, as for every layer a map keeps).
 
 #include <benchmark/benchmark.h>
 
@@ -187,6 +188,28 @@ double streamNsPerCell(const std::string& name) {
   return cache[name];
 }
 
+/// The same pass into freshly allocated memory: on this kind of virtual machine a first touch of a
+/// page costs microseconds, and every layer a safety map keeps is fresh memory.
+double freshStreamNsPerCell(const std::string& name) {
+  static std::map<std::string, double> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  const FloatGrid& h = dataset(name).dem->heights();
+  double best = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto start = Clock::now();
+    std::unique_ptr<float[]> out(new float[h.size()]);
+    const float* in = h.data();
+    for (std::size_t i = 0; i < h.size(); ++i) out[i] = in[i] + 1.0f;
+    benchmark::DoNotOptimize(out.get());
+    benchmark::ClobberMemory();
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count());
+    // keep the block mapped until timed, then let it go back to the system (it is above the mmap
+    // threshold), so that the next repetition faults again
+  }
+  cache[name] = best * 1e9 / static_cast<double>(h.size());
+  return cache[name];
+}
+
 SurfaceParameters parametersFor(int mode, int threads) {
   SurfaceParameters p;
   p.threads = threads;
@@ -256,6 +279,7 @@ void runLayer(benchmark::State& state, const std::string& name, Layer layer) {
   state.counters["ns_per_cell"] = ns;
   state.counters["x_brute"] = bruteNsPerCell(name, layer) / ns;
   state.counters["x_stream"] = ns / streamNsPerCell(name);
+  state.counters["x_fresh_stream"] = ns / freshStreamNsPerCell(name);
 }
 
 void registerAll() {

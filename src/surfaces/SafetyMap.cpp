@@ -26,11 +26,11 @@ const SurfaceParameters& validated(const SurfaceParameters& parameters) {
 }  // namespace
 
 SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters)
-    : parameters_(validated(parameters)),
-      loiterAltitude_(dem.geometry(), std::numeric_limits<float>::quiet_NaN()),
-      valid_(dem.geometry(), 0) {
-  // One workspace for every kernel: only the kept layers touch fresh memory.
+    : parameters_(validated(parameters)), valid_(dem.geometry(), 0) {
+  // One workspace for every kernel, and its intermediate layer becomes the loiter altitude: only
+  // the kept layers touch fresh memory (a first touch costs more than the arithmetic here).
   detail::Workspace workspace;
+  workspace.layer = FloatGrid(dem.geometry());
   const SurfaceParameters& p = parameters_;
   minSurface_ = detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, workspace);
   maxSurface_ = detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, workspace);
@@ -38,6 +38,9 @@ SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& paramete
                                        detail::Reduction::kMax, workspace);
   loiterCeiling_ = detail::loiterSurface(maxSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
                                          detail::Reduction::kMin, workspace);
+  loiterAltitude_ = std::move(workspace.layer);
+  std::fill(loiterAltitude_.data(), loiterAltitude_.data() + loiterAltitude_.size(),
+            std::numeric_limits<float>::quiet_NaN());
   const float* floor = loiterFloor_.data();
   const float* ceiling = loiterCeiling_.data();
   float* altitude = loiterAltitude_.data();

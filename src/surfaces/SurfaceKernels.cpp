@@ -34,15 +34,17 @@ struct PaddedLayer {
   std::ptrdiff_t py = 0;
   std::ptrdiff_t width = 0;
 
+  /// With `negate`, holds -src (and `fill` is taken as given, in the negated domain).
   PaddedLayer(const FloatGrid& src, std::ptrdiff_t padX, std::ptrdiff_t padY, float fill,
-              std::vector<float>& storage)
+              std::vector<float>& storage, bool negate = false)
       : values(storage), px(padX), py(padY), width(padX + roundUp(src.cols(), kBlock) + padX) {
     const std::ptrdiff_t rows = src.rows() + 2 * py;
     values.assign(static_cast<std::size_t>(rows * width), fill);
+    const float sign = negate ? -1.0f : 1.0f;
     for (std::ptrdiff_t r = 0; r < src.rows(); ++r) {
       const float* in = src.row(r);
       float* out = values.data() + (r + py) * width + px;
-      for (std::ptrdiff_t c = 0; c < src.cols(); ++c) out[c] = std::isnan(in[c]) ? fill : in[c];
+      for (std::ptrdiff_t c = 0; c < src.cols(); ++c) out[c] = std::isnan(in[c]) ? fill : sign * in[c];
     }
   }
   /// Pointer to the sample of column 0 in source row r (r may be off the grid by up to py).
@@ -403,6 +405,24 @@ std::vector<WeightedSpan> offsetArcs(double clearance, double cellSize, bool shr
   return out;
 }
 
+void maxPlusPadded(const PaddedLayer& pad, const std::vector<WeightedSpan>& spans, FloatGrid& out,
+                   int threads, bool negateOutput) {
+  const std::ptrdiff_t cols = out.cols();
+  const std::ptrdiff_t blocks = roundUp(cols, kBlock);
+  parallelRows(out.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
+    std::vector<float> acc(static_cast<std::size_t>(blocks));
+    for (std::ptrdiff_t r = r0; r < r1; ++r) {
+      for (std::ptrdiff_t cb = 0; cb < blocks; cb += kBlock) maxPlusBlock(pad, spans, r, cb, acc.data() + cb);
+      float* o = out.row(r);
+      if (negateOutput) {
+        for (std::ptrdiff_t c = 0; c < cols; ++c) o[c] = -acc[static_cast<std::size_t>(c)];
+      } else {
+        std::copy(acc.begin(), acc.begin() + cols, o);
+      }
+    }
+  });
+}
+
 void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& spans, FloatGrid& out,
              int threads, Workspace& workspace) {
   STP_CHECK(out.geometry() == src.geometry());
@@ -410,15 +430,7 @@ void maxPlus(const FloatGrid& src, float fill, const std::vector<WeightedSpan>& 
   std::ptrdiff_t py = 0;
   extents(spans, px, py);
   const PaddedLayer pad(src, px, py, fill, workspace.padded);
-  const std::ptrdiff_t cols = src.cols();
-  const std::ptrdiff_t blocks = roundUp(cols, kBlock);
-  parallelRows(src.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
-    std::vector<float> acc(static_cast<std::size_t>(blocks));
-    for (std::ptrdiff_t r = r0; r < r1; ++r) {
-      for (std::ptrdiff_t cb = 0; cb < blocks; cb += kBlock) maxPlusBlock(pad, spans, r, cb, acc.data() + cb);
-      std::copy(acc.begin(), acc.begin() + cols, out.row(r));
-    }
-  });
+  maxPlusPadded(pad, spans, out, threads, false);
 }
 
 void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Reduction reduction,
@@ -427,6 +439,28 @@ void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Red
   std::ptrdiff_t px = 0;
   std::ptrdiff_t py = 0;
   extents(stencil, px, py);
+  // Small stencils: the register-blocked brute force with zero weights (a min as the max of the
+  // negated layer; negation and adding 0 are exact). Large ones: van Herk per chord, whose cost
+  // grows with the number of chords, not of taps. The crossover (taps = 27 chords, about 17 cells
+  // of disk radius) is measured on the shared DEMs and the 2 m grid.
+  std::size_t taps = 0;
+  std::size_t chords = 0;
+  for (std::size_t i = 0; i < stencil.size(); ++i) {
+    taps += static_cast<std::size_t>(stencil[i].dxHi - stencil[i].dxLo + 1);
+    if (i == 0 || stencil[i].dy != stencil[i - 1].dy) ++chords;
+  }
+  if (taps < 27 * chords) {
+    std::vector<WeightedSpan> spans;
+    spans.reserve(stencil.size());
+    for (const Span& span : stencil) {
+      spans.push_back({span.dy, span.dxLo, span.dxHi,
+                       std::vector<float>(static_cast<std::size_t>(span.dxHi - span.dxLo + 1), 0.0f)});
+    }
+    const bool negate = reduction == Reduction::kMin;
+    const PaddedLayer pad(src, px, py, negate ? -fill : fill, workspace.padded, negate);
+    maxPlusPadded(pad, spans, out, threads, negate);
+    return;
+  }
   const PaddedLayer pad(src, px, py, fill, workspace.padded);
   parallelRows(src.rows(), threads, [&](std::ptrdiff_t r0, std::ptrdiff_t r1) {
     if (reduction == Reduction::kMax) {
