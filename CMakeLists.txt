@@ -15,6 +15,7 @@ endif()
 option(STP_BUILD_TESTS "Build the GoogleTest unit suite" ${_stp_top_level})
 option(STP_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${_stp_top_level})
 option(STP_BUILD_CLI "Build and install the stp command-line tool" ON)
+option(STP_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(STP_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. 'address;undefined' or 'thread'")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
@@ -25,6 +26,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL REQUIRED)
 include(StpOmpl)
 
+if(STP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STP_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for everything; the fuzzer main is linked into the targets only.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(STP_SANITIZE)
   list(JOIN STP_SANITIZE "," _stp_sanitizers)
   add_compile_options(-fsanitize=${_stp_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -39,11 +47,17 @@ configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/ver
 
 add_library(safe_terrain_planner
   src/io/GeoTiff.cpp
+  src/io/PngWriter.cpp
   src/grid/SyntheticTerrain.cpp
+  src/dubins/DubinsPath.cpp
+  src/dubins/DubinsAirplane.cpp
+  src/path/FlightPath.cpp
+  src/planner/PathAudit.cpp
   src/surfaces/SurfaceKernels.cpp
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp
   src/surfaces/SafetyMap.cpp
+  src/ompl/DubinsAirplaneStateSpace.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
 target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)
@@ -61,6 +75,7 @@ if(STP_BUILD_CLI)
     src/cli/main.cpp
     src/cli/InfoCommand.cpp
     src/cli/SynthCommand.cpp
+    src/cli/RenderCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
   target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)
@@ -73,6 +88,9 @@ if(STP_BUILD_TESTS)
 endif()
 if(STP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(STP_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Package export: headers, library, config, version file, and the OMPL wrapper.

@@ -7,6 +7,7 @@ namespace stp::cli {
 // One function per subcommand, each in its own file.
 Command infoCommand();
 Command synthCommand();
+Command renderCommand();
 Command surfacesCommand();
 
 }  // namespace stp::cli
