@@ -3,7 +3,9 @@
 // band of rows when the whole grid would take too long) and to one plain streaming pass over
 // the same bytes (read a float layer, write a float layer: the memory-bound floor).
 //
-//   build/benchmarks/surfaces_benchmark [--stp_dem_dir=DIR] [google benchmark flags]
+//   build/benchmarks/surfaces_benchmark [--dem=PATH ...] [google benchmark flags]
+//
+// Default DEMs: every .tif in ../shared/dems (or $STP_DEM_DIR), plus a synthetic 2 m grid.
 //
 // Counters: ns_per_cell; x_brute = brute-force ns per cell / ours; x_stream = ours / streaming
 // pass over warm memory (how many memory passes the layer costs); x_fresh_stream = ours / the same
@@ -27,13 +29,14 @@
 #include "stp/surfaces/HorizontalOffset.hpp"
 #include "stp/surfaces/OffsetSurface.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
+#include "support/BenchmarkDems.hpp"
 
 namespace {
 
 using namespace stp;
 using Clock = std::chrono::steady_clock;
 
-std::string demDir = STP_BENCH_DEM_DIR;
+std::map<std::string, std::string> demPaths;  // name -> file
 
 struct Dataset {
   std::string name;
@@ -53,8 +56,7 @@ Dataset& dataset(const std::string& name) {
       const GridGeometry g(2600000.0, 1200000.0, 2.0, 2000, 2000);
       d.dem = std::make_unique<ElevationGrid>(makeTerrain(g, AlpineTerrain{5, 1500.0, 700.0}));
     } else {
-      const std::string path = (std::filesystem::path(demDir) / (name + ".tif")).string();
-      d.dem = std::make_unique<ElevationGrid>(readElevationGrid(path));
+      d.dem = std::make_unique<ElevationGrid>(readElevationGrid(demPaths.at(name)));
     }
   } catch (const std::exception& e) {
     d.error = e.what();
@@ -280,16 +282,28 @@ void runLayer(benchmark::State& state, const std::string& name, Layer layer) {
   state.counters["x_brute"] = bruteNsPerCell(name, layer) / ns;
   state.counters["x_stream"] = ns / streamNsPerCell(name);
   state.counters["x_fresh_stream"] = ns / freshStreamNsPerCell(name);
+  if (layer == Layer::kFullStack) {
+    // The reference implementation's full stack as quoted in issue 3 (this machine, Release):
+    // 11.1 s on davosdorf, 23.5 s on sertig_valley, 67 s on a flat 2 m map of 85 k cells.
+    const std::map<std::string, double> referenceNsPerCell = {{"davosdorf", 11.1e9 / 276705.0},
+                                                              {"sertig_valley", 23.5e9 / 587797.0},
+                                                              {"synthetic_2m", 67e9 / 85000.0}};
+    if (auto it = referenceNsPerCell.find(name); it != referenceNsPerCell.end()) {
+      state.counters["x_reference"] = it->second / ns;
+    }
+  }
 }
 
 void registerAll() {
-  const char* names[] = {"davosdorf", "sertig_valley", "fluela", "synthetic_2m"};
+  std::vector<std::string> names;
+  for (const auto& [name, path] : demPaths) names.push_back(name);
+  names.push_back("synthetic_2m");
   const std::pair<const char*, Layer> layers[] = {{"min_surface", Layer::kMinSurface},
                                                   {"max_surface", Layer::kMaxSurface},
                                                   {"loiter_floor", Layer::kLoiterFloor},
                                                   {"loiter_ceiling", Layer::kLoiterCeiling},
                                                   {"full_stack", Layer::kFullStack}};
-  for (const char* name : names) {
+  for (const std::string& name : names) {
     for (const auto& [layerName, layer] : layers) {
       auto* b = benchmark::RegisterBenchmark(
           (std::string(layerName) + "/" + name).c_str(),
@@ -305,18 +319,10 @@ void registerAll() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<char*> rest;
-  for (int i = 0; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg.rfind("--stp_dem_dir=", 0) == 0) {
-      demDir = arg.substr(14);
-    } else {
-      rest.push_back(argv[i]);
-    }
-  }
-  int count = static_cast<int>(rest.size());
+  for (const auto& path : stp::bench::takeDemArguments(argc, argv))
+    demPaths[stp::bench::demName(path)] = path;
   registerAll();
-  benchmark::Initialize(&count, rest.data());
+  benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
