@@ -15,8 +15,8 @@ TEST(HorizontalOffset, EqualsTheBruteForceReferenceForBothTestsAndEdgePolicies) 
   struct Case {
     double g, radius;
   };
-  for (const Case k :
-       {Case{10.0, 66.67}, Case{10.0, 30.0}, Case{2.0, 17.3}, Case{7.5, 66.67}, Case{10.0, 5.0}}) {
+  for (const Case k : {Case{10.0, 66.67}, Case{10.0, 30.0}, Case{2.0, 17.3}, Case{7.5, 66.67},
+                       Case{10.0, 5.0}, Case{10.0, 250.0}, Case{2.0, 60.0}}) {
     const ElevationGrid dem = test::randomTerrain(41, 33, k.g, 11, 3.0 * k.g, 0.002);
     const FloatGrid dMin = computeOffsetSurface(dem, 2.0 * k.g, ClearanceBound::kFloor, MapEdge::kForbid);
     const FloatGrid dMax = computeOffsetSurface(dem, 5.0 * k.g, ClearanceBound::kCeiling, MapEdge::kForbid);
@@ -32,7 +32,9 @@ TEST(HorizontalOffset, EqualsTheBruteForceReferenceForBothTestsAndEdgePolicies) 
         EXPECT_EQ(ceilingDiff.nanMismatches, 0u) << k.g << " " << k.radius;
         EXPECT_EQ(floorDiff.maxAbs, 0.0);  // a max / min of floats is exact
         EXPECT_EQ(ceilingDiff.maxAbs, 0.0);
-        EXPECT_GT(floorDiff.compared, 0u);
+        if (edge == MapEdge::kIgnore) {
+          EXPECT_GT(floorDiff.compared, 0u);  // under Forbid the large disks leave this small map
+        }
       }
     }
   }
@@ -79,6 +81,21 @@ TEST(HorizontalOffset, RingCoversEveryBilinearNeighbourOfTheCircle) {
     }
   }
   EXPECT_EQ(geo.cols(), 41);
+}
+
+TEST(HorizontalOffset, ThreadCountDoesNotChangeTheResult) {
+  const ElevationGrid dem = test::randomTerrain(90, 70, 10.0, 8, 20.0, 0.0);
+  const FloatGrid dMin = computeOffsetSurface(dem, 50.0, ClearanceBound::kFloor, MapEdge::kIgnore);
+  // 6.7 cells (register-blocked brute force) and 25 cells (running extrema)
+  for (const double radius : {66.67, 250.0}) {
+    for (const auto test : {LoiterTest::kDisk, LoiterTest::kRing}) {
+      const auto diff = test::compareLayers(computeLoiterFloor(dMin, radius, MapEdge::kIgnore, test, 1),
+                                            computeLoiterFloor(dMin, radius, MapEdge::kIgnore, test, 3));
+      EXPECT_EQ(diff.nanMismatches, 0u);
+      EXPECT_EQ(diff.maxAbs, 0.0);
+      EXPECT_GT(diff.compared, 0u);
+    }
+  }
 }
 
 TEST(HorizontalOffset, RejectsBadRadius) {
