@@ -7,6 +7,7 @@
 // Lengths are true geometric lengths (sums of Dubins segment lengths).
 //
 //   build/benchmarks/planner_benchmark [--dem=PATH ...] [--runs=20] [--budget=5]
+//       [--range=600] [--goal-bias=0.05] [--circle-states=16]
 //       [--csv=planner_benchmark.csv] [--log=planner_benchmark.log] [google benchmark flags]
 //
 // The log file is in OMPL's benchmark format (ompl_benchmark_statistics.py, Planner Arena).
@@ -30,6 +31,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -38,6 +40,7 @@
 #include "stp/ompl/BandStateSampler.hpp"
 #include "stp/ompl/NearestNeighborsDubins.hpp"
 #include "stp/ompl/TerrainValidity.hpp"
+#include "stp/planner/BandCertifier.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "support/BenchmarkDems.hpp"
 
@@ -52,6 +55,7 @@ const stp::DubinsAirplaneLimits kLimits{66.67, 8.6 * kDeg, 8.6 * kDeg};
 struct Settings {
   int runs = 20;
   double budget = 5.0;
+  stp::PlannerOptions options;  // planner name and seed are set per experiment and run
   std::string csv = "planner_benchmark.csv";
   std::string log = "planner_benchmark.log";
 };
@@ -214,6 +218,77 @@ void BM_PoseGoal(benchmark::State& state, const Scenario* scenario) {
   gRuns.insert(gRuns.end(), runs.begin(), runs.end());
 }
 
+/// Random tree-edge-like motions on a map: pairs of states inside the band about 300 m apart.
+std::vector<stp::DubinsPath> sampleMotions(const Scenario& scenario, std::size_t count) {
+  const stp::DubinsAirplane airplane(kLimits);
+  const stp::SafetyMap& map = *scenario.map;
+  std::mt19937_64 rng(5);
+  const stp::Bounds b = map.geometry().bounds();
+  std::uniform_real_distribution<double> ux(b.minX, b.maxX);
+  std::uniform_real_distribution<double> uy(b.minY, b.maxY);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto bandState = [&](double x, double y) -> std::optional<stp::DubinsState> {
+    const auto lo = map.tryMinSurface(x, y);
+    const auto hi = map.tryMaxSurface(x, y);
+    if (!lo || !hi || !(*hi > *lo)) return std::nullopt;
+    return stp::DubinsState{x, y, *lo + unit(rng) * (*hi - *lo), 2.0 * stp::kPi * unit(rng) - stp::kPi};
+  };
+  std::vector<stp::DubinsPath> motions;
+  while (motions.size() < count) {
+    const auto a = bandState(ux(rng), uy(rng));
+    if (!a) continue;
+    const double angle = 2.0 * stp::kPi * unit(rng);
+    const auto z = bandState(a->x + 300.0 * std::cos(angle), a->y + 300.0 * std::sin(angle));
+    if (!z) continue;
+    motions.push_back(airplane.solve(*a, *z).path);
+  }
+  return motions;
+}
+
+double maxSlope(const stp::DubinsPath& path) {
+  double worst = 0.0;
+  for (const stp::DubinsSegment& segment : path)
+    worst = std::max(worst, std::abs(std::sin(segment.flightPathAngle)));
+  return worst;
+}
+
+/// Motion checks per second with the certifier the planner uses (continuous guarantee).
+void BM_CertifyMotion(benchmark::State& state, const Scenario* scenario) {
+  const stp::BandCertifier certifier(scenario->map->minSurfaceLayer(), scenario->map->maxSurfaceLayer());
+  const auto motions = sampleMotions(*scenario, 256);
+  std::size_t i = 0;
+  std::size_t safe = 0;
+  for (auto _ : state) {
+    const stp::DubinsPath& path = motions[i++ % motions.size()];
+    const auto result = certifier.certify(path, maxSlope(path));
+    safe += result.safe ? 1 : 0;
+    benchmark::DoNotOptimize(result);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["certified_pct"] =
+      100.0 * static_cast<double>(safe) / static_cast<double>(state.iterations());
+}
+
+/// Reference: points every 1 m along the path against the bilinear layers (no guarantee between
+/// them; what a dense DiscreteMotionValidator would do).
+void BM_PointSampledMotion(benchmark::State& state, const Scenario* scenario) {
+  const auto motions = sampleMotions(*scenario, 256);
+  const stp::SafetyMap& map = *scenario->map;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const stp::DubinsPath& path = motions[i++ % motions.size()];
+    bool inside = true;
+    for (double s = 0.0; s <= path.length() && inside; s += 1.0) {
+      const stp::DubinsState p = path.stateAt(s);
+      const auto lo = map.tryMinSurface(p.x, p.y);
+      const auto hi = map.tryMaxSurface(p.x, p.y);
+      inside = lo && hi && p.z > *lo && p.z < *hi;
+    }
+    benchmark::DoNotOptimize(inside);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void writeCsv() {
   std::ofstream out(gSettings.csv);
   out << "dem,experiment,seed,solved,time_s,first_solution_s,length_m,iterations,tree_states,audit_passed\n";
@@ -286,6 +361,12 @@ int main(int argc, char** argv) {
       gSettings.runs = std::max(1, std::atoi(argv[i] + 7));
     } else if (std::strncmp(argv[i], "--budget=", 9) == 0) {
       gSettings.budget = std::max(0.01, std::atof(argv[i] + 9));
+    } else if (std::strncmp(argv[i], "--range=", 8) == 0) {
+      gSettings.options.range = std::atof(argv[i] + 8);
+    } else if (std::strncmp(argv[i], "--goal-bias=", 12) == 0) {
+      gSettings.options.goalBias = std::atof(argv[i] + 12);
+    } else if (std::strncmp(argv[i], "--circle-states=", 16) == 0) {
+      gSettings.options.circleStates = static_cast<std::size_t>(std::max(1, std::atoi(argv[i] + 16)));
     } else if (std::strncmp(argv[i], "--csv=", 6) == 0) {
       gSettings.csv = argv[i] + 6;
     } else if (std::strncmp(argv[i], "--log=", 6) == 0) {
@@ -312,6 +393,8 @@ int main(int argc, char** argv) {
           ->UseManualTime()
           ->Unit(benchmark::kSecond);
     }
+    benchmark::RegisterBenchmark(("BM_CertifyMotion/" + s->name).c_str(), BM_CertifyMotion, s);
+    benchmark::RegisterBenchmark(("BM_PointSampledMotion/" + s->name).c_str(), BM_PointSampledMotion, s);
     benchmark::RegisterBenchmark(("BM_PoseGoal/" + s->name + "/rrtstar").c_str(), BM_PoseGoal, s)
         ->Iterations(gSettings.runs)
         ->UseManualTime()
