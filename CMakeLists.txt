@@ -43,6 +43,7 @@ add_library(safe_terrain_planner
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
   src/ompl/DubinsAirplaneStateSpace.cpp
+  src/ompl/DubinsAirplaneLengthObjective.cpp
 )
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
 target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)

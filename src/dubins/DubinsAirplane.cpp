@@ -247,7 +247,7 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   if (!(gain >= extra) || gain > extra + kSearchTolerance * std::max(1.0, extra) + 1e-12) return false;
   const double chord = 4.0 * std::sin(theta);
   if (chord > w.p) return false;
-  const int side = climb ? 1 : 1;
+  constexpr int side = 1;  // the detour's first arc turns left
   plan.count = 0;
   plan.pieces[plan.count++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 0)), false, w.t, 1.0};
   if (!climb) plan.pieces[plan.count++] = {0, false, w.p - chord, 1.0};

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "stp/Heading.hpp"
+#include "stp/ompl/DubinsAirplaneLengthObjective.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 #include "support/DubinsChecks.hpp"
 
@@ -34,7 +35,7 @@ struct Problem {
 };
 
 // An empty box: every state inside it is valid.
-Problem makeProblem(const DubinsState& start, const DubinsState& goal) {
+Problem makeProblem(const DubinsState& start, const DubinsState& goal, bool informedObjective = false) {
   Problem p;
   p.space =
       std::make_shared<DubinsAirplaneStateSpace>(kLimits, PositionBox{0.0, 2000.0, 0.0, 2000.0, 0.0, 600.0});
@@ -46,8 +47,13 @@ Problem makeProblem(const DubinsState& start, const DubinsState& goal) {
   a->set(start);
   b->set(goal);
   p.setup->setStartAndGoalStates(a, b, 1e-6);
-  p.setup->getProblemDefinition()->setOptimizationObjective(
-      std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation()));
+  if (informedObjective) {
+    p.setup->getProblemDefinition()->setOptimizationObjective(
+        std::make_shared<DubinsAirplaneLengthObjective>(p.setup->getSpaceInformation()));
+  } else {
+    p.setup->getProblemDefinition()->setOptimizationObjective(
+        std::make_shared<ob::PathLengthOptimizationObjective>(p.setup->getSpaceInformation()));
+  }
   p.start = start;
   p.goal = goal;
   return p;
@@ -128,6 +134,27 @@ TEST_F(DubinsAirplanePlanners, InformedRrtStarAndBitStarNeedAnInformedSamplerOmp
     Problem p = makeProblem({200.0, 200.0, 100.0, 0.0}, {1800.0, 1700.0, 400.0, kPi});
     p.setup->setPlanner(std::make_shared<og::BITstar>(p.setup->getSpaceInformation()));
     EXPECT_THROW(p.setup->solve(0.2), ompl::Exception);
+  }
+}
+
+TEST_F(DubinsAirplanePlanners, InformedRrtStarAndBitStarRunWithTheRejectionInformedObjective) {
+  {
+    Problem p = makeProblem({200.0, 200.0, 100.0, 0.0}, {1800.0, 1700.0, 400.0, kPi}, true);
+    auto planner = std::make_shared<og::InformedRRTstar>(p.setup->getSpaceInformation());
+    planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    p.setup->setPlanner(planner);
+    EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    expectFlyable(p);
+    std::printf("[informed rrt*] %.1f m\n", p.setup->getSolutionPath().length());
+  }
+  {
+    Problem p = makeProblem({200.0, 200.0, 100.0, 0.0}, {1800.0, 1700.0, 400.0, kPi}, true);
+    // libompl 1.5.2 does not instantiate BITstar::setNearestNeighbors<NearestNeighborsLinear>;
+    // its default for a non-metric space is NearestNeighborsSqrtApprox.
+    p.setup->setPlanner(std::make_shared<og::BITstar>(p.setup->getSpaceInformation()));
+    EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    expectFlyable(p);
+    std::printf("[bit*] %.1f m\n", p.setup->getSolutionPath().length());
   }
 }
 

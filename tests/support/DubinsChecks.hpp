@@ -14,11 +14,14 @@
 
 namespace stp::test {
 
-/// Number of random pairs for the property tests: 100 000 by default (fits the CI budget),
-/// STP_PROPERTY_PAIRS overrides (e.g. 1000000 for a long run).
+/// Number of random pairs for the property tests: 100 000 by default (about 15 s in Release),
+/// 1 000 000 with STP_FULL_PROPERTY_TESTS=1, or exactly STP_PROPERTY_PAIRS when set.
 inline int propertyPairCount(int defaultCount = 100000) {
   if (const char* env = std::getenv("STP_PROPERTY_PAIRS"); env != nullptr && *env != '\0') {
     return std::max(1, std::atoi(env));
+  }
+  if (const char* env = std::getenv("STP_FULL_PROPERTY_TESTS"); env != nullptr && std::string(env) == "1") {
+    return 10 * defaultCount;
   }
   return defaultCount;
 }

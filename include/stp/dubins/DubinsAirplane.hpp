@@ -26,13 +26,17 @@ enum class AltitudeCase : std::uint8_t {
   kHigh,    ///< L* >= L + 2 pi R: k whole helix turns (radius >= R) absorb the altitude
 };
 
-/// How the medium-altitude case is built.
+/// How the medium-altitude case is built. Default kOptimal (see include/stp/dubins/README.md for
+/// the measurements behind the choice).
 enum class MediumAltitudeMode : std::uint8_t {
-  /// An intermediate turn found by a 1D search makes the horizontal length exactly L*, so the
-  /// path flies at the angle limit and is as short as the model allows; when no root can be
-  /// bracketed the sub-optimal construction is used and the solution says so.
+  /// The horizontal length is made exactly L*, so the path flies at the angle limit and has the
+  /// model's minimum length |dz| / sin(gamma): by an S-shaped detour inside the straight of a
+  /// CSC word when it fits (closed form up to a monotone 1D solve), else by an intermediate
+  /// turn at the start found by a 1D search (Owen et al. 2014). When no root can be bracketed
+  /// the sub-optimal construction is used and the solution says so (mediumFallback).
   kOptimal,
-  /// Schneider (2016): one extra whole turn of radius R and a shallower angle. Closed form.
+  /// Schneider (2016), as the paper: one extra whole turn of radius R and a shallower angle.
+  /// Closed form, longer by a median 27 % on our random medium pairs.
   kSubOptimal,
 };
 
@@ -56,11 +60,14 @@ struct DubinsAirplaneSolution {
 
 /// Shortest Dubins airplane paths after Owen, Beard & McLain, "Implementing Dubins Airplane
 /// Paths on Fixed-Wing UAVs" (2014), as used by the paper (Sec. V-B), with the
-/// Shkel-Lumelsky (2001) classification for the planar words. Climbs put the extra
-/// manoeuvre at the start and descents at the end, so the aircraft stays high. Every returned
-/// path keeps |curvature| <= 1/R and the flight-path angle in [-maxDescentAngle,
-/// maxClimbAngle] everywhere, ends exactly at the goal, and its length is the sum of its
-/// segment lengths. Immutable and thread-safe.
+/// Shkel-Lumelsky (2001) classification for the planar words. The flight-path angle is
+/// constant along a path (that is what makes the length minimal for a given horizontal
+/// length). Climbs fly the extra manoeuvre (helix, loop, intermediate turn, detour) near the
+/// start and descents near the goal, so altitude is gained before leaving and lost after
+/// arriving. Every returned path keeps |curvature| <= 1/R and the flight-path angle in
+/// [-maxDescentAngle, maxClimbAngle] everywhere, ends at the goal (within 1e-6 m and 1e-9 rad
+/// along its segments, exactly in endState()), and its length is the sum of its segment
+/// lengths; distance() returns that same number. Immutable and thread-safe.
 class DubinsAirplane {
  public:
   /// Throws InvalidArgumentError unless turnRadius > 0 and both angles are in (0, pi/2) (finite).
