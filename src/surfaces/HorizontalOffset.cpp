@@ -13,6 +13,7 @@ FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, 
                         Reduction reduction, Workspace& workspace) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const double g = layer.geometry().cellSize();
+  requireStencilBudget(radius, g, "loiter radius");
   const Stencil stencil = test == LoiterTest::kDisk ? diskStencil(radius, g) : ringStencil(radius, g);
   // The absorbing element of the reduction (Forbid) or its identity (Ignore).
   const bool isMax = reduction == Reduction::kMax;

@@ -13,6 +13,7 @@ FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling
                         TerrainModel terrain, int threads, Workspace& workspace) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const double g = dem.geometry().cellSize();
+  requireStencilBudget(clearance, g, "clearance");
   const FloatGrid& heights = dem.heights();
   FloatGrid out(dem.geometry());
   if (ceiling) {

@@ -29,9 +29,12 @@ SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& paramete
     : parameters_(validated(parameters)), valid_(dem.geometry(), 0) {
   // One workspace for every kernel, and its intermediate layer becomes the loiter altitude: only
   // the kept layers touch fresh memory (a first touch costs more than the arithmetic here).
+  const SurfaceParameters& p = parameters_;
+  // Fail before any work when a stencil would be out of budget.
+  detail::requireStencilBudget(p.maxClearance, dem.geometry().cellSize(), "maximum clearance");
+  detail::requireStencilBudget(p.loiterRadius, dem.geometry().cellSize(), "loiter radius");
   detail::Workspace workspace;
   workspace.layer = FloatGrid(dem.geometry());
-  const SurfaceParameters& p = parameters_;
   minSurface_ = detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, workspace);
   maxSurface_ = detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, workspace);
   loiterFloor_ = detail::loiterSurface(minSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <string>
 #include <thread>
 
+#include "stp/Error.hpp"
 #include "stp/detail/Check.hpp"
 
 #if defined(__SSE2__)
@@ -334,6 +336,15 @@ void reduceRows(const PaddedLayer& pad, const Stencil& stencil, std::ptrdiff_t c
 }
 
 }  // namespace
+
+void requireStencilBudget(double radius, double cellSize, const char* what) {
+  if (radius / cellSize > kMaxRadiusCells) {
+    throw ResourceLimitError(std::string(what) + " of " + std::to_string(radius) + " m spans " +
+                             std::to_string(radius / cellSize) + " cells of " + std::to_string(cellSize) +
+                             " m; at most " + std::to_string(static_cast<int>(kMaxRadiusCells)) +
+                             " are supported");
+  }
+}
 
 Stencil diskStencil(double radius, double cellSize) {
   const int n = static_cast<int>(std::floor(radius / cellSize)) + 1;

@@ -45,6 +45,12 @@ inline bool withinRadius(long dx, long dy, double cellSize, double radius) {
   return x * x + y * y <= radius * radius;
 }
 
+/// Largest stencil radius in cells: beyond it a layer would cost hours and its stencil gigabytes.
+constexpr double kMaxRadiusCells = 1024.0;
+
+/// Throws ResourceLimitError when `radius` [m] spans more than kMaxRadiusCells cells of `cellSize`.
+void requireStencilBudget(double radius, double cellSize, const char* what);
+
 /// Offsets within `radius` [m] (the paper's disk of cell centres).
 Stencil diskStencil(double radius, double cellSize);
 

@@ -226,6 +226,18 @@ TEST(SafetyMap, RejectsBadParameters) {
   for (const auto& p : bad) EXPECT_THROW(SafetyMap(dem, p), InvalidArgumentError);
 }
 
+TEST(SafetyMap, RefusesStencilsBeyondTheBudget) {
+  const ElevationGrid dem = makeTerrain(test::localGeometry(10, 10, 0.1), FlatTerrain{});
+  SurfaceParameters p;  // 120 m at 0.1 m cells: 1200 cells
+  EXPECT_THROW(SafetyMap(dem, p), ResourceLimitError);
+  p.minClearance = 5.0;
+  p.maxClearance = 10.0;
+  p.loiterRadius = 200.0;
+  EXPECT_THROW(SafetyMap(dem, p), ResourceLimitError);
+  p.loiterRadius = 5.0;
+  EXPECT_NO_THROW(SafetyMap(dem, p));
+}
+
 TEST(SafetyMap, LayersKeepTheDemGeoreferenceThroughGeoTiff) {
   const ElevationGrid dem =
       makeTerrain(GridGeometry(2600000.0, 1200000.0, 10.0, 30, 20, crsWktFromDefinition("EPSG:2056")),

@@ -12,7 +12,8 @@ namespace stp {
 ///   loiter ceiling H+(m) = min of D+ over the test cells about m.
 /// With MapEdge::kForbid the result is NaN wherever a test cell is off the map or NaN in the
 /// input; with kIgnore those cells are skipped (NaN only when none is left).
-/// Throws InvalidArgumentError for a non-finite or non-positive radius or threads < 1.
+/// Throws InvalidArgumentError for a non-finite or non-positive radius or threads < 1, and
+/// ResourceLimitError when the radius spans more than 1024 cells.
 FloatGrid computeLoiterFloor(const FloatGrid& minSurface, double loiterRadius,
                              MapEdge mapEdge = MapEdge::kForbid, LoiterTest test = LoiterTest::kRing,
                              int threads = 1);

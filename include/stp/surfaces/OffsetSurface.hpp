@@ -34,7 +34,8 @@ enum class ClearanceBound {
 /// - ceiling: the weights use the distance to the far corner of the square of half-width g about
 ///   each offset, so that every layer value is a lower bound of the sampled D+ over the four
 ///   patches around the cell and the interpolated ceiling never exceeds it; samples lie on T.
-/// Throws InvalidArgumentError for a non-finite or non-positive clearance or threads < 1.
+/// Throws InvalidArgumentError for a non-finite or non-positive clearance or threads < 1, and
+/// ResourceLimitError when the clearance spans more than 1024 cells.
 FloatGrid computeOffsetSurface(const ElevationGrid& dem, double clearance, ClearanceBound bound,
                                MapEdge mapEdge = MapEdge::kForbid,
                                TerrainModel terrain = TerrainModel::kBilinear, int threads = 1);

@@ -33,7 +33,8 @@ struct LoiterCircle {
 class SafetyMap {
  public:
   /// Throws InvalidArgumentError when `parameters` are out of their domain (see
-  /// SurfaceParameters::validate).
+  /// SurfaceParameters::validate) and ResourceLimitError when a clearance or the loiter radius
+  /// spans more than 1024 cells.
   SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters);
 
   const SurfaceParameters& parameters() const { return parameters_; }
