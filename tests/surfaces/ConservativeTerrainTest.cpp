@@ -10,6 +10,7 @@
 
 #include "SurfaceTestSupport.hpp"
 #include "stp/surfaces/OffsetSurface.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
 
 namespace stp {
 namespace {
@@ -104,8 +105,10 @@ double bilinearPatchDistance(Vec3 p, double x0, double y0, double g, double z00,
 
 enum class Surface { kBilinear, kTrianglesNwSe, kTrianglesNeSw };
 
-/// Distance from p to the terrain surface through all cell centres of the grid.
-double terrainDistance(const ElevationGrid& dem, Vec3 p, Surface surface) {
+/// Distance from p to the terrain surface through all cell centres of the grid; exact whenever it
+/// is at most `reach` [m] (patches horizontally farther than that are skipped).
+double terrainDistance(const ElevationGrid& dem, Vec3 p, Surface surface,
+                       double reach = std::numeric_limits<double>::infinity()) {
   const GridGeometry& geo = dem.geometry();
   const double g = geo.cellSize();
   double best = std::numeric_limits<double>::infinity();
@@ -113,6 +116,9 @@ double terrainDistance(const ElevationGrid& dem, Vec3 p, Surface surface) {
     for (long c = 0; c + 1 < geo.cols(); ++c) {
       const double x0 = geo.cellCentreX(c);
       const double y0 = geo.cellCentreY(r);
+      const double hx = std::max({0.0, x0 - p.x, p.x - (x0 + g)});
+      const double hy = std::max({0.0, (y0 - g) - p.y, p.y - y0});
+      if (hx * hx + hy * hy > reach * reach) continue;
       const double z00 = dem.heights()(c, r);
       const double z10 = dem.heights()(c + 1, r);
       const double z01 = dem.heights()(c, r + 1);
@@ -190,6 +196,48 @@ TEST(ConservativeTerrain, SampledModeComesCloserThanTheClearanceOnSteepGround) {
         worst, probe(dem, TerrainModel::kSamples, Surface::kBilinear, 25.0, 45.0, seed).minFloorDistance);
   }
   EXPECT_LT(worst, 25.0 - 1.0);
+}
+
+TEST(ConservativeTerrain, ValidLoiterCirclesKeepTheBandFromTheInterpolatedGroundAllRound) {
+  // Bilinear mode, both loiter tests: every point of a valid circle, flown at any altitude inside
+  // its band, is between d_min and d_max from the bilinear ground (and from a triangulation).
+  const double dMin = 20.0;
+  const double dMax = 45.0;
+  const double radius = 22.0;
+  for (std::uint32_t seed = 4; seed <= 5; ++seed) {
+    const ElevationGrid dem = test::randomTerrain(26, 26, 10.0, seed, 6.0, 0.0);
+    for (const auto loiter : {LoiterTest::kDisk, LoiterTest::kRing}) {
+      SurfaceParameters p;
+      p.minClearance = dMin;
+      p.maxClearance = dMax;
+      p.loiterRadius = radius;
+      p.loiterTest = loiter;
+      const SafetyMap map(dem, p);
+      const GridGeometry& geo = map.geometry();
+      int checked = 0;
+      for (long r = 0; r < geo.rows() && checked < 12; r += 2) {
+        for (long c = 0; c < geo.cols() && checked < 12; c += 3) {
+          if (map.validLoiterMask()(c, r) == 0) continue;
+          ++checked;
+          // the claim holds for every altitude strictly inside (H-, H+): test both ends
+          const double low = map.loiterFloorLayer()(c, r) + 1e-3;
+          const double high = map.loiterCeilingLayer()(c, r) - 1e-3;
+          for (int i = 0; i < 48; ++i) {
+            const double t = 2.0 * 3.14159265358979323846 * i / 48.0;
+            const double x = geo.cellCentreX(c) + radius * std::cos(t);
+            const double y = geo.cellCentreY(r) + radius * std::sin(t);
+            for (const auto surface : {Surface::kBilinear, Surface::kTrianglesNwSe}) {
+              EXPECT_GE(terrainDistance(dem, {x, y, low}, surface, dMax + 10.0), dMin - 1e-3)
+                  << c << "," << r << " " << toString(loiter);
+              EXPECT_LE(terrainDistance(dem, {x, y, high}, surface, dMax + 10.0), dMax + 1e-3)
+                  << c << "," << r << " " << toString(loiter);
+            }
+          }
+        }
+      }
+      EXPECT_GT(checked, 3) << toString(loiter);
+    }
+  }
 }
 
 }  // namespace
