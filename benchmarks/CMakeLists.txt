@@ -9,3 +9,6 @@ endfunction()
 
 stp_add_benchmark(grid)
 stp_add_benchmark(surfaces)
+stp_add_benchmark(planner)
+
+stp_add_benchmark(dubins)

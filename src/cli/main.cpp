@@ -28,7 +28,7 @@ std::string commandHelp(const Command& command) {
 namespace {
 
 std::vector<Command> allCommands() {
-  return {infoCommand(), synthCommand(), surfacesCommand(), renderCommand()};
+  return {infoCommand(), synthCommand(), surfacesCommand(), planCommand(), renderCommand()};
 }
 
 std::string toolHelp(const std::vector<Command>& commands) {
