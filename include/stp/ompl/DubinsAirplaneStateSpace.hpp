@@ -80,7 +80,7 @@ class DubinsAirplaneStateSpace : public ompl::base::CompoundStateSpace {
   /// ceil(length / spacing). Before or after setup(); throws InvalidArgumentError unless
   /// finite and > 0. Without it OMPL's fraction of getMaximumExtent() applies.
   void setLongestValidSegmentLength(double metres);
-  double getLongestValidSegmentLength() const { return longestValidSegment_; }
+  double getLongestValidSegmentLength() const override { return longestValidSegment_; }
 
   /// Turns the per-thread pair cache on or off (on by default; off only for measurements).
   void setPathCaching(bool enabled) { caching_ = enabled; }
