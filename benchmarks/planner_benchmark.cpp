@@ -245,13 +245,6 @@ std::vector<stp::DubinsPath> sampleMotions(const Scenario& scenario, std::size_t
   return motions;
 }
 
-double maxSlope(const stp::DubinsPath& path) {
-  double worst = 0.0;
-  for (const stp::DubinsSegment& segment : path)
-    worst = std::max(worst, std::abs(std::sin(segment.flightPathAngle)));
-  return worst;
-}
-
 /// Motion checks per second with the certifier the planner uses (continuous guarantee).
 void BM_CertifyMotion(benchmark::State& state, const Scenario* scenario) {
   const stp::BandCertifier certifier(scenario->map->minSurfaceLayer(), scenario->map->maxSurfaceLayer());
@@ -260,7 +253,7 @@ void BM_CertifyMotion(benchmark::State& state, const Scenario* scenario) {
   std::size_t safe = 0;
   for (auto _ : state) {
     const stp::DubinsPath& path = motions[i++ % motions.size()];
-    const auto result = certifier.certify(path, maxSlope(path));
+    const auto result = certifier.certify(path, path.maxVerticalSlope());
     safe += result.safe ? 1 : 0;
     benchmark::DoNotOptimize(result);
   }

@@ -1,4 +1,5 @@
 #include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/detail/SplitMix.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,17 +23,11 @@ void requireSlope(double slope, const char* what, bool allowZero) {
 // --- Procedural noise: integer hashing and polynomial interpolation only, so that the demo
 // terrain is reproducible without depending on a standard library's random distributions.
 
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
 /// Uniform in [-1, 1) from the lattice point and the seed.
 double latticeValue(std::int64_t ix, std::int64_t iy, std::uint64_t seed) {
-  const std::uint64_t h = mix(seed ^ mix(static_cast<std::uint64_t>(ix) * 0x632be59bd9b4e019ULL ^
-                                         mix(static_cast<std::uint64_t>(iy))));
+  const std::uint64_t h =
+      detail::splitMix64(seed ^ detail::splitMix64(static_cast<std::uint64_t>(ix) * 0x632be59bd9b4e019ULL ^
+                                                   detail::splitMix64(static_cast<std::uint64_t>(iy))));
   return static_cast<double>(h >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
 
@@ -104,7 +99,7 @@ double alpineHeight(const AlpineTerrain& shape, double dx, double dy) {
   requireFinite(shape.valleyFloorHeight, "AlpineTerrain::valleyFloorHeight");
   requireFinite(shape.relief, "AlpineTerrain::relief");
   if (shape.relief <= 0.0) throw InvalidArgumentError("AlpineTerrain::relief must be positive");
-  const std::uint64_t seed = mix(shape.seed);
+  const std::uint64_t seed = detail::splitMix64(shape.seed);
   // Two meandering valleys, one roughly west-east and one roughly south-north, whose phases come
   // from the seed. Each valley has a flat floor about 500 m wide, then flanks that steepen.
   const double phaseA = latticeValue(1, 2, seed) * kPi;

@@ -4,22 +4,14 @@
 #include <cmath>
 
 #include "stp/Heading.hpp"
+#include "stp/detail/SplitMix.hpp"
 
 namespace stp {
-namespace {
-
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 CircleGoalRegion::CircleGoalRegion(const ompl::base::SpaceInformationPtr& si, const Loiter& loiter,
                                    std::size_t statesPerDirection, std::uint64_t seed)
-    : ompl::base::GoalSampleableRegion(si), loiter_(loiter), counter_(mix(seed)) {
+    : ompl::base::GoalSampleableRegion(si), loiter_(loiter), counter_(detail::splitMix64(seed)) {
   if (statesPerDirection == 0)
     throw InvalidArgumentError("CircleGoalRegion: needs at least one state per direction");
   if (!std::isfinite(loiter.radius) || loiter.radius <= 0.0) {
@@ -36,7 +28,7 @@ CircleGoalRegion::CircleGoalRegion(const ompl::base::SpaceInformationPtr& si, co
 }
 
 void CircleGoalRegion::sampleGoal(ompl::base::State* state) const {
-  counter_ = mix(counter_);
+  counter_ = detail::splitMix64(counter_);
   const DubinsState& s = states_[counter_ % states_.size()];
   state->as<DubinsAirplaneStateSpace::StateType>()->set(s);
 }

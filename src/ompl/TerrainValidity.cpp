@@ -5,17 +5,6 @@
 #include <limits>
 
 namespace stp {
-namespace {
-
-double maxVerticalSlope(const DubinsPath& path) {
-  double worst = 0.0;
-  for (const DubinsSegment& segment : path)
-    worst = std::max(worst, std::abs(std::sin(segment.flightPathAngle)));
-  return worst;
-}
-
-}  // namespace
-
 bool TerrainValidityChecker::isValid(const ompl::base::State* state) const {
   const auto* s = state->as<DubinsAirplaneStateSpace::StateType>();
   const double x = s->getX();
@@ -46,7 +35,7 @@ TerrainMotionValidator::TerrainMotionValidator(const ompl::base::SpaceInformatio
 bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
   const DubinsPath path = space_->path(s1, s2);
-  const bool safe = band_->certifier().certify(path, maxVerticalSlope(path)).safe;
+  const bool safe = band_->certifier().certify(path, path.maxVerticalSlope()).safe;
   if (safe) {
     ++valid_;
   } else {
@@ -59,7 +48,7 @@ bool TerrainMotionValidator::checkMotion(const ompl::base::State* s1, const ompl
                                          std::pair<ompl::base::State*, double>& lastValid) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
   const DubinsPath path = space_->path(s1, s2);
-  const BandCertifier::Result result = band_->certifier().certify(path, maxVerticalSlope(path));
+  const BandCertifier::Result result = band_->certifier().certify(path, path.maxVerticalSlope());
   if (result.safe) {
     ++valid_;
     return true;

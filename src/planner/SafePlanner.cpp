@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "stp/Heading.hpp"
+#include "stp/detail/SplitMix.hpp"
 #include "stp/ompl/BandStateSampler.hpp"
 #include "stp/ompl/CircleGoalRegion.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
@@ -33,13 +34,6 @@ namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kCentreTolerance = 1e-6;  // [m] a loiter centre must be a cell centre
-
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 /// OMPL's planners draw their goal-bias decisions from a protected RNG; these subclasses seed it,
 /// so that a query is reproducible.
@@ -252,7 +246,7 @@ class SafePlanner::Impl {
   }
 
   ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si) const {
-    const std::uint64_t seed = mix(options_.seed ^ 0x5a5a5a5aULL);
+    const std::uint64_t seed = detail::splitMix64(options_.seed ^ 0x5a5a5a5aULL);
     const double slope =
         std::sin(std::max(airplane_.limits().maxClimbAngle, airplane_.limits().maxDescentAngle));
     if (options_.planner == "rrt") {
@@ -289,10 +283,10 @@ class SafePlanner::Impl {
 
     auto space = std::make_shared<DubinsAirplaneStateSpace>(airplane_.limits(), box_);
     space->setLongestValidSegmentLength(map().geometry().cellSize());
-    std::uint64_t samplerSeed = mix(options_.seed);
+    std::uint64_t samplerSeed = detail::splitMix64(options_.seed);
     auto cells = cells_;
     space->setStateSamplerAllocator([cells, samplerSeed](const ob::StateSpace* s) mutable {
-      samplerSeed = mix(samplerSeed);
+      samplerSeed = detail::splitMix64(samplerSeed);
       return std::make_shared<BandStateSampler>(s, cells, samplerSeed);
     });
     auto si = std::make_shared<ob::SpaceInformation>(space);
@@ -311,8 +305,8 @@ class SafePlanner::Impl {
       result.diagnostics.message = "no state of the start circle is inside the band";
       return result;
     }
-    auto goalRegion =
-        std::make_shared<CircleGoalRegion>(si, goal, options_.circleStates, mix(options_.seed + 7));
+    auto goalRegion = std::make_shared<CircleGoalRegion>(si, goal, options_.circleStates,
+                                                         detail::splitMix64(options_.seed + 7));
     pdef->setGoal(goalRegion);
     pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
     pdef->setIntermediateSolutionCallback(

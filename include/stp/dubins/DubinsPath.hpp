@@ -1,6 +1,8 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 
 #include "stp/dubins/DubinsSegment.hpp"
@@ -41,6 +43,14 @@ class DubinsPath {
 
   /// 3D length [m]: the sum of the segment lengths.
   double length() const { return length_; }
+
+  /// max |sin(flight-path angle)| over the segments: a bound of |dz/ds| along the path.
+  double maxVerticalSlope() const {
+    double worst = 0.0;
+    for (const DubinsSegment& segment : *this)
+      worst = std::max(worst, std::fabs(std::sin(segment.flightPathAngle)));
+    return worst;
+  }
 
   std::size_t segmentCount() const { return count_; }
   const DubinsSegment& segment(std::size_t i) const;
