@@ -76,7 +76,8 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
   void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
     nbh.clear();
     if (k == 0 || size_ == 0) return;
-    std::vector<std::pair<double, T>> best;  // kept sorted, at most k
+    std::vector<std::pair<double, T>>& best = scratch_;  // kept sorted, at most k; no allocation per query
+    best.clear();
     best.reserve(k + 1);
     search(
         data, [&](double horizontal) { return best.size() == k && horizontal > best.back().first; },
@@ -95,7 +96,8 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
 
   void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
     nbh.clear();
-    std::vector<std::pair<double, T>> found;
+    std::vector<std::pair<double, T>>& found = scratch_;
+    found.clear();
     search(
         data, [&](double horizontal) { return horizontal > radius; },
         [&](const T& element, double horizontal) {
@@ -167,6 +169,7 @@ class NearestNeighborsDubins : public ompl::NearestNeighbors<T> {
   double inverseSlope_ = 1.0;
   std::unordered_map<Key, std::vector<T>> buckets_;
   std::size_t size_ = 0;
+  mutable std::vector<std::pair<double, T>> scratch_;  // query workspace (like OMPL's, not thread-safe)
 };
 
 }  // namespace stp

@@ -86,7 +86,8 @@ class LoiterPlacementError : public Error {
 /// circle there indefinitely (and replan meanwhile).
 ///
 /// plan() is const and may run concurrently on several threads over one planner or over several
-/// planners that share one map.
+/// planners that share one map. The library never prints: constructing the first SafePlanner sets
+/// OMPL's console log level to LOG_NONE (call ompl::msg::setLogLevel afterwards to change it).
 class SafePlanner {
  public:
   /// Throws InvalidArgumentError for a null map, bad limits (see DubinsAirplane), bad options,
