@@ -308,7 +308,8 @@ void writeOmplLog() {
       for (const Run& r : e.second) total += r.time;
     }
     // Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric parts are set.
-    out << "OMPL version " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.' << OMPL_PATCH_VERSION << "\n";
+    out << "OMPL version " << OMPL_MAJOR_VERSION << '.' << OMPL_MINOR_VERSION << '.' << OMPL_PATCH_VERSION
+        << "\n";
     out << "Experiment " << dem << "\n";
     out << "Running on " << host << "\n";
     out << "Starting at " << date << "\n";
