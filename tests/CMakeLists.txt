@@ -107,6 +107,7 @@ target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 stp_add_test_module(path path/FlightPathTest.cpp)
 
 stp_add_test_module(dubins
+  dubins/FastTrigTest.cpp
   dubins/DubinsWordsTest.cpp
   dubins/DubinsPathTest.cpp
   dubins/DubinsAirplaneTest.cpp

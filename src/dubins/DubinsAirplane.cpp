@@ -79,7 +79,8 @@ void appendWord(AirplanePlan& plan, const WordSolution& w) {
 // Pose reached after turning `phi` [rad] on the turn circle of side `side` (+1 left) of `a`.
 UnitPose poseAfterTurn(const UnitPose& a, int side, double phi) {
   const double heading = a.heading + side * phi;
-  const double c = std::cos(heading), s = std::sin(heading);
+  double s, c;
+  detail::fastSinCos(heading, s, c);
   // centre = a + side * (-sin, cos); point = centre + side * (sin h, -cos h)
   return {a.x + side * (s - a.sinHeading), a.y - side * (c - a.cosHeading), heading, c, s};
 }

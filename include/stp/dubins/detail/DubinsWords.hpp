@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "stp/Heading.hpp"
+#include "stp/dubins/detail/FastTrig.hpp"
 
 namespace stp::detail {
 
@@ -41,7 +42,9 @@ struct UnitPose {
 };
 
 inline UnitPose makeUnitPose(double x, double y, double heading) {
-  return {x, y, heading, std::cos(heading), std::sin(heading)};
+  double s, c;
+  fastSinCos(heading, s, c);
+  return {x, y, heading, c, s};
 }
 
 /// Arc angles t, q and middle length p of one word, in units of the turn radius.
@@ -63,11 +66,9 @@ inline constexpr double kArcSnap = 1e-12;
 
 inline double mod2pi(double angle) {
   // Fast path for the differences of two normalised angles this kernel produces.
-  double m = angle;
-  if (m < 0.0) m += kTwoPi;
+  double m = angle < 0.0 ? angle + kTwoPi : angle;
   if (!(m >= 0.0 && m < kTwoPi)) m = angle - kTwoPi * std::floor(angle / kTwoPi);
-  if (m >= kTwoPi - kArcSnap || m < 0.0) m = 0.0;
-  return m;
+  return m >= kTwoPi - kArcSnap || m < 0.0 ? 0.0 : m;
 }
 
 // Centre of the left (counter-clockwise) and right turn circle of a pose, unit radius.
@@ -83,50 +84,34 @@ inline void rightCentre(const UnitPose& pose, double& cx, double& cy) {
 // CSC words: the straight is a common tangent of the two circles. For equal turn
 // directions it is the outer tangent, parallel to the centre line; for opposite directions
 // the inner tangent, whose direction psi satisfies c2 - c1 = p u(psi) -/+ 2 n(psi).
+// One branch-free kernel for the four words: turn signs s1, s2 (+1 left) of the first and last
+// arc; t = s1 (psi - heading_a), q = s2 (heading_b - psi), both mod 2 pi.
+inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+  const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
+  const double ax = a.x - s1 * a.sinHeading, ay = a.y + s1 * a.cosHeading;
+  const double bx = b.x - s2 * b.sinHeading, by = b.y + s2 * b.cosHeading;
+  const double dx = bx - ax, dy = by - ay;
+  const bool opposite = s1 != s2;
+  const double p2 = dx * dx + dy * dy - (opposite ? 4.0 : 0.0);
+  const double p = std::sqrt(p2 > 0.0 ? p2 : 0.0);
+  // Opposite turns: psi = angle(c2 - c1) +/- atan2(2, p), the centre line rotated by that angle.
+  const double k = 2.0 * s1;
+  const double psi = opposite ? fastAtan2(dy * p + k * dx, dx * p - k * dy) : fastAtan2(dy, dx);
+  if (!(p2 >= 0.0)) return {word, 0.0, 0.0, 0.0, false};
+  return {word, mod2pi(s1 * (psi - a.heading)), p, mod2pi(s2 * (b.heading - psi)), true};
+}
+
 inline WordSolution solveLsl(const UnitPose& a, const UnitPose& b) {
-  double ax, ay, bx, by;
-  leftCentre(a, ax, ay);
-  leftCentre(b, bx, by);
-  const double dx = bx - ax, dy = by - ay;
-  const double psi = std::atan2(dy, dx);
-  return {DubinsWord::kLsl, mod2pi(psi - a.heading), std::sqrt(dx * dx + dy * dy), mod2pi(b.heading - psi),
-          true};
+  return solveCsc(DubinsWord::kLsl, a, b);
 }
-
 inline WordSolution solveRsr(const UnitPose& a, const UnitPose& b) {
-  double ax, ay, bx, by;
-  rightCentre(a, ax, ay);
-  rightCentre(b, bx, by);
-  const double dx = bx - ax, dy = by - ay;
-  const double psi = std::atan2(dy, dx);
-  return {DubinsWord::kRsr, mod2pi(a.heading - psi), std::sqrt(dx * dx + dy * dy), mod2pi(psi - b.heading),
-          true};
+  return solveCsc(DubinsWord::kRsr, a, b);
 }
-
 inline WordSolution solveLsr(const UnitPose& a, const UnitPose& b) {
-  double ax, ay, bx, by;
-  leftCentre(a, ax, ay);
-  rightCentre(b, bx, by);
-  const double dx = bx - ax, dy = by - ay;
-  const double p2 = dx * dx + dy * dy - 4.0;
-  if (p2 < 0.0) return {DubinsWord::kLsr, 0.0, 0.0, 0.0, false};
-  const double p = std::sqrt(p2);
-  // psi = angle(c2 - c1) + atan2(2, p): rotate the centre line by that angle.
-  const double psi = std::atan2(dy * p + dx * 2.0, dx * p - dy * 2.0);
-  return {DubinsWord::kLsr, mod2pi(psi - a.heading), p, mod2pi(psi - b.heading), true};
+  return solveCsc(DubinsWord::kLsr, a, b);
 }
-
 inline WordSolution solveRsl(const UnitPose& a, const UnitPose& b) {
-  double ax, ay, bx, by;
-  rightCentre(a, ax, ay);
-  leftCentre(b, bx, by);
-  const double dx = bx - ax, dy = by - ay;
-  const double p2 = dx * dx + dy * dy - 4.0;
-  if (p2 < 0.0) return {DubinsWord::kRsl, 0.0, 0.0, 0.0, false};
-  const double p = std::sqrt(p2);
-  // psi = angle(c2 - c1) - atan2(2, p).
-  const double psi = std::atan2(dy * p - dx * 2.0, dx * p + dy * 2.0);
-  return {DubinsWord::kRsl, mod2pi(a.heading - psi), p, mod2pi(b.heading - psi), true};
+  return solveCsc(DubinsWord::kRsl, a, b);
 }
 
 // CCC words: a middle circle of opposite direction touches both end circles (centre distance
@@ -145,7 +130,8 @@ inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
   const double d2 = dx * dx + dy * dy;
   if (d2 > 16.0) return {word, 0.0, 0.0, 0.0, false};
   const double d = std::sqrt(d2);
-  const double h = std::sqrt(std::fmax(0.0, 4.0 - 0.25 * d2));
+  const double h2 = 4.0 - 0.25 * d2;
+  const double h = std::sqrt(h2 > 0.0 ? h2 : 0.0);
   // Unit normal to the centre line; when the circles coincide any direction will do.
   double nx = 0.0, ny = 1.0;
   if (d > 0.0) {
@@ -163,14 +149,14 @@ inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
     double psi1, psi2;
     WordSolution s{word, 0.0, 0.0, 0.0, true};
     if (outer > 0) {
-      psi1 = std::atan2(v1x, -v1y);
-      psi2 = std::atan2(-v2x, v2y);  // middle circle is a right circle
+      psi1 = fastAtan2(v1x, -v1y);
+      psi2 = fastAtan2(-v2x, v2y);  // middle circle is a right circle
       s.t = mod2pi(psi1 - a.heading);
       s.p = mod2pi(psi1 - psi2);
       s.q = mod2pi(b.heading - psi2);
     } else {
-      psi1 = std::atan2(-v1x, v1y);
-      psi2 = std::atan2(v2x, -v2y);  // middle circle is a left circle
+      psi1 = fastAtan2(-v1x, v1y);
+      psi2 = fastAtan2(v2x, -v2y);  // middle circle is a left circle
       s.t = mod2pi(a.heading - psi1);
       s.p = mod2pi(psi2 - psi1);
       s.q = mod2pi(psi2 - b.heading);
@@ -181,21 +167,8 @@ inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
 }
 
 inline WordSolution solveWord(DubinsWord word, const UnitPose& a, const UnitPose& b) {
-  switch (word) {
-    case DubinsWord::kLsl:
-      return solveLsl(a, b);
-    case DubinsWord::kRsr:
-      return solveRsr(a, b);
-    case DubinsWord::kLsr:
-      return solveLsr(a, b);
-    case DubinsWord::kRsl:
-      return solveRsl(a, b);
-    case DubinsWord::kRlr:
-      return solveCcc(a, b, -1);
-    case DubinsWord::kLrl:
-      return solveCcc(a, b, 1);
-  }
-  return {word, 0.0, 0.0, 0.0, false};
+  if (static_cast<int>(word) < 4) return solveCsc(word, a, b);
+  return solveCcc(a, b, word == DubinsWord::kLrl ? 1 : -1);
 }
 
 /// Below this distance [turn radii] with equal headings two poses are the same pose: the
@@ -253,74 +226,93 @@ inline std::uint8_t classCandidates(int quadrantAlpha, int quadrantBeta) {
 
 /// Quadrant 0..3 of an angle given its cosine and sine, with [k pi/2, (k+1) pi/2) -> k.
 inline int quadrant(double c, double s) {
-  if (s >= 0.0) return c > 0.0 ? 0 : 1;
-  return c < 0.0 ? 2 : 3;
+  // Branch-free: the quadrant of a random direction is unpredictable.
+  const int lower = s < 0.0;
+  return 2 * lower + (lower ? c >= 0.0 : c <= 0.0);
 }
 
-// Straight length of a CSC word (no trigonometry): the centre distance for LSL/RSR, the
-// inner-tangent length for LSR/RSL; negative when the word does not exist.
-inline double cscStraight(DubinsWord word, const UnitPose& a, const UnitPose& b) {
-  double ax, ay, bx, by;
-  const bool leftFirst = word == DubinsWord::kLsl || word == DubinsWord::kLsr;
-  const bool leftLast = word == DubinsWord::kLsl || word == DubinsWord::kRsl;
-  if (leftFirst) {
-    leftCentre(a, ax, ay);
-  } else {
-    rightCentre(a, ax, ay);
+// Total turn t + q of LSL (left = true) or RSR without atan2: the arcs turn the heading by
+// delta = heading_b - heading_a (mod 2 pi) for LSL, or by 2 pi more when the straight's direction v
+// lies outside the counter-clockwise sweep from heading_a to heading_b (RSR: the mirror). Returns
+// a negative value when v or heading_b is within 1e-9 rad of such a boundary, where rounding
+// decides the winding: the caller then solves the word.
+inline double cscEqualTurn(double ca, double sa, double cb, double sb, double vx, double vy, double delta) {
+  const double xa = ca * vy - sa * vx, ya = ca * vx + sa * vy;  // |v| (sin t, cos t)
+  const double xb = ca * sb - sa * cb, yb = ca * cb + sa * sb;  // (sin delta, cos delta)
+  const double nv = std::fabs(vx) + std::fabs(vy);
+  constexpr double kBand = 1e-9;
+  const double cross = ya * xb - xa * yb;  // |v| sin(delta - t)
+  if ((std::fabs(xa) <= kBand * nv && ya > 0.0) || (std::fabs(xb) <= kBand && yb > 0.0) ||
+      (std::fabs(cross) <= kBand * nv && xa * xb + ya * yb > 0.0)) {
+    return -1.0;
   }
-  if (leftLast) {
-    leftCentre(b, bx, by);
-  } else {
-    rightCentre(b, bx, by);
-  }
-  const double d2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
-  if (leftFirst == leftLast) return std::sqrt(d2);
-  return d2 < 4.0 ? -1.0 : std::sqrt(d2 - 4.0);
+  const bool lowerV = xa < 0.0, lowerB = xb < 0.0;
+  const bool within = lowerV != lowerB ? lowerB : cross >= 0.0;
+  return within ? delta : delta + kTwoPi;
 }
 
-/// Shortest word: classification in the long-distance case, exhaustive otherwise.
-/// Always equal to shortestWordExhaustive (tested on random pairs).
-///
-/// Among the class's candidates a word is only solved (atan2) when a lower bound of its
-/// length can beat the best so far: its straight plus the least its two arcs can sum to,
-/// given that they must turn the heading by Delta = heading_b - heading_a (mod 2 pi): exactly
-/// Delta (+ 2 pi) for LSL, 2 pi - Delta (+ 2 pi) for RSR, at least min(Delta, 2 pi - Delta) for
-/// LSR and RSL. The bound is compared with a margin, so pruning never changes the result.
 inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double d2 = dx * dx + dy * dy;
   if (d2 <= 16.0) return shortestWordExhaustive(a, b);
-  // cos/sin of alpha = heading_a - phi without atan2 (the factor 1/d does not change signs).
-  const int qa = quadrant(a.cosHeading * dx + a.sinHeading * dy, a.sinHeading * dx - a.cosHeading * dy);
-  const int qb = quadrant(b.cosHeading * dx + b.sinHeading * dy, b.sinHeading * dx - b.cosHeading * dy);
-  const std::uint8_t mask = classCandidates(qa, qb);
-  const double delta = mod2pi(b.heading - a.heading);
-  const double turnBound[4] = {delta, delta > 0.0 ? kTwoPi - delta : 0.0, std::fmin(delta, kTwoPi - delta),
-                               std::fmin(delta, kTwoPi - delta)};
-  double bound[4];
-  int order[4];
-  int n = 0;
-  for (int w = 0; w < 4; ++w) {
-    if ((mask & wordBit(static_cast<DubinsWord>(w))) == 0) continue;
-    const double p = cscStraight(static_cast<DubinsWord>(w), a, b);
-    if (p < 0.0) continue;
-    bound[w] = p + turnBound[w];
-    // Insertion sort by bound: the likeliest winner is solved first.
-    int i = n++;
-    while (i > 0 && bound[order[i - 1]] > bound[w]) {
-      order[i] = order[i - 1];
-      --i;
+  const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
+  const unsigned mask = classCandidates(quadrant(ca * dx + sa * dy, sa * dx - ca * dy),
+                                        quadrant(cb * dx + sb * dy, sb * dx - cb * dy));
+  constexpr double kMargin = 1e-12;
+  constexpr double kNone = 1e300;
+  // Straights of the four CSC words (centre differences, unit radius).
+  const double lslX = dx - sb + sa, lslY = dy + cb - ca;
+  const double rsrX = dx + sb - sa, rsrY = dy - cb + ca;
+  const double lsrX = dx + sb + sa, lsrY = dy - cb - ca;
+  const double rslX = dx - sb - sa, rslY = dy + cb + ca;
+  const double deltaL = mod2pi(b.heading - a.heading);
+  const double deltaR = deltaL > 0.0 ? kTwoPi - deltaL : 0.0;
+  const double turnL = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
+  const double turnR = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
+  double approx[4];
+  approx[0] = (mask & 1u) ? std::sqrt(lslX * lslX + lslY * lslY) + turnL : kNone;
+  approx[1] = (mask & 2u) ? std::sqrt(rsrX * rsrX + rsrY * rsrY) + turnR : kNone;
+  WordSolution solved[4];
+  bool exact[4] = {false, false, false, false};
+  if (((mask & 1u) && turnL < 0.0) || ((mask & 2u) && turnR < 0.0)) {
+    // Within rounding of a winding boundary: solve the words themselves (rare).
+    for (int w = 0; w < 2; ++w) {
+      if ((mask & (1u << w)) == 0) continue;
+      solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
+      exact[w] = true;
+      approx[w] = solved[w].length();
     }
-    order[i] = w;
   }
-  WordSolution best{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
-  for (int i = 0; i < n; ++i) {
-    const int w = order[i];
-    if (best.feasible && bound[w] > best.length() + 1e-12 * (1.0 + best.length())) break;
-    const WordSolution s = solveWord(static_cast<DubinsWord>(w), a, b);
-    if (s.feasible && (!best.feasible || s.length() < best.length())) best = s;
+  double best = approx[0] < approx[1] ? approx[0] : approx[1];
+  // LSR and RSL need their tangent direction; solve them only when the straight plus the least
+  // turning they need can beat the best so far.
+  const double minTurn = deltaL < deltaR ? deltaL : deltaR;
+  const double lsr2 = lsrX * lsrX + lsrY * lsrY - 4.0, rsl2 = rslX * rslX + rslY * rslY - 4.0;
+  const double lbLsr = (mask & 4u) && lsr2 >= 0.0 ? std::sqrt(lsr2) + minTurn : kNone;
+  const double lbRsl = (mask & 8u) && rsl2 >= 0.0 ? std::sqrt(rsl2) + minTurn : kNone;
+  approx[2] = approx[3] = kNone;
+  if (lbLsr <= best + kMargin * (1.0 + best)) {
+    solved[2] = solveCsc(DubinsWord::kLsr, a, b);
+    exact[2] = true;
+    approx[2] = solved[2].length();
+    best = approx[2] < best ? approx[2] : best;
   }
-  return best;
+  if (lbRsl <= best + kMargin * (1.0 + best)) {
+    solved[3] = solveCsc(DubinsWord::kRsl, a, b);
+    exact[3] = true;
+    approx[3] = solved[3].length();
+    best = approx[3] < best ? approx[3] : best;
+  }
+  // Every word within the margin of the best estimate is solved; the shortest exact one wins,
+  // the first in word order on a tie, as in shortestWordExhaustive.
+  const double threshold = best + kMargin * (1.0 + best);
+  WordSolution result{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
+  for (int w = 0; w < 4; ++w) {
+    if (!(approx[w] <= threshold)) continue;
+    if (!exact[w]) solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
+    if (solved[w].feasible && (!result.feasible || solved[w].length() < result.length())) result = solved[w];
+  }
+  return result;
 }
 
 }  // namespace stp::detail
