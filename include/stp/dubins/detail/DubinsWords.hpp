@@ -231,18 +231,19 @@ inline int quadrant(double c, double s) {
   return 2 * lower + (lower ? c >= 0.0 : c <= 0.0);
 }
 
-// Total turn t + q of LSL (left = true) or RSR without atan2: the arcs turn the heading by
-// delta = heading_b - heading_a (mod 2 pi) for LSL, or by 2 pi more when the straight's direction v
-// lies outside the counter-clockwise sweep from heading_a to heading_b (RSR: the mirror). Returns
-// a negative value when v or heading_b is within 1e-9 rad of such a boundary, where rounding
-// decides the winding: the caller then solves the word.
+// Total turn t + q of LSL without atan2 (RSR: call it on the mirror image, y -> -y): the arcs
+// turn the heading by delta = heading_b - heading_a (mod 2 pi), or by 2 pi more when the
+// straight's direction v lies outside the counter-clockwise sweep from heading_a to heading_b.
+// Returns a negative value when v or heading_b is within 1e-9 rad of such a boundary (or v is
+// too short to have a direction), where rounding decides the winding: the caller then solves
+// the word.
 inline double cscEqualTurn(double ca, double sa, double cb, double sb, double vx, double vy, double delta) {
   const double xa = ca * vy - sa * vx, ya = ca * vx + sa * vy;  // |v| (sin t, cos t)
   const double xb = ca * sb - sa * cb, yb = ca * cb + sa * sb;  // (sin delta, cos delta)
   const double nv = std::fabs(vx) + std::fabs(vy);
   constexpr double kBand = 1e-9;
   const double cross = ya * xb - xa * yb;  // |v| sin(delta - t)
-  if ((std::fabs(xa) <= kBand * nv && ya > 0.0) || (std::fabs(xb) <= kBand && yb > 0.0) ||
+  if (nv <= 1e-6 || (std::fabs(xa) <= kBand * nv && ya > 0.0) || (std::fabs(xb) <= kBand && yb > 0.0) ||
       (std::fabs(cross) <= kBand * nv && xa * xb + ya * yb > 0.0)) {
     return -1.0;
   }
@@ -251,13 +252,25 @@ inline double cscEqualTurn(double ca, double sa, double cb, double sb, double vx
   return within ? delta : delta + kTwoPi;
 }
 
+/// Shortest word, always equal to shortestWordExhaustive (tested on random pairs and on the
+/// class boundaries): beyond 4 R only the class's CSC candidates are considered; within 4 R all
+/// six words. The lengths of LSL and RSR come without atan2 (straight + cscEqualTurn); LSR and
+/// RSL are solved only when their straight plus the least turning they need,
+/// min(delta, 2 pi - delta), can beat the best so far; then every word whose estimate is
+/// within a margin of the best is solved exactly and the shortest exact one wins (first in word
+/// order on a tie, as in the exhaustive search). The estimates differ from the exact lengths by
+/// rounding only, far below the margin, so pruning never changes the result.
 inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double d2 = dx * dx + dy * dy;
-  if (d2 <= 16.0) return shortestWordExhaustive(a, b);
+  const bool shortRange = d2 <= 16.0;
+  if (shortRange && coincident(a, b)) return coincidentSolution(a, b);
   const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
-  const unsigned mask = classCandidates(quadrant(ca * dx + sa * dy, sa * dx - ca * dy),
-                                        quadrant(cb * dx + sb * dy, sb * dx - cb * dy));
+  // Within 4 R every word is a candidate (CCC words included, solved below); the same bounds
+  // still spare the atan2 of most CSC words.
+  const unsigned mask = shortRange ? 0xFu
+                                   : classCandidates(quadrant(ca * dx + sa * dy, sa * dx - ca * dy),
+                                                     quadrant(cb * dx + sb * dy, sb * dx - cb * dy));
   constexpr double kMargin = 1e-12;
   constexpr double kNone = 1e300;
   // Straights of the four CSC words (centre differences, unit radius).
@@ -269,11 +282,18 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
   const double deltaR = deltaL > 0.0 ? kTwoPi - deltaL : 0.0;
   const double turnL = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
   const double turnR = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
-  double approx[4];
+  double approx[kDubinsWordCount];
   approx[0] = (mask & 1u) ? std::sqrt(lslX * lslX + lslY * lslY) + turnL : kNone;
   approx[1] = (mask & 2u) ? std::sqrt(rsrX * rsrX + rsrY * rsrY) + turnR : kNone;
-  WordSolution solved[4];
-  bool exact[4] = {false, false, false, false};
+  WordSolution solved[kDubinsWordCount];
+  bool exact[kDubinsWordCount] = {false, false, false, false, true, true};
+  approx[4] = approx[5] = kNone;
+  if (shortRange) {
+    for (int w = 4; w < kDubinsWordCount; ++w) {
+      solved[w] = solveWord(static_cast<DubinsWord>(w), a, b);
+      if (solved[w].feasible) approx[w] = solved[w].length();
+    }
+  }
   if (((mask & 1u) && turnL < 0.0) || ((mask & 2u) && turnR < 0.0)) {
     // Within rounding of a winding boundary: solve the words themselves (rare).
     for (int w = 0; w < 2; ++w) {
@@ -284,6 +304,8 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
     }
   }
   double best = approx[0] < approx[1] ? approx[0] : approx[1];
+  best = approx[4] < best ? approx[4] : best;
+  best = approx[5] < best ? approx[5] : best;
   // LSR and RSL need their tangent direction; solve them only when the straight plus the least
   // turning they need can beat the best so far.
   const double minTurn = deltaL < deltaR ? deltaL : deltaR;
@@ -307,7 +329,7 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
   // the first in word order on a tie, as in shortestWordExhaustive.
   const double threshold = best + kMargin * (1.0 + best);
   WordSolution result{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
-  for (int w = 0; w < 4; ++w) {
+  for (int w = 0; w < kDubinsWordCount; ++w) {
     if (!(approx[w] <= threshold)) continue;
     if (!exact[w]) solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
     if (solved[w].feasible && (!result.feasible || solved[w].length() < result.length())) result = solved[w];
