@@ -236,17 +236,21 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   // theta - sin(theta) <= theta^3 / 6, so this start lies at or right of the root.
   double theta = std::min(kPi, std::cbrt(1.5 * extra) * 1.5 + 1e-3);
   for (int it = 0; it < kSearchMaxIterations; ++it) {
-    const double h = 4.0 * (theta - std::sin(theta)) - extra;
+    double sinTheta, cosTheta;
+    detail::fastSinCos(theta, sinTheta, cosTheta);
+    const double h = 4.0 * (theta - sinTheta) - extra;
     if (h >= 0.0 && h <= kSearchTolerance * std::max(1.0, extra)) break;
-    const double slope = 4.0 * (1.0 - std::cos(theta));
+    const double slope = 4.0 * (1.0 - cosTheta);
     if (!(slope > 0.0)) return false;
     const double next = theta - h / slope;
     if (!(next > 0.0 && next <= kPi) || next == theta) break;
     theta = next;
   }
-  const double gain = 4.0 * (theta - std::sin(theta));
+  double sinTheta, cosTheta;
+  detail::fastSinCos(theta, sinTheta, cosTheta);
+  const double gain = 4.0 * (theta - sinTheta);
   if (!(gain >= extra) || gain > extra + kSearchTolerance * std::max(1.0, extra) + 1e-12) return false;
-  const double chord = 4.0 * std::sin(theta);
+  const double chord = 4.0 * sinTheta;
   if (chord > w.p) return false;
   constexpr int side = 1;  // the detour's first arc turns left
   plan.count = 0;
