@@ -100,6 +100,30 @@ TEST(BandCertifier, UnknownValuesAreNeverCertified) {
   EXPECT_FALSE(certifier.isInside(g.cellCentreX(20), g.cellCentreY(20), 200.0));
 }
 
+/// A path that clips, between its samples, only the corner of a bilinear patch whose far corner
+/// (the patch's (c + 1, r + 1) value) is unknown. The patch's gradient bound must be "none":
+/// std::max(finite, NaN) returns the finite value, and a bound built that way let such a path
+/// through (found by a planned path that the 0.25 m audit refused and the 1 m audit missed).
+TEST(BandCertifier, ClippingThePatchOfAnUnknownFarCornerIsNotCertified) {
+  const GridGeometry g = testGrid(10.0, 12);
+  FloatGrid lower(g, 0.0f);
+  const FloatGrid upper(g, 100.0f);
+  lower(5, 5) = std::numeric_limits<float>::quiet_NaN();  // centre (55, 65)
+  const BandCertifier certifier(lower, upper);
+  // Patch (4, 4) spans x in [45, 55], y in [65, 75]; its corner (45, 75) is known, its far corner
+  // (55, 65) is not. The 45 deg line y = x + 29.7 is inside that patch only for x in [45, 45.3]
+  // and nowhere else near the unknown value.
+  const StraightPath clip{{25.3, 55.0, 50.0}, kPi / 4.0, 57.0, 0.0};  // no sample lands in the clip
+  ASSERT_FALSE(sampleBilinear(lower, 45.15, 74.85).has_value());
+  ASSERT_TRUE(sampleBilinear(lower, 44.9, 74.6).has_value());
+  EXPECT_EQ(bruteForceMinMargin(clip, lower, upper, 0.01), -std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(certifier.certify(clip, 0.0).safe);
+  // The same line 1 m further north-west stays clear of every patch that touches the unknown value.
+  const StraightPath clear{{25.3 - 0.7071, 55.0 + 0.7071, 50.0}, kPi / 4.0, 57.0, 0.0};
+  EXPECT_GT(bruteForceMinMargin(clear, lower, upper, 0.01), 0.0);
+  EXPECT_TRUE(certifier.certify(clear, 0.0).safe);
+}
+
 TEST(BandCertifier, LeavingTheMapIsNotCertified) {
   const GridGeometry g = testGrid();
   const FloatGrid lower(g, 100.0f);

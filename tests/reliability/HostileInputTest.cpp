@@ -135,7 +135,8 @@ TEST(HostileInput, NodataIslandInAValleyIsFlownAroundNeverOver) {
     ASSERT_NE(result.status, PlanStatus::kRejectedByAudit) << result.diagnostics.message;
     if (!result.solved()) continue;
     ++solved;
-    EXPECT_TRUE(auditFlightPath(result.path, start, result.goal, *map, kLimits, 0.25).passed);
+    const AuditReport fine = auditFlightPath(result.path, start, result.goal, *map, kLimits, 0.25);
+    EXPECT_TRUE(fine.passed) << (fine.violations.empty() ? std::string() : fine.violations.front());
     // Every point of the path is inside the band, whose floor is unknown within d_min of the
     // island; the bilinear support of a point reaches g / sqrt(2) beyond its nearest corner.
     const double keepOut = p.minClearance - map->geometry().cellSize() * std::sqrt(2.0);

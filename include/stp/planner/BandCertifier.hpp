@@ -222,6 +222,13 @@ class BandCertifier {
         const double d10 = layer(c1, r);
         const double d01 = layer(c, r1);
         const double d11 = layer(c1, r1);
+        // A patch with an unknown corner has no bound. Tested explicitly: std::max(finite, NaN)
+        // returns the finite value, so a NaN in the second argument vanished from the bound and a
+        // path could clip such a patch between its samples.
+        if (std::isnan(d00) || std::isnan(d10) || std::isnan(d01) || std::isnan(d11)) {
+          bounds(c, r) = std::numeric_limits<float>::quiet_NaN();
+          continue;
+        }
         const double ax = std::max(std::abs(d10 - d00), std::abs(d11 - d01)) * inverse;
         const double ay = std::max(std::abs(d01 - d00), std::abs(d11 - d10)) * inverse;
         // Rounded up to float so the stored bound never falls below the true one.
@@ -229,7 +236,7 @@ class BandCertifier {
         float stored = static_cast<float>(norm);
         if (static_cast<double>(stored) < norm)
           stored = std::nextafter(stored, std::numeric_limits<float>::infinity());
-        bounds(c, r) = std::isnan(norm) ? std::numeric_limits<float>::quiet_NaN() : stored;
+        bounds(c, r) = stored;
       }
     }
     return bounds;
