@@ -56,6 +56,7 @@ add_library(safe_terrain_planner
   src/tracking/PathTracker.cpp
   src/planner/PathAudit.cpp
   src/planner/SafePlanner.cpp
+  src/planner/BandCorridor.cpp
   src/ompl/TerrainValidity.cpp
   src/ompl/BandStateSampler.cpp
   src/ompl/CircleGoalRegion.cpp

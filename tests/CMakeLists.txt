@@ -100,8 +100,9 @@ stp_add_test_module(planner
   planner/SafePlannerTest.cpp
   planner/PlannerPropertyTest.cpp
   planner/PathShortcutTest.cpp
+  planner/BandCorridorTest.cpp
 )
-# PathShortcutTest reaches the private src/planner/PathShortcut.hpp.
+# PathShortcutTest and BandCorridorTest reach private headers of src/planner.
 target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 stp_add_test_module(path path/FlightPathTest.cpp)

@@ -1,5 +1,6 @@
 #include "stp/ompl/BandStateSampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "stp/Heading.hpp"
@@ -17,10 +18,38 @@ BandCells::BandCells(std::shared_ptr<const TerrainBand> band) : band_(std::move(
 }
 
 BandStateSampler::BandStateSampler(const ompl::base::StateSpace* space,
-                                   std::shared_ptr<const BandCells> cells, std::uint64_t seed)
-    : ompl::base::StateSampler(space), cells_(std::move(cells)), engine_(seed) {
+                                   std::shared_ptr<const BandCells> cells, std::uint64_t seed,
+                                   std::shared_ptr<const SamplerGuide> guide)
+    : ompl::base::StateSampler(space), cells_(std::move(cells)), guide_(std::move(guide)), engine_(seed) {
   if (cells_->empty())
     throw InvalidArgumentError("BandStateSampler: the map has no cell where the band exists");
+  if (guide_ && guide_->states.empty()) guide_.reset();
+  if (guide_ && (!(guide_->share >= 0.0 && guide_->share <= 1.0) || !(guide_->spread > 0.0) ||
+                 !(guide_->headingSpread >= 0.0))) {
+    throw InvalidArgumentError("BandStateSampler: guide share must be in [0, 1], its spreads positive");
+  }
+}
+
+bool BandStateSampler::fillNearGuide(ompl::base::State* state) {
+  const std::vector<DubinsState>& states = guide_->states;
+  const auto pick = static_cast<std::size_t>(unit_(engine_) * static_cast<double>(states.size()));
+  const DubinsState& g = states[std::min(pick, states.size() - 1)];
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double x = g.x + guide_->spread * normal(engine_);
+  const double y = g.y + guide_->spread * normal(engine_);
+  const SafetyMap& map = cells_->band().map();
+  const auto lo = map.tryMinSurface(x, y);
+  const auto hi = map.tryMaxSurface(x, y);
+  if (!lo || !hi || !(*hi > *lo)) return false;
+  // About the guide's altitude, a quarter of the band's depth either way, strictly inside.
+  const double depth = *hi - *lo;
+  const double t = std::clamp((g.z + 0.25 * depth * normal(engine_) - *lo) / depth, 0.01, 0.99);
+  auto* s = state->as<DubinsAirplaneStateSpace::StateType>();
+  s->setX(x);
+  s->setY(y);
+  s->setZ(*lo + t * depth);
+  s->setHeading(g.heading + guide_->headingSpread * normal(engine_));
+  return true;
 }
 
 bool BandStateSampler::fillAt(ompl::base::State* state, double x, double y) {
@@ -40,6 +69,7 @@ bool BandStateSampler::fillAt(ompl::base::State* state, double x, double y) {
 }
 
 void BandStateSampler::sampleUniform(ompl::base::State* state) {
+  if (guide_ && unit_(engine_) < guide_->share && fillNearGuide(state)) return;
   const GridGeometry& g = cells_->band().map().geometry();
   const auto& cells = cells_->cells();
   for (int attempt = 0; attempt < 64; ++attempt) {

@@ -16,6 +16,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "BandCorridor.hpp"
+#include "CorridorWalk.hpp"
 #include "PathShortcut.hpp"
 #include "SeededPlanner.hpp"
 #include "SeededRRTConnect.hpp"
@@ -36,6 +38,22 @@ namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
 constexpr double kCentreTolerance = 1e-6;  // [m] a loiter centre must be a cell centre
+// The corridor that guides the first-path search is found on blocks of half a turn radius: fine
+// enough for the valleys a loiter circle fits in, coarse enough to search in a millisecond.
+constexpr double kCorridorBlockTurnRadii = 0.5;
+// The corridor's altitude profile uses this share of the climb and descent gradients: the walk
+// flies chords between block centres, shorter than the 8-connected corridor (by up to 8 %) and so
+// steeper, and a chord steeper than the limit needs a detour that rarely fits in a valley.
+constexpr double kCorridorGradientShare = 0.8;
+// The walk's shortest hop [turn radii]: a hop to a state a few blocks ahead but off the current
+// heading needs a loop, so short hops mostly fail and cost a motion check each.
+constexpr double kCorridorMinHopTurnRadii = 4.0;
+// Motion checks the corridor walk may spend before RRT-Connect takes over.
+constexpr std::size_t kCorridorChecks = 400;
+// Share of RRT-Connect's samples drawn about the corridor when the walk did not get through: a
+// misleading corridor (one the aircraft cannot fly, e.g. a descent by switchbacks) must leave
+// most of the sampling uniform.
+constexpr double kGuidedSampleShare = 0.25;
 
 std::string metres(double v, int precision = 1) {
   std::ostringstream out;
@@ -73,11 +91,13 @@ class SafePlanner::Impl {
   std::shared_ptr<const TerrainBand> band_;
   std::shared_ptr<const BandCells> cells_;
   PositionBox box_;
+  detail::CoarseBand coarse_;
 
  public:
   Impl(std::shared_ptr<const SafetyMap> map, const DubinsAirplaneLimits& limits, PlannerOptions options)
       : band_(std::make_shared<TerrainBand>(std::move(map))),
         cells_(std::make_shared<BandCells>(band_)),
+        coarse_(band_->map(), kCorridorBlockTurnRadii * limits.turnRadius),
         airplane_(limits),
         options_(std::move(options)) {
     validateOptions(options_);
@@ -239,20 +259,25 @@ class SafePlanner::Impl {
     return {b.minX, b.maxX, b.minY, b.maxY, lo - 1.0, hi + 1.0};
   }
 
+  /// The goal circle's discrete states that are inside the band.
+  static std::vector<ob::ScopedState<DubinsAirplaneStateSpace>> validGoalStates(
+      const ob::SpaceInformation& si, const CircleGoalRegion& goal) {
+    std::vector<ob::ScopedState<DubinsAirplaneStateSpace>> goals;
+    for (const DubinsState& g : goal.discreteStates()) {
+      ob::ScopedState<DubinsAirplaneStateSpace> state(si.getStateSpace());
+      state->set(g);
+      if (si.isValid(state.get())) goals.push_back(state);
+    }
+    return goals;
+  }
+
   /// Tries the direct Dubins airplane paths from the start states to the goal circle's states,
   /// shortest first, and adds the first safe one to `pdef` as its solution. Tree planners grow
   /// hundreds of states even where a direct path is safe; a few certified motions answer open
   /// terrain in about a millisecond.
   static bool connectDirectly(const ob::SpaceInformation& si, ob::ProblemDefinition& pdef,
-                              const CircleGoalRegion& goal) {
+                              const std::vector<const ob::State*>& goals) {
     constexpr std::size_t kAttempts = 8;
-    const auto space = si.getStateSpace();
-    std::vector<ob::ScopedState<DubinsAirplaneStateSpace>> goals;
-    for (const DubinsState& g : goal.discreteStates()) {
-      ob::ScopedState<DubinsAirplaneStateSpace> state(space);
-      state->set(g);
-      if (si.isValid(state.get())) goals.push_back(state);
-    }
     struct Candidate {
       double length;
       unsigned start;
@@ -261,7 +286,7 @@ class SafePlanner::Impl {
     std::vector<Candidate> candidates;
     for (unsigned i = 0; i < pdef.getStartStateCount(); ++i) {
       for (std::size_t j = 0; j < goals.size(); ++j) {
-        candidates.push_back({si.distance(pdef.getStartState(i), goals[j].get()), i, j});
+        candidates.push_back({si.distance(pdef.getStartState(i), goals[j]), i, j});
       }
     }
     const std::size_t attempts = std::min(kAttempts, candidates.size());
@@ -273,13 +298,28 @@ class SafePlanner::Impl {
         });
     for (std::size_t k = 0; k < attempts; ++k) {
       const ob::State* from = pdef.getStartState(candidates[k].start);
-      const ob::State* to = goals[candidates[k].goal].get();
+      const ob::State* to = goals[candidates[k].goal];
       if (!si.checkMotion(from, to)) continue;
       auto path = std::make_shared<og::PathGeometric>(pdef.getSpaceInformation(), from, to);
       pdef.addSolutionPath(path, false, 0.0, "direct");
       return true;
     }
     return false;
+  }
+
+  /// A corridor from the start to the goal loiter through the band (BandCorridor.hpp) as a
+  /// sampler guide, or null when the coarse search finds none.
+  std::shared_ptr<const SamplerGuide> corridorGuide(const DubinsState& from, const Loiter& goal) const {
+    const DubinsState to{goal.centreX, goal.centreY, goal.altitude, 0.0};
+    const auto corridor = detail::findCorridor(
+        coarse_, from, to, kCorridorGradientShare * std::tan(airplane_.limits().maxClimbAngle),
+        kCorridorGradientShare * std::tan(airplane_.limits().maxDescentAngle));
+    if (!corridor) return nullptr;
+    auto guide = std::make_shared<SamplerGuide>();
+    guide->states = *corridor;
+    guide->share = kGuidedSampleShare;
+    guide->spread = coarse_.blockSize();
+    return guide;
   }
 
   /// Joins the solution's waypoints with the space's Dubins airplane paths.
@@ -313,11 +353,13 @@ class SafePlanner::Impl {
     auto space =
         std::make_shared<DubinsAirplaneStateSpace>(airplane_.limits(), box_, options_.mediumAltitude);
     space->setLongestValidSegmentLength(map().geometry().cellSize());
-    std::uint64_t samplerSeed = detail::splitMix64(options_.seed);
+    // Samplers draw from the band, near the guide while one is set (the first-path phase).
+    auto samplerSeed = std::make_shared<std::uint64_t>(detail::splitMix64(options_.seed));
+    auto guide = std::make_shared<std::shared_ptr<const SamplerGuide>>();
     auto cells = cells_;
-    space->setStateSamplerAllocator([cells, samplerSeed](const ob::StateSpace* s) mutable {
-      samplerSeed = detail::splitMix64(samplerSeed);
-      return std::make_shared<BandStateSampler>(s, cells, samplerSeed);
+    space->setStateSamplerAllocator([cells, samplerSeed, guide](const ob::StateSpace* s) {
+      *samplerSeed = detail::splitMix64(*samplerSeed);
+      return std::make_shared<BandStateSampler>(s, cells, *samplerSeed, *guide);
     });
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker(std::make_shared<TerrainValidityChecker>(si, band_));
@@ -398,10 +440,35 @@ class SafePlanner::Impl {
     // Its iterations are the evaluations of the termination condition (once per loop), so that
     // an iteration budget is exact and a seed reproduces the query.
     std::shared_ptr<detail::SeededRRTConnect> connect;
-    const bool tryDirect = name == "rrtstar" || name == "rrtconnect";
-    if (tryDirect && connectDirectly(*si, *problem, *goalRegion)) {
-      healthy = consider(*problem->getSolutionPath()->as<og::PathGeometric>());
-    } else if (name != "rrtstar-unseeded") {
+    bool found = false;
+    if (name == "rrtstar" || name == "rrtconnect") {
+      const auto goalStates = validGoalStates(*si, *goalRegion);
+      std::vector<const ob::State*> goals;
+      for (const auto& g : goalStates) goals.push_back(g.get());
+      found = connectDirectly(*si, *problem, goals);
+      if (!found) {
+        // Then along a coarse corridor through the band: a few dozen certified hops where the
+        // corridor is flyable; its states guide RRT-Connect's samples where it is not.
+        *guide = corridorGuide(startStates.front(), goal);
+        if (*guide) {
+          const double turnRadius = airplane_.limits().turnRadius;
+          const auto minStride = static_cast<std::ptrdiff_t>(
+              std::ceil(kCorridorMinHopTurnRadii * turnRadius / coarse_.blockSize()));
+          std::vector<const ob::State*> starts;
+          for (unsigned i = 0; i < problem->getStartStateCount(); ++i)
+            starts.push_back(problem->getStartState(i));
+          auto walked = std::make_shared<og::PathGeometric>(detail::walkCorridor(
+              si, starts, (*guide)->states, goals, 2.0 * turnRadius, minStride, kCorridorChecks, outOfTime));
+          if (walked->getStateCount() >= 2) {
+            problem->addSolutionPath(walked, false, 0.0, "corridor");
+            detail::shortcutVertices(*walked, *si, outOfTime);
+            found = true;
+          }
+        }
+      }
+      if (found) healthy = consider(*problem->getSolutionPath()->as<og::PathGeometric>());
+    }
+    if (!found && name != "rrtstar-unseeded") {
       ob::PlannerPtr planner;
       if (name == "rrt") {
         auto rrt = std::make_shared<detail::SeededPlanner<og::RRT>>(si, seed, slope);
@@ -428,6 +495,8 @@ class SafePlanner::Impl {
         healthy = consider(*problem->getSolutionPath()->as<og::PathGeometric>());
       }
     }
+
+    guide->reset();  // RRT* samples uniformly: its refinement must see the whole band
 
     // Phase 2: RRT* refines (from phase 1's tree and path, if any) until the budget ends.
     const bool refine = name == "rrtstar" || name == "rrtstar-unseeded";

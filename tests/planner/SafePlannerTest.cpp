@@ -26,22 +26,34 @@ std::shared_ptr<const SafetyMap> flatMap() {
   return map;
 }
 
-/// An L-shaped valley 400 m wide whose 45 deg walls rise 600 m to a plateau.
+/// Ground of an L-shaped valley 400 m wide whose 45 deg walls rise 600 m to a plateau: the channel
+/// is x in [300, 700] (south-north leg) for y in [300, 3700], and y in [300, 700] (west-east leg)
+/// for x in [300, 3700].
+double lValleyGround(double x, double y) {
+  const double dVertical = std::max({300.0 - x, x - 700.0, 300.0 - y, y - 3700.0, 0.0});
+  const double dHorizontal = std::max({300.0 - y, y - 700.0, 300.0 - x, x - 3700.0, 0.0});
+  return 1000.0 + std::min(600.0, std::min(dVertical, dHorizontal));
+}
+
 std::shared_ptr<const SafetyMap> lValleyMap() {
   const GridGeometry g(0.0, 4000.0, 10.0, 400, 400);
   FloatGrid heights(g);
   for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
     for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
-      const double x = g.cellCentreX(c);
-      const double y = g.cellCentreY(r);
-      // Channel: x in [300, 700] (south-north leg) for y in [300, 3700], and y in [300, 700]
-      // (west-east leg) for x in [300, 3700].
-      const double dVertical = std::max({300.0 - x, x - 700.0, 300.0 - y, y - 3700.0, 0.0});
-      const double dHorizontal = std::max({300.0 - y, y - 700.0, 300.0 - x, x - 3700.0, 0.0});
-      heights(c, r) = static_cast<float>(1000.0 + std::min(600.0, std::min(dVertical, dHorizontal)));
+      heights(c, r) = static_cast<float>(lValleyGround(g.cellCentreX(c), g.cellCentreY(r)));
     }
   }
   return std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), SurfaceParameters{});
+}
+
+/// The path follows the valley round its corner: it never flies over the plateau (the straight
+/// line to the goal crosses 2.5 km of it), though it may ride up the walls where the band allows.
+void expectInTheLValley(const PlanResult& result) {
+  for (double s = 0.0; s <= result.length; s += 5.0) {
+    const DubinsState p = result.path.stateAt(s);
+    ASSERT_LT(lValleyGround(p.x, p.y), 1600.0)
+        << "at s = " << s << " the path is over the plateau at (" << p.x << ", " << p.y << ")";
+  }
 }
 
 PlanBudget iterationBudget(std::size_t iterations, double seconds = 20.0) {
@@ -76,9 +88,10 @@ TEST(SafePlanner, FlatGroundPathIsCloseToTheDirectDubinsBound) {
 }
 
 TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
-  // No direct path through the valley: the trees, and so the seed, decide the path.
+  // No direct path through the valley: the trees, and so the seed, decide the path (RRT* from
+  // scratch: the default's first path follows the valley's corridor without random numbers).
   const auto map = lValleyMap();
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", 42});
+  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar-unseeded", 42});
   const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kClockwise);
   const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kClockwise);
   const PlanResult a = planner.plan(start, goal, iterationBudget(2500));
@@ -97,8 +110,8 @@ TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
     EXPECT_EQ(x.curvature, y.curvature);
     EXPECT_EQ(x.flightPathAngle, y.flightPathAngle);
   }
-  const PlanResult c =
-      SafePlanner(map, kLimits, PlannerOptions{"rrtstar", 43}).plan(start, goal, iterationBudget(2500));
+  const PlanResult c = SafePlanner(map, kLimits, PlannerOptions{"rrtstar-unseeded", 43})
+                           .plan(start, goal, iterationBudget(2500));
   ASSERT_EQ(c.status, PlanStatus::kSolved);
   EXPECT_NE(a.length, c.length);
 }
@@ -130,12 +143,7 @@ TEST(SafePlanner, ValleyForcesTheDetourAndThePathStaysInIt) {
   ASSERT_EQ(result.status, PlanStatus::kSolved) << result.diagnostics.message;
   // The straight line is 4.1 km; the valley route via the corner is about 5.8 km.
   EXPECT_GT(result.length, 5000.0);
-  for (double s = 0.0; s <= result.length; s += 5.0) {
-    const DubinsState p = result.path.stateAt(s);
-    const bool inChannel = (p.x >= 250.0 && p.x <= 750.0) || (p.y >= 250.0 && p.y <= 750.0);
-    ASSERT_TRUE(inChannel) << "at s = " << s << " the path is over the plateau at (" << p.x << ", " << p.y
-                           << ")";
-  }
+  expectInTheLValley(result);
 }
 
 TEST(SafePlanner, UnsafeStartAndGoalAreStatusesNotExceptions) {
@@ -275,6 +283,24 @@ TEST(SafePlanner, EveryPlannerSolvesTheValleyAndRepeatsItself) {
       EXPECT_EQ(a.path.segments()[i].length, b.path.segments()[i].length) << name;
     }
   }
+}
+
+/// Where the coarse corridor through the band is flyable, the first path is a few certified hops
+/// along it: no tree is grown, no random number is drawn, and the path stays in the valley.
+TEST(SafePlanner, FirstPathFollowsTheValleyCorridorWithoutATree) {
+  const auto map = lValleyMap();
+  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtconnect", 3});
+  const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
+  const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
+  const PlanResult result = planner.plan(start, goal, iterationBudget(6000, 60.0));
+  ASSERT_EQ(result.status, PlanStatus::kSolved) << result.diagnostics.message;
+  EXPECT_EQ(result.iterations, 0u);
+  EXPECT_EQ(result.diagnostics.treeStates, 0u);
+  EXPECT_TRUE(auditFlightPath(result.path, start, result.goal, *map, kLimits, 0.5).passed);
+  expectInTheLValley(result);
+  // Another seed, the same corridor walk: the same path.
+  const SafePlanner other(map, kLimits, PlannerOptions{"rrtconnect", 4});
+  EXPECT_EQ(other.plan(start, goal, iterationBudget(6000, 60.0)).length, result.length);
 }
 
 /// The default planner's first path is RRT-Connect's (same seed), and RRT* only shortens it.
