@@ -13,19 +13,23 @@
 #include <memory>
 #include <vector>
 
+#include "ShortestPairs.hpp"
 #include "stp/dubins/DubinsState.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 
 namespace stp::detail {
 
 /// Hops along the corridor's states (position, altitude, heading of travel) from one of `starts`
-/// to one of `goals`: from each reached state, the goal states are tried first (shortest motion
-/// first), then the farthest corridor state that one certified motion reaches, found by doubling
-/// the hop and then halving the interval between the last hop that was certified and the first
-/// that was not (validity is not monotone along a corridor, so this finds a far hop, not always
-/// the farthest). Every motion of the result passed `si.checkMotion` in the direction it is
-/// flown. Returns the states of the path (start and goal included), or an empty vector when a hop
-/// of even one corridor state fails, after `maxChecks` motion checks, or when `stop()` is true.
+/// to one of `goals`. From each reached state (the first hop leaves from the start state closest
+/// to its target) it hops to a far corridor state that one certified motion reaches: hops of
+/// `minStride`, 2 `minStride`, 4 `minStride`, ... states until one is certified and a longer one
+/// is not, then halving the gap between the two (validity is not monotone along a corridor, so
+/// this finds a far hop, not always the farthest). Corridor states within `endClearance` of the
+/// corridor's ends are skipped. The goal circle is tried (the 4 shortest motions to it) when
+/// every hop tried reached the corridor's end, and from the corridor's last state. Every motion
+/// of the result passed `si.checkMotion` in the direction it is flown. Returns the path's states
+/// (start and goal included), or an empty path when no corridor state ahead is reachable, the
+/// goal cannot be joined from the last one, after `maxChecks` motion checks, or once `stop()`.
 template <typename Stop>
 ompl::geometric::PathGeometric walkCorridor(const ompl::base::SpaceInformationPtr& si,
                                             const std::vector<const ompl::base::State*>& starts,
@@ -58,16 +62,7 @@ ompl::geometric::PathGeometric walkCorridor(const ompl::base::SpaceInformationPt
   };
   // The start circle state closest (by flown length) to a target.
   auto bestStart = [&](const ompl::base::State* target) {
-    const ompl::base::State* best = starts.front();
-    double bestLength = si->distance(best, target);
-    for (const ompl::base::State* s : starts) {
-      const double d = si->distance(s, target);
-      if (d < bestLength) {
-        best = s;
-        bestLength = d;
-      }
-    }
-    return best;
+    return starts[shortestPairs(*si, starts, {target}, 1).front().from];
   };
   std::vector<const ompl::base::State*> flown;
   const ompl::base::State* current = nullptr;  // null: still on the start circle
@@ -84,14 +79,9 @@ ompl::geometric::PathGeometric walkCorridor(const ompl::base::SpaceInformationPt
   constexpr std::size_t kGoalTries = 4;
   auto joinGoal = [&]() {
     if (current == nullptr) return false;
-    std::vector<std::pair<double, const ompl::base::State*>> byLength;
-    for (const ompl::base::State* g : goals) byLength.push_back({si->distance(current, g), g});
-    const std::size_t tries = std::min(kGoalTries, byLength.size());
-    std::partial_sort(byLength.begin(), byLength.begin() + static_cast<std::ptrdiff_t>(tries), byLength.end(),
-                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (std::size_t k = 0; k < tries; ++k) {
-      if (certified(current, byLength[k].second)) {
-        flown.push_back(byLength[k].second);
+    for (const PairLength& pair : shortestPairs(*si, {current}, goals, kGoalTries)) {
+      if (certified(current, goals[pair.to])) {
+        flown.push_back(goals[pair.to]);
         for (const ompl::base::State* s : flown) path.append(s);
         return true;
       }

@@ -22,19 +22,21 @@ class Auditor {
     if (report_.violations.size() < kMaxReportedViolations) report_.violations.push_back(what);
   }
 
-  /// One band check at (x, y, z); `where` names the place for the report.
-  void checkBand(const DubinsState& s, const std::string& where) {
+  /// One band check at (x, y, z); `where()` names the place for the report (called only for a
+  /// violation: formatting a label per sample cost more than the check itself).
+  template <typename Where>
+  void checkBand(const DubinsState& s, const Where& where) {
     ++report_.samples;
     const auto lower = map_.tryMinSurface(s.x, s.y);
     const auto upper = map_.tryMaxSurface(s.x, s.y);
     if (!lower || !upper) {
-      violation(where + ": off the map or over unknown terrain at " + point(s));
+      violation(where() + ": off the map or over unknown terrain at " + point(s));
       return;
     }
     report_.minLowerMargin = std::min(report_.minLowerMargin, s.z - *lower);
     report_.minUpperMargin = std::min(report_.minUpperMargin, *upper - s.z);
-    if (!(s.z > *lower)) violation(where + ": below D- (" + number(*lower) + " m) at " + point(s));
-    if (!(s.z < *upper)) violation(where + ": above D+ (" + number(*upper) + " m) at " + point(s));
+    if (!(s.z > *lower)) violation(where() + ": below D- (" + number(*lower) + " m) at " + point(s));
+    if (!(s.z < *upper)) violation(where() + ": above D+ (" + number(*upper) + " m) at " + point(s));
   }
 
   void checkOnLoiter(const DubinsState& s, const Loiter& loiter, const std::string& which) {
@@ -59,7 +61,7 @@ class Auditor {
     for (std::size_t i = 0; i < std::max<std::size_t>(n, 8); ++i) {
       checkBand(
           loiter.stateAt(kTwoPi * static_cast<double>(i) / static_cast<double>(std::max<std::size_t>(n, 8))),
-          which + " loiter");
+          [&] { return which + " loiter"; });
     }
   }
 
@@ -125,10 +127,11 @@ AuditReport auditPath(const FlightPath& path, const Loiter* startLoiter, const D
     const auto n = static_cast<std::size_t>(std::ceil(seg.length / spacing));
     for (std::size_t k = 0; k <= n; ++k) {
       const double s = n == 0 ? 0.0 : seg.length * static_cast<double>(k) / static_cast<double>(n);
-      audit.checkBand(seg.stateAt(s), where + " at " + Auditor::number(path.segmentStart(i) + s) + " m");
+      audit.checkBand(seg.stateAt(s),
+                      [&] { return where + " at " + Auditor::number(path.segmentStart(i) + s) + " m"; });
     }
   }
-  if (segments.empty()) audit.checkBand(path.startState(), "the start state");
+  if (segments.empty()) audit.checkBand(path.startState(), [] { return std::string("the start state"); });
 
   if (startLoiter != nullptr) {
     audit.checkOnLoiter(path.startState(), *startLoiter, "start");

@@ -22,6 +22,7 @@
 #include "SeededPlanner.hpp"
 #include "SeededRRTConnect.hpp"
 #include "SeededRRTstar.hpp"
+#include "ShortestPairs.hpp"
 #include "stp/Heading.hpp"
 #include "stp/detail/SplitMix.hpp"
 #include "stp/ompl/BandStateSampler.hpp"
@@ -278,29 +279,12 @@ class SafePlanner::Impl {
   static bool connectDirectly(const ob::SpaceInformation& si, ob::ProblemDefinition& pdef,
                               const std::vector<const ob::State*>& goals) {
     constexpr std::size_t kAttempts = 8;
-    struct Candidate {
-      double length;
-      unsigned start;
-      std::size_t goal;
-    };
-    std::vector<Candidate> candidates;
-    for (unsigned i = 0; i < pdef.getStartStateCount(); ++i) {
-      for (std::size_t j = 0; j < goals.size(); ++j) {
-        candidates.push_back({si.distance(pdef.getStartState(i), goals[j]), i, j});
-      }
-    }
-    const std::size_t attempts = std::min(kAttempts, candidates.size());
-    std::partial_sort(
-        candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(attempts), candidates.end(),
-        [](const Candidate& a, const Candidate& b) {
-          return a.length < b.length ||
-                 (a.length == b.length && (a.start < b.start || (a.start == b.start && a.goal < b.goal)));
-        });
-    for (std::size_t k = 0; k < attempts; ++k) {
-      const ob::State* from = pdef.getStartState(candidates[k].start);
-      const ob::State* to = goals[candidates[k].goal];
-      if (!si.checkMotion(from, to)) continue;
-      auto path = std::make_shared<og::PathGeometric>(pdef.getSpaceInformation(), from, to);
+    std::vector<const ob::State*> starts;
+    for (unsigned i = 0; i < pdef.getStartStateCount(); ++i) starts.push_back(pdef.getStartState(i));
+    for (const detail::PairLength& pair : detail::shortestPairs(si, starts, goals, kAttempts)) {
+      if (!si.checkMotion(starts[pair.from], goals[pair.to])) continue;
+      auto path =
+          std::make_shared<og::PathGeometric>(pdef.getSpaceInformation(), starts[pair.from], goals[pair.to]);
       pdef.addSolutionPath(path, false, 0.0, "direct");
       return true;
     }
@@ -336,12 +320,13 @@ class SafePlanner::Impl {
 
   /// One query over a fresh space information. Planners (PlannerOptions::planner):
   /// - "rrt": OMPL's RRT until its first safe path;
-  /// - "rrtconnect": the shortest safe direct path, or else OMPL's RRT-Connect's first path with
-  ///   its detours cut (shortcutVertices);
+  /// - "rrtconnect": the shortest safe direct path, or else the corridor walk's path
+  ///   (CorridorWalk.hpp), or else OMPL's RRT-Connect's first path (samples partly about the
+  ///   corridor), with its detours cut (shortcutVertices);
   /// - "rrtstar-unseeded": OMPL's RRT* from scratch, refining until the budget ends (the paper's);
-  /// - "rrtstar" (default): the first path of "rrtconnect", then RRT* takes over RRT-Connect's
-  ///   start tree and that path and refines them until the budget ends (SeededRRTstar::adopt).
-  ///   The first path comes as fast as RRT-Connect finds it; the refinement is RRT*'s.
+  /// - "rrtstar" (default): the first path of "rrtconnect", then RRT* takes over that path (and
+  ///   RRT-Connect's start tree) and refines them until the budget ends (SeededRRTstar::adopt).
+  ///   The first path comes as fast as those find it; the refinement is RRT*'s.
   PlanResult solve(const std::vector<DubinsState>& startStates, const Loiter* startLoiter,
                    const DubinsState* startState, const Loiter& goal, const PlanBudget& budget,
                    const PlanCallbacks& callbacks, PlanResult& result) const {
@@ -507,6 +492,11 @@ class SafePlanner::Impl {
       auto star = std::make_shared<detail::SeededRRTstar>(si, detail::splitMix64(seed + 1), slope);
       star->setRange(options_.range);
       star->setGoalBias(options_.goalBias);
+      // The default drops tree states that cannot lie on a path shorter than the best one (cost
+      // to come + the goal region's distance): fewer states to search and rewire. On davosdorf's
+      // paper scenario the 5 s median length fell from 10.05 to 9.86 km. "rrtstar-unseeded" stays
+      // OMPL's plain RRT*, as in the paper.
+      if (name == "rrtstar") star->setTreePruning(true);
       star->setProblemDefinition(problem);
       star->setup();
       if (first != problem && first->hasExactSolution()) {

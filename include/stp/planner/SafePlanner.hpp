@@ -22,10 +22,11 @@ namespace stp {
 struct PlannerOptions {
   /// Which planner (SafePlanner::availablePlanners()):
   /// - "rrtstar" (default): the first safe path is the shortest safe direct Dubins airplane path
-  ///   between the circles' states if there is one, else RRT-Connect's; RRT* then refines it
-  ///   (from RRT-Connect's start tree and that path) until the budget ends. Every path handed
-  ///   out has its detours cut (later states joined directly wherever a certified motion is
-  ///   shorter);
+  ///   between the circles' states if there is one, else a walk of certified hops along a coarse
+  ///   corridor through the band if it gets through, else RRT-Connect's (a quarter of its samples
+  ///   about that corridor); RRT* then refines it (from that path and RRT-Connect's start tree)
+  ///   until the budget ends. Every path handed out has its detours cut (later states joined
+  ///   directly wherever a certified motion is shorter);
   /// - "rrtstar-unseeded": RRT* from scratch, as in the paper (much slower to a first path);
   /// - "rrtconnect": the first safe path of "rrtstar", returned as soon as it is found;
   /// - "rrt": OMPL's RRT, returning its first safe path.
