@@ -50,6 +50,31 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveOnQuadrantBoundaries) {
   EXPECT_EQ(cases, 16 * 16 * 16 * 4);
 }
 
+TEST(DubinsWords, ClassificationEqualsExhaustiveStraightAhead) {
+  // The second pose on the first's heading line (within +-1e-12 R across it, heading within
+  // +-1e-12 rad): alpha and beta sit on a quadrant boundary, where every CSC word degenerates to
+  // the same straight and only rounding tells them apart.
+  std::mt19937_64 rng(20261215);
+  std::uniform_real_distribution<double> pos(-12.0, 12.0), heading(-kPi, kPi), dist(0.5, 30.0);
+  std::uniform_int_distribution<int> offset(-1, 1);
+  int differing = 0, cases = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = pos(rng), y = pos(rng), h = heading(rng), d = dist(rng);
+    const double across = 1e-12 * offset(rng), turn = 1e-12 * offset(rng);
+    const UnitPose a = makeUnitPose(x, y, h);
+    const UnitPose b = makeUnitPose(x + d * std::cos(h) - across * std::sin(h),
+                                    y + d * std::sin(h) + across * std::cos(h), h + turn);
+    const double c = shortestWordClassified(a, b).length();
+    const double e = shortestWordExhaustive(a, b).length();
+    if (c != e) ++differing;
+    worst = std::max(worst, std::fabs(c - e));
+    ++cases;
+  }
+  EXPECT_EQ(differing, 0) << "worst difference " << worst << " R";
+  EXPECT_EQ(cases, 20000);
+}
+
 TEST(DubinsWords, StraightAheadIsTheDistance) {
   const UnitPose a = makeUnitPose(0.0, 0.0, 0.3);
   const UnitPose b = makeUnitPose(10.0 * std::cos(0.3), 10.0 * std::sin(0.3), 0.3);

@@ -267,10 +267,18 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
   if (shortRange && coincident(a, b)) return coincidentSolution(a, b);
   const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
   // Within 4 R every word is a candidate (CCC words included, solved below); the same bounds
-  // still spare the atan2 of most CSC words.
-  const unsigned mask = shortRange ? 0xFu
-                                   : classCandidates(quadrant(ca * dx + sa * dy, sa * dx - ca * dy),
-                                                     quadrant(cb * dx + sb * dy, sb * dx - cb * dy));
+  // still spare the atan2 of most CSC words. d (cos, sin) of alpha and beta:
+  const double alphaC = ca * dx + sa * dy, alphaS = sa * dx - ca * dy;
+  const double betaC = cb * dx + sb * dy, betaS = sb * dx - cb * dy;
+  // Within rounding of a quadrant boundary (e.g. straight ahead, alpha = beta = 0) the words of
+  // both classes degenerate to the same length and only rounding tells them apart: all four CSC
+  // words are candidates then, as in the exhaustive search.
+  constexpr double kQuadrantBand = 1e-9;
+  const double band = kQuadrantBand * kQuadrantBand * d2;
+  const bool onBoundary =
+      alphaC * alphaC <= band || alphaS * alphaS <= band || betaC * betaC <= band || betaS * betaS <= band;
+  const unsigned mask =
+      shortRange || onBoundary ? 0xFu : classCandidates(quadrant(alphaC, alphaS), quadrant(betaC, betaS));
   constexpr double kMargin = 1e-12;
   constexpr double kNone = 1e300;
   // Straights of the four CSC words (centre differences, unit radius).
