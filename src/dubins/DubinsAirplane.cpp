@@ -156,21 +156,20 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     int side;
     DubinsWord word;
   };
-  Family families[2 * detail::kDubinsWordCount];
+  Family families[detail::kDubinsWordCount];
   int n = 0;
   families[n++] = {-firstTurn, primary};
-  // Then words that reverse the intermediate turn (first letter opposite to it), CSC before
-  // CCC, which is where the root lies when the primary family loses its word or wraps
-  // (measured: ~90 % of those pairs); the same-direction words last.
+  // Then the other words that reverse the intermediate turn (first letter opposite to it), CSC
+  // before CCC. A word whose first arc turns the same way as the intermediate turn is no
+  // family: its first circle is the start's, so the turn only shortens that arc and g(phi) is
+  // the word's length plus a multiple of 2 pi, never the target.
   static constexpr DubinsWord kLeftFirst[3] = {DubinsWord::kLsl, DubinsWord::kLsr, DubinsWord::kLrl};
   static constexpr DubinsWord kRightFirst[3] = {DubinsWord::kRsr, DubinsWord::kRsl, DubinsWord::kRlr};
   for (int side : {-firstTurn, firstTurn}) {
-    for (const DubinsWord* group :
-         {side < 0 ? kLeftFirst : kRightFirst, side < 0 ? kRightFirst : kLeftFirst}) {
-      for (int w = 0; w < 3; ++w) {
-        if (side == -firstTurn && group[w] == primary) continue;
-        families[n++] = {side, group[w]};
-      }
+    const DubinsWord* group = side < 0 ? kLeftFirst : kRightFirst;
+    for (int w = 0; w < 3; ++w) {
+      if (side == -firstTurn && group[w] == primary) continue;
+      families[n++] = {side, group[w]};
     }
   }
   auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
