@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -28,6 +29,9 @@ constexpr int kEdgeBisections = 12;
 // from the target is a discontinuity: a slope above 1e3 would be needed otherwise.
 constexpr double kJumpWidth = 1e-4;
 constexpr double kJumpGap = 0.1;
+// The same for CSC words, whose slope is known (see refineBracket): two wraps of an arc within
+// this width [rad] would be needed to hide a root.
+constexpr double kCscJumpWidth = 0.05;
 // The refined horizontal length may exceed L* by this much relative (never fall short: the
 // angle limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R) and
 // far below the 1e-9 the length is tested to.
@@ -97,18 +101,40 @@ FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, Dubin
   return {phi + w.length(), w.feasible, w};
 }
 
-// Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends
-// (Illinois false position). Succeeds when the end with f >= 0 is within kSearchTolerance of
-// the target; fails on a jump of g (an arc wrapping through a whole turn) or infeasibility.
+// dg/dphi of a CSC family (the word's first arc turns against the intermediate turn): the
+// word's first circle centre moves at speed 2 along the heading, which gives
+// g' = 2 (1 - cos t) with t the word's first arc (so g never decreases between the wraps of an
+// arc). Negative for CCC words, whose slope is not used.
+double familySlope(const FamilyValue& v) {
+  if (static_cast<int>(v.word.word) >= 4 || !v.feasible) return -1.0;
+  double s, c;
+  detail::fastSinCos(v.word.t, s, c);
+  return 2.0 * (1.0 - c);
+}
+
+// Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends:
+// safeguarded Newton with the analytic slope for CSC families (aimed half a tolerance above the
+// target, so that it lands inside the accepted band), Illinois false position otherwise or when
+// a Newton step would leave the bracket. Succeeds when the end with f >= 0 is within
+// kSearchTolerance of the target; fails on a jump of g (an arc wrapping through a whole turn)
+// or infeasibility.
 bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double target, double lo,
-                   double flo, double hi, double fhi, double& phiOut, WordSolution& wordOut) {
+                   double flo, double hi, const FamilyValue& vhi, double& phiOut, WordSolution& wordOut) {
   FamilyValue best{0.0, false, {}};
   double bestPhi = 0.0;
   const double tolerance = kSearchTolerance * std::max(1.0, target);
+  double fhi = vhi.g - target;
+  double slopeHi = familySlope(vhi);
+  const bool csc = static_cast<int>(word) < 4;
   // (lo, flo) is the older end, (hi, fhi) the newest point; their f have opposite signs.
   for (int it = 0; it < kSearchMaxIterations; ++it) {
-    double mid = (lo * fhi - hi * flo) / (fhi - flo);
-    if (!(mid > std::min(lo, hi) && mid < std::max(lo, hi))) mid = 0.5 * (lo + hi);
+    const double left = std::min(lo, hi), right = std::max(lo, hi);
+    double mid = slopeHi > 0.0 ? hi - (fhi - 0.5 * tolerance) / slopeHi : lo;
+    const bool newton = mid > left && mid < right;
+    if (!newton) {
+      mid = (lo * fhi - hi * flo) / (fhi - flo);
+      if (!(mid > left && mid < right)) mid = 0.5 * (lo + hi);
+    }
     const FamilyValue v = evaluateFamily(a, b, side, word, mid);
     if (!v.feasible) return false;
     const double f = v.g - target;
@@ -124,22 +150,51 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
     if ((f < 0.0) != (fhi < 0.0)) {
       lo = hi;
       flo = fhi;
-    } else {
+    } else if (!newton) {
       // Anderson-Bjorck: shrink the kept end's value so the next secant moves past the root.
       const double m = 1.0 - f / fhi;
       flo *= m > 0.0 ? m : 0.5;
     }
     hi = mid;
     fhi = f;
+    slopeHi = familySlope(v);
     // A bracket this narrow whose ends are still far from the target holds a jump of g (an arc
     // wrapping through a whole turn), not a root: g's slope is bounded away from the edges
-    // where a word stops existing, and those are bracketed separately.
+    // where a word stops existing, and those are bracketed separately. For CSC words the bound
+    // is known, 0 <= g' <= 4: when both ends are farther from the target than that slope can
+    // cover, a root needs two jumps inside the bracket, which kCscJumpWidth makes implausible.
     const double width = std::fabs(hi - lo);
-    if (width <= kJumpWidth && std::min(std::fabs(flo), std::fabs(fhi)) > kJumpGap * std::max(1.0, target))
+    const double nearest = std::min(std::fabs(flo), std::fabs(fhi));
+    if (csc ? width <= kCscJumpWidth && nearest > 4.0 * width * (1.0 + 1e-9) + tolerance
+            : width <= kJumpWidth && nearest > kJumpGap * std::max(1.0, target))
       break;
     if (width <= 1e-15 * kTwoPi) break;
   }
   return false;  // converged onto a discontinuity, not a root
+}
+
+// Where a family's word starts or stops existing inside (lo, hi), NaN if nowhere: LSR and RSL
+// need their circle centres at least 2 apart, CCC words at most 4. The word's first centre
+// c1 = C - 2 side n(h) runs on a circle of radius 2 about the start's turn centre C (n the
+// left normal of the heading h), so |c1 - c2| = r where the two circles meet:
+// sin(theta - h) = side (|E|^2 + 4 - r^2) / (4 |E|), E = C - c2 = |E| (cos theta, sin theta).
+double familyEdge(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double lo, double hi) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (word == DubinsWord::kLsl || word == DubinsWord::kRsr) return nan;
+  const double r2 = static_cast<int>(word) >= 4 ? 16.0 : 4.0;
+  const int s2 = detail::dubinsLetter(word, 2);
+  const double ex = (a.x - side * a.sinHeading) - (b.x - s2 * b.sinHeading);
+  const double ey = (a.y + side * a.cosHeading) - (b.y + s2 * b.cosHeading);
+  const double e2 = ex * ex + ey * ey;
+  if (!(e2 > 0.0)) return nan;
+  const double sigma = side * (e2 + 4.0 - r2) / (4.0 * std::sqrt(e2));
+  if (!(std::fabs(sigma) <= 1.0)) return nan;
+  const double theta = std::atan2(ey, ex), shift = std::asin(sigma);
+  for (double h : {theta - shift, theta - kPi + shift}) {
+    const double phi = detail::mod2pi(side * (h - a.heading));
+    if (phi > lo && phi < hi) return phi;
+  }
+  return nan;
 }
 
 // Owen et al.'s optimal medium-altitude case: a turn of angle phi on a start circle, then a
@@ -176,8 +231,7 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     if ((vlo.g < target) == (vhi.g < target)) return false;
     double root = 0.0;
     WordSolution word{};
-    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo.g - target, hi, vhi.g - target, root,
-                       word)) {
+    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo.g - target, hi, vhi, root, word)) {
       return false;
     }
     plan.count = 0;
@@ -202,12 +256,29 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
       } else if (prev.feasible != cur.feasible) {
         // The word stops (or starts) existing inside the interval, where g stays finite
         // (the straight or the middle arc shrinks to its limit): bracket against the edge.
+        // The edge comes in closed form; a point a hair inside it on the feasible side stands
+        // for it (bisection only if rounding puts that point outside).
         double in = prev.feasible ? prevPhi : phi, out = prev.feasible ? phi : prevPhi;
-        for (int it = 0; it < kEdgeBisections; ++it) {
-          const double mid = 0.5 * (in + out);
-          (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+        FamilyValue edge{0.0, false, {}};
+        const double edgePhi = familyEdge(a, b, fam.side, fam.word, prevPhi, phi);
+        if (std::isfinite(edgePhi)) {
+          for (double nudge : {1e-12, 1e-9, 1e-7}) {
+            const double x = edgePhi + (in < out ? -nudge : nudge);
+            if (!(x > std::min(in, out) && x < std::max(in, out))) break;
+            edge = evaluateFamily(a, b, fam.side, fam.word, x);
+            if (edge.feasible) {
+              in = x;
+              break;
+            }
+          }
         }
-        const FamilyValue edge = evaluateFamily(a, b, fam.side, fam.word, in);
+        if (!edge.feasible) {
+          for (int it = 0; it < kEdgeBisections; ++it) {
+            const double mid = 0.5 * (in + out);
+            (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+          }
+          edge = evaluateFamily(a, b, fam.side, fam.word, in);
+        }
         if (edge.feasible &&
             (prev.feasible ? accept(fam, prevPhi, prev, in, edge) : accept(fam, in, edge, phi, cur))) {
           return true;
