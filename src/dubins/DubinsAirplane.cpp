@@ -29,9 +29,9 @@ constexpr int kEdgeBisections = 12;
 // from the target is a discontinuity: a slope above 1e3 would be needed otherwise.
 constexpr double kJumpWidth = 1e-4;
 constexpr double kJumpGap = 0.1;
-// The same for CSC words, whose slope is known (see refineBracket): two wraps of an arc within
-// this width [rad] would be needed to hide a root.
-constexpr double kCscJumpWidth = 0.05;
+// The same where g's slope is bounded (see refineBracket): two wraps of an arc within this
+// width [rad] would be needed to hide a root.
+constexpr double kSlopeJumpWidth = 0.05;
 // The refined horizontal length may exceed L* by this much relative (never fall short: the
 // angle limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R) and
 // far below the 1e-9 the length is tested to.
@@ -93,12 +93,23 @@ struct FamilyValue {
   double g;  // horizontal length [R] of turn + word
   bool feasible;
   WordSolution word;
+  double centres = 0.0;  // CCC words: distance [R] of the first and last circle centres
 };
+
+// The word's value from q; the CCC centre distance too.
+FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const WordSolution& w) {
+  FamilyValue v{phi + w.length(), w.feasible, w};
+  if (static_cast<int>(w.word) >= 4) {
+    const int s1 = detail::dubinsLetter(w.word, 0);
+    v.centres = std::hypot((b.x - s1 * b.sinHeading) - (q.x - s1 * q.sinHeading),
+                           (b.y + s1 * b.cosHeading) - (q.y + s1 * q.cosHeading));
+  }
+  return v;
+}
 
 FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
   const UnitPose q = poseAfterTurn(a, side, phi);
-  const WordSolution w = detail::solveWord(word, q, b);
-  return {phi + w.length(), w.feasible, w};
+  return familyValue(phi, q, b, detail::solveWord(word, q, b));
 }
 
 // dg/dphi of a CSC family (the word's first arc turns against the intermediate turn): the
@@ -119,11 +130,14 @@ double familySlope(const FamilyValue& v) {
 // kSearchTolerance of the target; fails on a jump of g (an arc wrapping through a whole turn)
 // or infeasibility.
 bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double target, double lo,
-                   double flo, double hi, const FamilyValue& vhi, double& phiOut, WordSolution& wordOut) {
+                   const FamilyValue& vlo, double hi, const FamilyValue& vhi, double& phiOut,
+                   WordSolution& wordOut) {
   FamilyValue best{0.0, false, {}};
   double bestPhi = 0.0;
   const double tolerance = kSearchTolerance * std::max(1.0, target);
-  double fhi = vhi.g - target;
+  double flo = vlo.g - target, fhi = vhi.g - target;
+  double trueLo = flo;  // f at lo (flo is scaled by Anderson-Bjorck)
+  double centresLo = vlo.centres, centresHi = vhi.centres;
   double slopeHi = familySlope(vhi);
   const bool csc = static_cast<int>(word) < 4;
   // (lo, flo) is the older end, (hi, fhi) the newest point; their f have opposite signs.
@@ -150,6 +164,8 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
     if ((f < 0.0) != (fhi < 0.0)) {
       lo = hi;
       flo = fhi;
+      trueLo = fhi;
+      centresLo = centresHi;
     } else if (!newton) {
       // Anderson-Bjorck: shrink the kept end's value so the next secant moves past the root.
       const double m = 1.0 - f / fhi;
@@ -157,17 +173,26 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
     }
     hi = mid;
     fhi = f;
+    centresHi = v.centres;
     slopeHi = familySlope(v);
     // A bracket this narrow whose ends are still far from the target holds a jump of g (an arc
     // wrapping through a whole turn), not a root: g's slope is bounded away from the edges
-    // where a word stops existing, and those are bracketed separately. For CSC words the bound
-    // is known, 0 <= g' <= 4: when both ends are farther from the target than that slope can
-    // cover, a root needs two jumps inside the bracket, which kCscJumpWidth makes implausible.
+    // where a word stops existing, and those are bracketed separately. Where a bound on |g'|
+    // is known, a bracket whose ends are both farther from the target than that slope can
+    // cover needs two jumps inside to hide a root, which kSlopeJumpWidth makes implausible.
+    // CSC words: 0 <= g' <= 4. CCC words: |g'| <= 2 + 4 / h with h = sqrt(4 - d^2 / 4) the
+    // middle circle's offset from the centre line, d the centre distance, which moves at most
+    // at speed 2 (so d <= mean of the ends + width inside the bracket).
     const double width = std::fabs(hi - lo);
-    const double nearest = std::min(std::fabs(flo), std::fabs(fhi));
-    if (csc ? width <= kCscJumpWidth && nearest > 4.0 * width * (1.0 + 1e-9) + tolerance
-            : width <= kJumpWidth && nearest > kJumpGap * std::max(1.0, target))
-      break;
+    const double nearest = std::min(std::fabs(trueLo), std::fabs(fhi));
+    double slopeBound = 4.0;
+    if (!csc) {
+      const double dMax = 0.5 * (centresLo + centresHi) + width;
+      const double h2 = 4.0 - 0.25 * dMax * dMax;
+      slopeBound = h2 > 1e-6 ? 2.0 + 4.0 / std::sqrt(h2) : 1e300;
+    }
+    if (width <= kSlopeJumpWidth && nearest > slopeBound * width * (1.0 + 1e-9) + tolerance) break;
+    if (width <= kJumpWidth && nearest > kJumpGap * std::max(1.0, target)) break;
     if (width <= 1e-15 * kTwoPi) break;
   }
   return false;  // converged onto a discontinuity, not a root
@@ -231,7 +256,7 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     if ((vlo.g < target) == (vhi.g < target)) return false;
     double root = 0.0;
     WordSolution word{};
-    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo.g - target, hi, vhi, root, word)) {
+    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo, hi, vhi, root, word)) {
       return false;
     }
     plan.count = 0;
@@ -243,8 +268,8 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     const Family& fam = families[f];
     // The primary family starts at the shortest word itself (g(0) = L exactly) and first tries
     // phi = L* - L, which brackets the root whenever g climbs at least as fast as the turn.
-    FamilyValue prev = f == 0 ? FamilyValue{shortest.length(), true, shortest}
-                              : evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    FamilyValue prev =
+        f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamily(a, b, fam.side, fam.word, 0.0);
     double prevPhi = 0.0;
     const double guess = f == 0 ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
     for (int i = guess > 0.0 ? 0 : 1; i <= kSearchSamples; ++i) {
