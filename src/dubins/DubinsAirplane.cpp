@@ -101,8 +101,9 @@ FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const 
   FamilyValue v{phi + w.length(), w.feasible, w};
   if (static_cast<int>(w.word) >= 4) {
     const int s1 = detail::dubinsLetter(w.word, 0);
-    v.centres = std::hypot((b.x - s1 * b.sinHeading) - (q.x - s1 * q.sinHeading),
-                           (b.y + s1 * b.cosHeading) - (q.y + s1 * q.cosHeading));
+    const double dx = (b.x - s1 * b.sinHeading) - (q.x - s1 * q.sinHeading);
+    const double dy = (b.y + s1 * b.cosHeading) - (q.y + s1 * q.cosHeading);
+    v.centres = std::sqrt(dx * dx + dy * dy);
   }
   return v;
 }

@@ -115,7 +115,11 @@ inline WordSolution solveRsl(const UnitPose& a, const UnitPose& b) {
 }
 
 // CCC words: a middle circle of opposite direction touches both end circles (centre distance
-// 2 from each). Both middle circles are tried; the shorter is kept.
+// 2 from each). Both middle circles are tried; the shorter is kept. With phi the direction of
+// the centre line and alpha = atan2(h, d / 2) its angle to the first and last centre-to-middle
+// lines, the middle circle on side sigma is reached along theta1 = phi + sigma alpha and left
+// along theta2 = phi - sigma alpha; the tangency headings are theta -/+ pi/2 (left circle +,
+// right circle -), so two atan2 serve both candidates.
 inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
   double ax, ay, bx, by;
   if (outer > 0) {
@@ -129,34 +133,24 @@ inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
   const double dx = bx - ax, dy = by - ay;
   const double d2 = dx * dx + dy * dy;
   if (d2 > 16.0) return {word, 0.0, 0.0, 0.0, false};
-  const double d = std::sqrt(d2);
   const double h2 = 4.0 - 0.25 * d2;
   const double h = std::sqrt(h2 > 0.0 ? h2 : 0.0);
-  // Unit normal to the centre line; when the circles coincide any direction will do.
-  double nx = 0.0, ny = 1.0;
-  if (d > 0.0) {
-    nx = -dy / d;
-    ny = dx / d;
-  }
+  // When the circles coincide any direction will do (atan2(0, 0) = 0).
+  const double phi = fastAtan2(dy, dx);
+  const double alpha = fastAtan2(h, 0.5 * std::sqrt(d2));
+  constexpr double kHalfPi = 0.5 * kPi;
   WordSolution best{word, 0.0, 0.0, 0.0, false};
   for (int side = -1; side <= 1; side += 2) {
-    const double mx = 0.5 * (ax + bx) + side * h * nx;
-    const double my = 0.5 * (ay + by) + side * h * ny;
-    // Heading at a point with unit radial vector (vx, vy) from a circle centre: on a left
-    // circle the point is c + (sin psi, -cos psi), on a right circle c + (-sin psi, cos psi).
-    const double v1x = 0.5 * (mx - ax), v1y = 0.5 * (my - ay);  // radial at tangency 1, first circle
-    const double v2x = 0.5 * (bx - mx), v2y = 0.5 * (by - my);  // radial at tangency 2, middle circle
-    double psi1, psi2;
+    const double theta1 = phi + side * alpha, theta2 = phi - side * alpha;
     WordSolution s{word, 0.0, 0.0, 0.0, true};
     if (outer > 0) {
-      psi1 = fastAtan2(v1x, -v1y);
-      psi2 = fastAtan2(-v2x, v2y);  // middle circle is a right circle
+      // Left, right (middle), left.
+      const double psi1 = theta1 + kHalfPi, psi2 = theta2 - kHalfPi;
       s.t = mod2pi(psi1 - a.heading);
       s.p = mod2pi(psi1 - psi2);
       s.q = mod2pi(b.heading - psi2);
     } else {
-      psi1 = fastAtan2(-v1x, v1y);
-      psi2 = fastAtan2(v2x, -v2y);  // middle circle is a left circle
+      const double psi1 = theta1 - kHalfPi, psi2 = theta2 + kHalfPi;
       s.t = mod2pi(a.heading - psi1);
       s.p = mod2pi(psi2 - psi1);
       s.q = mod2pi(psi2 - b.heading);
