@@ -253,6 +253,11 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
       families[n++] = {side, group[w]};
     }
   }
+  auto take = [&](const Family& fam, double root, const WordSolution& word) {
+    plan.count = 0;
+    plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
+    appendWord(plan, word);
+  };
   auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
     if ((vlo.g < target) == (vhi.g < target)) return false;
     double root = 0.0;
@@ -260,23 +265,46 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo, hi, vhi, root, word)) {
       return false;
     }
-    plan.count = 0;
-    plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
-    appendWord(plan, word);
+    take(fam, root, word);
     return true;
   };
+  const double tolerance = kSearchTolerance * std::max(1.0, target);
   for (int f = 0; f < n; ++f) {
     const Family& fam = families[f];
-    // The primary family starts at the shortest word itself (g(0) = L exactly) and first tries
-    // phi = L* - L, which brackets the root whenever g climbs at least as fast as the turn.
+    const bool csc = static_cast<int>(fam.word) < 4;
+    // The primary family starts at the shortest word itself (g(0) = L exactly). A CCC primary
+    // first tries phi = L* - L, which brackets the root whenever g climbs at least as fast as
+    // the turn.
     FamilyValue prev =
         f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamily(a, b, fam.side, fam.word, 0.0);
     double prevPhi = 0.0;
-    const double guess = f == 0 ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
-    for (int i = guess > 0.0 ? 0 : 1; i <= kSearchSamples; ++i) {
-      const double phi = i == 0 ? guess : kTwoPi * i / kSearchSamples;
-      if (phi <= prevPhi) continue;
+    const double guess = f == 0 && !csc ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
+    int newtonSteps = 0;
+    for (int i = guess > 0.0 ? 0 : 1; i <= kSearchSamples;) {
+      double phi = i == 0 ? guess : kTwoPi * i / kSearchSamples;
+      if (phi <= prevPhi) {
+        ++i;
+        continue;
+      }
+      // CSC families: while below the target, step by Newton (aimed half a tolerance above it)
+      // when that falls short of the next sample; g is increasing between jumps, so a short step
+      // only samples the interval more finely near a root.
+      bool grid = true;
+      if (csc && prev.feasible && prev.g < target && newtonSteps < kSearchSamples) {
+        const double slope = familySlope(prev);
+        const double step = slope > 0.0 ? (target + 0.5 * tolerance - prev.g) / slope : 0.0;
+        if (step > 0.0 && prevPhi + step < phi) {
+          phi = prevPhi + step;
+          grid = false;
+          ++newtonSteps;
+        }
+      }
+      if (grid) ++i;
       const FamilyValue cur = evaluateFamily(a, b, fam.side, fam.word, phi);
+      if (cur.feasible && cur.g >= target && cur.g - target <= tolerance) {
+        take(fam, phi, cur.word);
+        return true;
+      }
       if (prev.feasible && cur.feasible) {
         if (accept(fam, prevPhi, prev, phi, cur)) return true;
       } else if (prev.feasible != cur.feasible) {
