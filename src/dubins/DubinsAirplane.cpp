@@ -277,6 +277,7 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     // the turn.
     FamilyValue prev =
         f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    const FamilyValue first = prev;
     double prevPhi = 0.0;
     const double guess = f == 0 && !csc ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
     int newtonSteps = 0;
@@ -299,8 +300,11 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
           ++newtonSteps;
         }
       }
+      // A whole turn brings the pose back to the start: g(2 pi) = g(0) + 2 pi, the same word.
+      const bool wholeTurn = grid && i == kSearchSamples;
       if (grid) ++i;
-      const FamilyValue cur = evaluateFamily(a, b, fam.side, fam.word, phi);
+      FamilyValue cur = wholeTurn ? first : evaluateFamily(a, b, fam.side, fam.word, phi);
+      if (wholeTurn) cur.g += kTwoPi;
       if (cur.feasible && cur.g >= target && cur.g - target <= tolerance) {
         take(fam, phi, cur.word);
         return true;
