@@ -93,17 +93,32 @@ struct FamilyValue {
   double g;  // horizontal length [R] of turn + word
   bool feasible;
   WordSolution word;
-  double centres = 0.0;  // CCC words: distance [R] of the first and last circle centres
+  double centres = 0.0;   // CCC words: distance [R] of the first and last circle centres
+  double cccSlope = 0.0;  // CCC words: dg/dphi, 0 where unknown (see familyValue)
 };
 
-// The word's value from q; the CCC centre distance too.
+// Below this offset [R] of the middle circle from the centre line a CCC word is at the edge of
+// its existence, where g's slope grows without bound: no Newton step there.
+constexpr double kCccSlopeMinOffset = 1e-3;
+
+// The word's value from q; for CCC words the centre distance d and the slope too: the first
+// centre moves at speed 2 along the heading h, the middle circle's half-angle alpha
+// (cos alpha = d / 4) changes by cos(phi_c - h) / h_m (phi_c the centre line's direction,
+// h_m = sqrt(4 - d^2 / 4)), and g' = 2 + 4 sign(p - pi) cos(phi_c - h) / h_m, the sign telling
+// which of the two middle circles the word uses.
 FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const WordSolution& w) {
   FamilyValue v{phi + w.length(), w.feasible, w};
   if (static_cast<int>(w.word) >= 4) {
     const int s1 = detail::dubinsLetter(w.word, 0);
     const double dx = (b.x - s1 * b.sinHeading) - (q.x - s1 * q.sinHeading);
     const double dy = (b.y + s1 * b.cosHeading) - (q.y + s1 * q.cosHeading);
-    v.centres = std::sqrt(dx * dx + dy * dy);
+    const double d2 = dx * dx + dy * dy;
+    v.centres = std::sqrt(d2);
+    const double offset2 = 4.0 - 0.25 * d2;
+    if (w.feasible && v.centres > 0.0 && offset2 > kCccSlopeMinOffset * kCccSlopeMinOffset) {
+      const double along = (dx * q.cosHeading + dy * q.sinHeading) / (v.centres * std::sqrt(offset2));
+      v.cccSlope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
+    }
   }
   return v;
 }
@@ -116,16 +131,17 @@ FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, Dubin
 // dg/dphi of a CSC family (the word's first arc turns against the intermediate turn): the
 // word's first circle centre moves at speed 2 along the heading, which gives
 // g' = 2 (1 - cos t) with t the word's first arc (so g never decreases between the wraps of an
-// arc). Negative for CCC words, whose slope is not used.
+// arc). CCC words: see familyValue. 0 where unknown.
 double familySlope(const FamilyValue& v) {
-  if (static_cast<int>(v.word.word) >= 4 || !v.feasible) return -1.0;
+  if (static_cast<int>(v.word.word) >= 4) return v.cccSlope;
+  if (!v.feasible) return 0.0;
   double s, c;
   detail::fastSinCos(v.word.t, s, c);
   return 2.0 * (1.0 - c);
 }
 
 // Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends:
-// safeguarded Newton with the analytic slope for CSC families (aimed half a tolerance above the
+// safeguarded Newton with the analytic slope (aimed half a tolerance above the
 // target, so that it lands inside the accepted band), Illinois false position otherwise or when
 // a Newton step would leave the bracket. Succeeds when the end with f >= 0 is within
 // kSearchTolerance of the target; fails on a jump of g (an arc wrapping through a whole turn)
@@ -144,7 +160,7 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
   // (lo, flo) is the older end, (hi, fhi) the newest point; their f have opposite signs.
   for (int it = 0; it < kSearchMaxIterations; ++it) {
     const double left = std::min(lo, hi), right = std::max(lo, hi);
-    double mid = slopeHi > 0.0 ? hi - (fhi - 0.5 * tolerance) / slopeHi : lo;
+    double mid = slopeHi != 0.0 ? hi - (fhi - 0.5 * tolerance) / slopeHi : lo;
     const bool newton = mid > left && mid < right;
     if (!newton) {
       mid = (lo * fhi - hi * flo) / (fhi - flo);
