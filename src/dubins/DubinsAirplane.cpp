@@ -23,7 +23,8 @@ using detail::WordSolution;
 // bracketed root is refined; 8 keeps the medium case within a few planar solves per family.
 constexpr int kSearchSamples = 8;
 constexpr int kSearchMaxIterations = 80;
-// Bisections that locate where a word stops existing inside a sample interval.
+// Bisections that locate where a word stops existing inside a sample interval, used only when
+// rounding puts the closed-form edge (familyEdge) outside the word.
 constexpr int kEdgeBisections = 12;
 // A refined bracket narrower than kJumpWidth [rad] with both ends more than kJumpGap [R]
 // from the target is a discontinuity: a slope above 1e3 would be needed otherwise.
