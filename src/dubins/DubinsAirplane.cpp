@@ -378,16 +378,22 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
     return false;
   }
   if (!(extra > 0.0 && extra < kTwoPi) || w.p <= 0.0) return false;
-  // theta - sin(theta) <= theta^3 / 6, so this start lies at or right of the root.
-  double theta = std::min(kPi, std::cbrt(1.5 * extra) * 1.5 + 1e-3);
+  // Start from the inverted series of theta - sin(theta) = y (theta = c + c^3 / 60 + c^5 / 1400
+  // + c^7 / 25200 + ..., c = (6 y)^(1/3), all terms positive, so the start lies left of the
+  // root; h is convex, so Newton's first step lands right of it and the rest stay there). The
+  // step aims half a tolerance above the target: aiming at the target itself ends 1 ulp below it
+  // in ~8 % of the pairs, where the detour used to be given up for the 1D search.
+  const double tolerance = kSearchTolerance * std::max(1.0, extra);
+  const double c = std::cbrt(1.5 * extra), c2 = c * c;
+  double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));
   for (int it = 0; it < kSearchMaxIterations; ++it) {
     double sinTheta, cosTheta;
     detail::fastSinCos(theta, sinTheta, cosTheta);
     const double h = 4.0 * (theta - sinTheta) - extra;
-    if (h >= 0.0 && h <= kSearchTolerance * std::max(1.0, extra)) break;
+    if (h >= 0.0 && h <= tolerance) break;
     const double slope = 4.0 * (1.0 - cosTheta);
     if (!(slope > 0.0)) return false;
-    const double next = theta - h / slope;
+    const double next = theta - (h - 0.5 * tolerance) / slope;
     if (!(next > 0.0 && next <= kPi) || next == theta) break;
     theta = next;
   }
