@@ -32,7 +32,7 @@ constexpr double kJumpWidth = 1e-4;
 constexpr double kJumpGap = 0.1;
 // The same where g's slope is bounded (see refineBracket): two wraps of an arc within this
 // width [rad] would be needed to hide a root.
-constexpr double kSlopeJumpWidth = 0.05;
+constexpr double kSlopeJumpWidth = 0.2;
 // The refined horizontal length may exceed L* by this much relative (never fall short: the
 // angle limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R) and
 // far below the 1e-9 the length is tested to.
