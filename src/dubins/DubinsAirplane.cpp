@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -22,12 +23,16 @@ using detail::WordSolution;
 // bracketed root is refined; 8 keeps the medium case within a few planar solves per family.
 constexpr int kSearchSamples = 8;
 constexpr int kSearchMaxIterations = 80;
-// Bisections that locate where a word stops existing inside a sample interval.
+// Bisections that locate where a word stops existing inside a sample interval, used only when
+// rounding puts the closed-form edge (familyEdge) outside the word.
 constexpr int kEdgeBisections = 12;
 // A refined bracket narrower than kJumpWidth [rad] with both ends more than kJumpGap [R]
 // from the target is a discontinuity: a slope above 1e3 would be needed otherwise.
 constexpr double kJumpWidth = 1e-4;
 constexpr double kJumpGap = 0.1;
+// The same where g's slope is bounded (see refineBracket): two wraps of an arc within this
+// width [rad] would be needed to hide a root.
+constexpr double kSlopeJumpWidth = 0.2;
 // The refined horizontal length may exceed L* by this much relative (never fall short: the
 // angle limit then holds). Well above the rounding of a planar solve (~1e-13 R at 1e4 R) and
 // far below the 1e-9 the length is tested to.
@@ -89,26 +94,79 @@ struct FamilyValue {
   double g;  // horizontal length [R] of turn + word
   bool feasible;
   WordSolution word;
+  double centres = 0.0;   // CCC words: distance [R] of the first and last circle centres
+  double cccSlope = 0.0;  // CCC words: dg/dphi, 0 where unknown (see familyValue)
 };
+
+// Below this offset [R] of the middle circle from the centre line a CCC word is at the edge of
+// its existence, where g's slope grows without bound: no Newton step there.
+constexpr double kCccSlopeMinOffset = 1e-3;
+
+// The word's value from q; for CCC words the centre distance d and the slope too: the first
+// centre moves at speed 2 along the heading h, the middle circle's half-angle alpha
+// (cos alpha = d / 4) changes by cos(phi_c - h) / h_m (phi_c the centre line's direction,
+// h_m = sqrt(4 - d^2 / 4)), and g' = 2 + 4 sign(p - pi) cos(phi_c - h) / h_m, the sign telling
+// which of the two middle circles the word uses.
+FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const WordSolution& w) {
+  FamilyValue v{phi + w.length(), w.feasible, w};
+  if (static_cast<int>(w.word) >= 4) {
+    const int s1 = detail::dubinsLetter(w.word, 0);
+    const double dx = (b.x - s1 * b.sinHeading) - (q.x - s1 * q.sinHeading);
+    const double dy = (b.y + s1 * b.cosHeading) - (q.y + s1 * q.cosHeading);
+    const double d2 = dx * dx + dy * dy;
+    v.centres = std::sqrt(d2);
+    const double offset2 = 4.0 - 0.25 * d2;
+    if (w.feasible && v.centres > 0.0 && offset2 > kCccSlopeMinOffset * kCccSlopeMinOffset) {
+      const double along = (dx * q.cosHeading + dy * q.sinHeading) / (v.centres * std::sqrt(offset2));
+      v.cccSlope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
+    }
+  }
+  return v;
+}
 
 FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
   const UnitPose q = poseAfterTurn(a, side, phi);
-  const WordSolution w = detail::solveWord(word, q, b);
-  return {phi + w.length(), w.feasible, w};
+  return familyValue(phi, q, b, detail::solveWord(word, q, b));
 }
 
-// Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends
-// (Illinois false position). Succeeds when the end with f >= 0 is within kSearchTolerance of
-// the target; fails on a jump of g (an arc wrapping through a whole turn) or infeasibility.
+// dg/dphi of a CSC family (the word's first arc turns against the intermediate turn): the
+// word's first circle centre moves at speed 2 along the heading, which gives
+// g' = 2 (1 - cos t) with t the word's first arc (so g never decreases between the wraps of an
+// arc). CCC words: see familyValue. 0 where unknown.
+double familySlope(const FamilyValue& v) {
+  if (static_cast<int>(v.word.word) >= 4) return v.cccSlope;
+  if (!v.feasible) return 0.0;
+  double s, c;
+  detail::fastSinCos(v.word.t, s, c);
+  return 2.0 * (1.0 - c);
+}
+
+// Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends:
+// safeguarded Newton with the analytic slope (aimed half a tolerance above the
+// target, so that it lands inside the accepted band), Illinois false position otherwise or when
+// a Newton step would leave the bracket. Succeeds when the end with f >= 0 is within
+// kSearchTolerance of the target; fails on a jump of g (an arc wrapping through a whole turn)
+// or infeasibility.
 bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double target, double lo,
-                   double flo, double hi, double fhi, double& phiOut, WordSolution& wordOut) {
+                   const FamilyValue& vlo, double hi, const FamilyValue& vhi, double& phiOut,
+                   WordSolution& wordOut) {
   FamilyValue best{0.0, false, {}};
   double bestPhi = 0.0;
   const double tolerance = kSearchTolerance * std::max(1.0, target);
+  double flo = vlo.g - target, fhi = vhi.g - target;
+  double trueLo = flo;  // f at lo (flo is scaled by Anderson-Bjorck)
+  double centresLo = vlo.centres, centresHi = vhi.centres;
+  double slopeHi = familySlope(vhi);
+  const bool csc = static_cast<int>(word) < 4;
   // (lo, flo) is the older end, (hi, fhi) the newest point; their f have opposite signs.
   for (int it = 0; it < kSearchMaxIterations; ++it) {
-    double mid = (lo * fhi - hi * flo) / (fhi - flo);
-    if (!(mid > std::min(lo, hi) && mid < std::max(lo, hi))) mid = 0.5 * (lo + hi);
+    const double left = std::min(lo, hi), right = std::max(lo, hi);
+    double mid = slopeHi != 0.0 ? hi - (fhi - 0.5 * tolerance) / slopeHi : lo;
+    const bool newton = mid > left && mid < right;
+    if (!newton) {
+      mid = (lo * fhi - hi * flo) / (fhi - flo);
+      if (!(mid > left && mid < right)) mid = 0.5 * (lo + hi);
+    }
     const FamilyValue v = evaluateFamily(a, b, side, word, mid);
     if (!v.feasible) return false;
     const double f = v.g - target;
@@ -124,22 +182,62 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
     if ((f < 0.0) != (fhi < 0.0)) {
       lo = hi;
       flo = fhi;
-    } else {
+      trueLo = fhi;
+      centresLo = centresHi;
+    } else if (!newton) {
       // Anderson-Bjorck: shrink the kept end's value so the next secant moves past the root.
       const double m = 1.0 - f / fhi;
       flo *= m > 0.0 ? m : 0.5;
     }
     hi = mid;
     fhi = f;
+    centresHi = v.centres;
+    slopeHi = familySlope(v);
     // A bracket this narrow whose ends are still far from the target holds a jump of g (an arc
     // wrapping through a whole turn), not a root: g's slope is bounded away from the edges
-    // where a word stops existing, and those are bracketed separately.
+    // where a word stops existing, and those are bracketed separately. Where a bound on |g'|
+    // is known, a bracket whose ends are both farther from the target than that slope can
+    // cover needs two jumps inside to hide a root, which kSlopeJumpWidth makes implausible.
+    // CSC words: 0 <= g' <= 4. CCC words: |g'| <= 2 + 4 / h with h = sqrt(4 - d^2 / 4) the
+    // middle circle's offset from the centre line, d the centre distance, which moves at most
+    // at speed 2 (so d <= mean of the ends + width inside the bracket).
     const double width = std::fabs(hi - lo);
-    if (width <= kJumpWidth && std::min(std::fabs(flo), std::fabs(fhi)) > kJumpGap * std::max(1.0, target))
-      break;
+    const double nearest = std::min(std::fabs(trueLo), std::fabs(fhi));
+    double slopeBound = 4.0;
+    if (!csc) {
+      const double dMax = 0.5 * (centresLo + centresHi) + width;
+      const double h2 = 4.0 - 0.25 * dMax * dMax;
+      slopeBound = h2 > 1e-6 ? 2.0 + 4.0 / std::sqrt(h2) : 1e300;
+    }
+    if (width <= kSlopeJumpWidth && nearest > slopeBound * width * (1.0 + 1e-9) + tolerance) break;
+    if (width <= kJumpWidth && nearest > kJumpGap * std::max(1.0, target)) break;
     if (width <= 1e-15 * kTwoPi) break;
   }
   return false;  // converged onto a discontinuity, not a root
+}
+
+// Where a family's word starts or stops existing inside (lo, hi), NaN if nowhere: LSR and RSL
+// need their circle centres at least 2 apart, CCC words at most 4. The word's first centre
+// c1 = C - 2 side n(h) runs on a circle of radius 2 about the start's turn centre C (n the
+// left normal of the heading h), so |c1 - c2| = r where the two circles meet:
+// sin(theta - h) = side (|E|^2 + 4 - r^2) / (4 |E|), E = C - c2 = |E| (cos theta, sin theta).
+double familyEdge(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double lo, double hi) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (word == DubinsWord::kLsl || word == DubinsWord::kRsr) return nan;
+  const double r2 = static_cast<int>(word) >= 4 ? 16.0 : 4.0;
+  const int s2 = detail::dubinsLetter(word, 2);
+  const double ex = (a.x - side * a.sinHeading) - (b.x - s2 * b.sinHeading);
+  const double ey = (a.y + side * a.cosHeading) - (b.y + s2 * b.cosHeading);
+  const double e2 = ex * ex + ey * ey;
+  if (!(e2 > 0.0)) return nan;
+  const double sigma = side * (e2 + 4.0 - r2) / (4.0 * std::sqrt(e2));
+  if (!(std::fabs(sigma) <= 1.0)) return nan;
+  const double theta = std::atan2(ey, ex), shift = std::asin(sigma);
+  for (double h : {theta - shift, theta - kPi + shift}) {
+    const double phi = detail::mod2pi(side * (h - a.heading));
+    if (phi > lo && phi < hi) return phi;
+  }
+  return nan;
 }
 
 // Owen et al.'s optimal medium-altitude case: a turn of angle phi on a start circle, then a
@@ -156,59 +254,106 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     int side;
     DubinsWord word;
   };
-  Family families[2 * detail::kDubinsWordCount];
+  Family families[detail::kDubinsWordCount];
   int n = 0;
   families[n++] = {-firstTurn, primary};
-  // Then words that reverse the intermediate turn (first letter opposite to it), CSC before
-  // CCC, which is where the root lies when the primary family loses its word or wraps
-  // (measured: ~90 % of those pairs); the same-direction words last.
+  // Then the other words that reverse the intermediate turn (first letter opposite to it), CSC
+  // before CCC. A word whose first arc turns the same way as the intermediate turn is no
+  // family: its first circle is the start's, so the turn only shortens that arc and g(phi) is
+  // the word's length plus a multiple of 2 pi, never the target.
   static constexpr DubinsWord kLeftFirst[3] = {DubinsWord::kLsl, DubinsWord::kLsr, DubinsWord::kLrl};
   static constexpr DubinsWord kRightFirst[3] = {DubinsWord::kRsr, DubinsWord::kRsl, DubinsWord::kRlr};
   for (int side : {-firstTurn, firstTurn}) {
-    for (const DubinsWord* group :
-         {side < 0 ? kLeftFirst : kRightFirst, side < 0 ? kRightFirst : kLeftFirst}) {
-      for (int w = 0; w < 3; ++w) {
-        if (side == -firstTurn && group[w] == primary) continue;
-        families[n++] = {side, group[w]};
-      }
+    const DubinsWord* group = side < 0 ? kLeftFirst : kRightFirst;
+    for (int w = 0; w < 3; ++w) {
+      if (side == -firstTurn && group[w] == primary) continue;
+      families[n++] = {side, group[w]};
     }
   }
+  auto take = [&](const Family& fam, double root, const WordSolution& word) {
+    plan.count = 0;
+    plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
+    appendWord(plan, word);
+  };
   auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
     if ((vlo.g < target) == (vhi.g < target)) return false;
     double root = 0.0;
     WordSolution word{};
-    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo.g - target, hi, vhi.g - target, root,
-                       word)) {
+    if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo, hi, vhi, root, word)) {
       return false;
     }
-    plan.count = 0;
-    plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
-    appendWord(plan, word);
+    take(fam, root, word);
     return true;
   };
+  const double tolerance = kSearchTolerance * std::max(1.0, target);
   for (int f = 0; f < n; ++f) {
     const Family& fam = families[f];
-    // The primary family starts at the shortest word itself (g(0) = L exactly) and first tries
-    // phi = L* - L, which brackets the root whenever g climbs at least as fast as the turn.
-    FamilyValue prev = f == 0 ? FamilyValue{shortest.length(), true, shortest}
-                              : evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    const bool csc = static_cast<int>(fam.word) < 4;
+    // The primary family starts at the shortest word itself (g(0) = L exactly). A CCC primary
+    // first tries phi = L* - L, which brackets the root whenever g climbs at least as fast as
+    // the turn.
+    FamilyValue prev =
+        f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    const FamilyValue first = prev;
     double prevPhi = 0.0;
-    const double guess = f == 0 ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
-    for (int i = guess > 0.0 ? 0 : 1; i <= kSearchSamples; ++i) {
-      const double phi = i == 0 ? guess : kTwoPi * i / kSearchSamples;
-      if (phi <= prevPhi) continue;
-      const FamilyValue cur = evaluateFamily(a, b, fam.side, fam.word, phi);
+    const double guess = f == 0 && !csc ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
+    int newtonSteps = 0;
+    for (int i = guess > 0.0 ? 0 : 1; i <= kSearchSamples;) {
+      double phi = i == 0 ? guess : kTwoPi * i / kSearchSamples;
+      if (phi <= prevPhi) {
+        ++i;
+        continue;
+      }
+      // CSC families: while below the target, step by Newton (aimed half a tolerance above it)
+      // when that falls short of the next sample; g is increasing between jumps, so a short step
+      // only samples the interval more finely near a root.
+      bool grid = true;
+      if (csc && prev.feasible && prev.g < target && newtonSteps < kSearchSamples) {
+        const double slope = familySlope(prev);
+        const double step = slope > 0.0 ? (target + 0.5 * tolerance - prev.g) / slope : 0.0;
+        if (step > 0.0 && prevPhi + step < phi) {
+          phi = prevPhi + step;
+          grid = false;
+          ++newtonSteps;
+        }
+      }
+      // A whole turn brings the pose back to the start: g(2 pi) = g(0) + 2 pi, the same word.
+      const bool wholeTurn = grid && i == kSearchSamples;
+      if (grid) ++i;
+      FamilyValue cur = wholeTurn ? first : evaluateFamily(a, b, fam.side, fam.word, phi);
+      if (wholeTurn) cur.g += kTwoPi;
+      if (cur.feasible && cur.g >= target && cur.g - target <= tolerance) {
+        take(fam, phi, cur.word);
+        return true;
+      }
       if (prev.feasible && cur.feasible) {
         if (accept(fam, prevPhi, prev, phi, cur)) return true;
       } else if (prev.feasible != cur.feasible) {
         // The word stops (or starts) existing inside the interval, where g stays finite
         // (the straight or the middle arc shrinks to its limit): bracket against the edge.
+        // The edge comes in closed form; a point a hair inside it on the feasible side stands
+        // for it (bisection only if rounding puts that point outside).
         double in = prev.feasible ? prevPhi : phi, out = prev.feasible ? phi : prevPhi;
-        for (int it = 0; it < kEdgeBisections; ++it) {
-          const double mid = 0.5 * (in + out);
-          (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+        FamilyValue edge{0.0, false, {}};
+        const double edgePhi = familyEdge(a, b, fam.side, fam.word, prevPhi, phi);
+        if (std::isfinite(edgePhi)) {
+          for (double nudge : {1e-12, 1e-9, 1e-7}) {
+            const double x = edgePhi + (in < out ? -nudge : nudge);
+            if (!(x > std::min(in, out) && x < std::max(in, out))) break;
+            edge = evaluateFamily(a, b, fam.side, fam.word, x);
+            if (edge.feasible) {
+              in = x;
+              break;
+            }
+          }
         }
-        const FamilyValue edge = evaluateFamily(a, b, fam.side, fam.word, in);
+        if (!edge.feasible) {
+          for (int it = 0; it < kEdgeBisections; ++it) {
+            const double mid = 0.5 * (in + out);
+            (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+          }
+          edge = evaluateFamily(a, b, fam.side, fam.word, in);
+        }
         if (edge.feasible &&
             (prev.feasible ? accept(fam, prevPhi, prev, in, edge) : accept(fam, in, edge, phi, cur))) {
           return true;
@@ -233,16 +378,22 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
     return false;
   }
   if (!(extra > 0.0 && extra < kTwoPi) || w.p <= 0.0) return false;
-  // theta - sin(theta) <= theta^3 / 6, so this start lies at or right of the root.
-  double theta = std::min(kPi, std::cbrt(1.5 * extra) * 1.5 + 1e-3);
+  // Start from the inverted series of theta - sin(theta) = y (theta = c + c^3 / 60 + c^5 / 1400
+  // + c^7 / 25200 + ..., c = (6 y)^(1/3), all terms positive, so the start lies left of the
+  // root; h is convex, so Newton's first step lands right of it and the rest stay there). The
+  // step aims half a tolerance above the target: aiming at the target itself ends 1 ulp below it
+  // in ~8 % of the pairs, where the detour used to be given up for the 1D search.
+  const double tolerance = kSearchTolerance * std::max(1.0, extra);
+  const double c = std::cbrt(1.5 * extra), c2 = c * c;
+  double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));
   for (int it = 0; it < kSearchMaxIterations; ++it) {
     double sinTheta, cosTheta;
     detail::fastSinCos(theta, sinTheta, cosTheta);
     const double h = 4.0 * (theta - sinTheta) - extra;
-    if (h >= 0.0 && h <= kSearchTolerance * std::max(1.0, extra)) break;
+    if (h >= 0.0 && h <= tolerance) break;
     const double slope = 4.0 * (1.0 - cosTheta);
     if (!(slope > 0.0)) return false;
-    const double next = theta - h / slope;
+    const double next = theta - (h - 0.5 * tolerance) / slope;
     if (!(next > 0.0 && next <= kPi) || next == theta) break;
     theta = next;
   }
