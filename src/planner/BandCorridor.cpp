@@ -61,13 +61,17 @@ std::optional<std::vector<DubinsState>> findCorridor(const CoarseBand& band, con
   std::vector<double> cost(n, kInf);
   std::vector<double> lo(n), hi(n);
   std::vector<std::uint32_t> parent(n, std::numeric_limits<std::uint32_t>::max());
-  std::vector<bool> closed(n, false);
+  std::vector<std::uint8_t> closed(n, 0);
   const auto cols = band.cols();
   auto colOf = [&](std::size_t b) { return static_cast<std::ptrdiff_t>(b % static_cast<std::size_t>(cols)); };
   auto rowOf = [&](std::size_t b) { return static_cast<std::ptrdiff_t>(b / static_cast<std::size_t>(cols)); };
-  const double goalX = band.centreX(colOf(goal)), goalY = band.centreY(rowOf(goal));
+  // The octile distance: the exact length of the shortest 8-connected path on open ground, so the
+  // tightest heuristic that stays consistent (a Euclidean one expands several times more blocks).
+  const std::ptrdiff_t goalCol = colOf(goal), goalRow = rowOf(goal);
   auto heuristic = [&](std::size_t b) {
-    return std::hypot(band.centreX(colOf(b)) - goalX, band.centreY(rowOf(b)) - goalY);
+    const auto dc = static_cast<double>(std::abs(colOf(b) - goalCol));
+    const auto dr = static_cast<double>(std::abs(rowOf(b) - goalRow));
+    return band.blockSize() * (std::max(dc, dr) + (std::sqrt(2.0) - 1.0) * std::min(dc, dr));
   };
 
   using Entry = std::pair<double, std::uint32_t>;  // (cost + heuristic, block)
@@ -80,7 +84,7 @@ std::optional<std::vector<DubinsState>> findCorridor(const CoarseBand& band, con
     const std::size_t b = open.top().second;
     open.pop();
     if (closed[b]) continue;
-    closed[b] = true;
+    closed[b] = 1;
     if (b == goal) break;
     const std::ptrdiff_t c = colOf(b), r = rowOf(b);
     for (std::ptrdiff_t dr = -1; dr <= 1; ++dr) {
