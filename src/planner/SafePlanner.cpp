@@ -483,6 +483,14 @@ class SafePlanner::Impl {
 
     guide->reset();  // RRT* samples uniformly: its refinement must see the whole band
 
+    // The first path's inner states shortened locally (smoothStates), handed out as an
+    // improvement: the first path goes out as soon as it exists.
+    if (healthy && (name == "rrtstar" || name == "rrtconnect") && problem->hasExactSolution() &&
+        !(budget.stopAtFirstSolution && !result.path.empty()) && !outOfTime()) {
+      auto& first = *problem->getSolutionPath()->as<og::PathGeometric>();
+      if (detail::smoothStates(first, *si, outOfTime) > 0.0) healthy = consider(first);
+    }
+
     // Phase 2: RRT* refines (from phase 1's tree and path, if any) until the budget ends.
     const bool refine = name == "rrtstar" || name == "rrtstar-unseeded";
     if (refine && healthy && !(budget.stopAtFirstSolution && !result.path.empty()) && !outOfTime() &&
@@ -522,7 +530,10 @@ class SafePlanner::Impl {
           // RRT*'s best path improved: hand out a copy with its detours cut (the tree keeps its own).
           treeBest = star->bestCost().value();
           og::PathGeometric solution(*problem->getSolutionPath()->as<og::PathGeometric>());
-          if (name == "rrtstar") detail::shortcutVertices(solution, *si, outOfTime);
+          if (name == "rrtstar") {
+            detail::shortcutVertices(solution, *si, outOfTime);
+            detail::smoothStates(solution, *si, outOfTime);
+          }
           healthy = consider(solution);
           if (!healthy || budget.stopAtFirstSolution) break;
         }

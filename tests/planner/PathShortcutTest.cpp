@@ -128,5 +128,73 @@ TEST(PathShortcut, StopsWhenAskedAndKeepsAValidPath) {
   EXPECT_EQ(path.getStateCount(), 3u);
 }
 
+/// Over a wall with a gap at x in [1300, 1700] (600 m high, 200 m thick, across the middle).
+std::shared_ptr<const SafetyMap> wallWithGapMap() {
+  const GridGeometry g(0.0, 3000.0, 10.0, 300, 300);
+  FloatGrid heights(g);
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      const double x = g.cellCentreX(c), y = g.cellCentreY(r);
+      const bool wall = std::abs(y - 1500.0) < 100.0 && (x < 1300.0 || x > 1700.0);
+      heights(c, r) = static_cast<float>(wall ? 1600.0 : 1000.0);
+    }
+  }
+  return std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), SurfaceParameters{});
+}
+
+TEST(PathShortcut, SmoothingStraightensAHeadingThatForcedALoop) {
+  const auto map = std::make_shared<const SafetyMap>(
+      makeTerrain(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0}), SurfaceParameters{});
+  const auto si = spaceInformationOver(map);
+  const double z = 1085.0;
+  // The middle state points north across a west-east line: both motions through it need turns.
+  og::PathGeometric path =
+      pathThrough(si, {{500.0, 500.0, z, 0.0}, {1500.0, 520.0, z, kPi / 2.0}, {2500.0, 500.0, z, 0.0}});
+  ASSERT_TRUE(everyMotionValid(path, *si));
+  const double before = lengthOf(path, *si);
+  const double removed = detail::smoothStates(path, *si, [] { return false; });
+  const double after = lengthOf(path, *si);
+  EXPECT_NEAR(before - after, removed, 1e-6);
+  // From 81 m above the straight line between the fixed ends to within 1 % of it, never below.
+  EXPECT_GT(before, 2060.0);
+  EXPECT_LT(after, 2020.0);
+  EXPECT_GE(after, 2000.0 - 1e-6);
+  ASSERT_EQ(path.getStateCount(), 3u);
+  EXPECT_EQ(DubinsAirplaneStateSpace::toDubinsState(path.getState(0)).x, 500.0);
+  EXPECT_EQ(DubinsAirplaneStateSpace::toDubinsState(path.getState(2)).x, 2500.0);
+  EXPECT_TRUE(everyMotionValid(path, *si));
+}
+
+TEST(PathShortcut, SmoothingNeverLengthensAndKeepsEveryMotionCertified) {
+  const auto map = wallWithGapMap();
+  const auto si = spaceInformationOver(map);
+  const double z = 1085.0;
+  og::PathGeometric path = pathThrough(si, {{600.0, 600.0, z, 0.8},
+                                            {1000.0, 900.0, z, 0.2},
+                                            {1500.0, 1100.0, z, 1.9},
+                                            {1480.0, 1900.0, z, 1.2},
+                                            {2000.0, 2100.0, z, 0.1},
+                                            {2400.0, 2400.0, z, 0.8}});
+  ASSERT_TRUE(everyMotionValid(path, *si));
+  const double before = lengthOf(path, *si);
+  detail::smoothStates(path, *si, [] { return false; });
+  EXPECT_TRUE(everyMotionValid(path, *si));
+  EXPECT_LT(lengthOf(path, *si), before);
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    EXPECT_TRUE(si->isValid(path.getState(static_cast<unsigned>(i))));
+  }
+}
+
+TEST(PathShortcut, SmoothingStopsWhenAsked) {
+  const auto map = wallWithGapMap();
+  const auto si = spaceInformationOver(map);
+  const double z = 1085.0;
+  og::PathGeometric path =
+      pathThrough(si, {{600.0, 600.0, z, 0.8}, {1500.0, 1100.0, z, 1.9}, {1480.0, 1900.0, z, 1.2}});
+  const double before = lengthOf(path, *si);
+  EXPECT_EQ(detail::smoothStates(path, *si, [] { return true; }), 0.0);
+  EXPECT_EQ(lengthOf(path, *si), before);
+}
+
 }  // namespace
 }  // namespace stp

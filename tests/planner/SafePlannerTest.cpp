@@ -303,23 +303,31 @@ TEST(SafePlanner, FirstPathFollowsTheValleyCorridorWithoutATree) {
   EXPECT_EQ(other.plan(start, goal, iterationBudget(6000, 60.0)).length, result.length);
 }
 
-/// The default planner's first path is RRT-Connect's (same seed), and RRT* only shortens it.
+/// The default planner's first paths are those of "rrtconnect" (same seed), and RRT* only shortens them.
 TEST(SafePlanner, DefaultPlannerRefinesTheRrtConnectPath) {
   const auto map = lValleyMap();
   const SafePlanner connect(map, kLimits, PlannerOptions{"rrtconnect", 9});
   const SafePlanner star(map, kLimits, PlannerOptions{"rrtstar", 9});
   const Loiter start = connect.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
   const Loiter goal = connect.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
-  const PlanResult first = connect.plan(start, goal, iterationBudget(100000, 60.0));
+  // RRT-Connect's path and its locally shortened copy (smoothStates) are the first two handed out.
+  std::vector<double> firstLengths;
+  PlanCallbacks firstCallbacks;
+  firstCallbacks.onImprovedSolution = [&](const FlightPath&, double length) {
+    firstLengths.push_back(length);
+  };
+  const PlanResult first = connect.plan(start, goal, iterationBudget(100000, 60.0), firstCallbacks);
   ASSERT_EQ(first.status, PlanStatus::kSolved) << first.diagnostics.message;
+  ASSERT_FALSE(firstLengths.empty());
+  EXPECT_EQ(firstLengths.back(), first.length);
   std::vector<double> lengths;
   PlanCallbacks callbacks;
   callbacks.onImprovedSolution = [&](const FlightPath&, double length) { lengths.push_back(length); };
   const PlanResult refined =
       star.plan(start, goal, iterationBudget(first.iterations + 3000, 60.0), callbacks);
   ASSERT_EQ(refined.status, PlanStatus::kSolved) << refined.diagnostics.message;
-  ASSERT_FALSE(lengths.empty());
-  EXPECT_EQ(lengths.front(), first.length);
+  ASSERT_GE(lengths.size(), firstLengths.size());
+  for (std::size_t i = 0; i < firstLengths.size(); ++i) EXPECT_EQ(lengths[i], firstLengths[i]) << i;
   EXPECT_LE(refined.length, first.length);
   EXPECT_EQ(refined.iterations, first.iterations + 3000);
   EXPECT_TRUE(auditFlightPath(refined.path, start, refined.goal, *map, kLimits, 0.5).passed);

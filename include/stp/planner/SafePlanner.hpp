@@ -26,9 +26,11 @@ struct PlannerOptions {
   ///   corridor through the band if it gets through, else RRT-Connect's (a quarter of its samples
   ///   about that corridor); RRT* then refines it (from that path and RRT-Connect's start tree)
   ///   until the budget ends. Every path handed out has its detours cut (later states joined
-  ///   directly wherever a certified motion is shorter);
+  ///   directly wherever a certified motion is shorter) and its inner states' headings and
+  ///   positions shortened locally, each change a pair of certified motions; RRT* prunes tree
+  ///   states that cannot lie on a shorter path;
   /// - "rrtstar-unseeded": RRT* from scratch, as in the paper (much slower to a first path);
-  /// - "rrtconnect": the first safe path of "rrtstar", returned as soon as it is found;
+  /// - "rrtconnect": the first safe path of "rrtstar" and its locally shortened copy;
   /// - "rrt": OMPL's RRT, returning its first safe path.
   std::string planner = "rrtstar";
   std::uint64_t seed = 1;  ///< same seed, same map, same query and an iteration budget: same path
