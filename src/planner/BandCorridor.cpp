@@ -6,8 +6,6 @@
 #include <queue>
 #include <utility>
 
-#include "stp/Heading.hpp"
-
 namespace stp::detail {
 
 CoarseBand::CoarseBand(const SafetyMap& map, double blockSize) {

@@ -446,7 +446,6 @@ class SafePlanner::Impl {
               si, starts, (*guide)->states, goals, 2.0 * turnRadius, minStride, kCorridorChecks, outOfTime));
           if (walked->getStateCount() >= 2) {
             problem->addSolutionPath(walked, false, 0.0, "corridor");
-            detail::shortcutVertices(*walked, *si, outOfTime);
             found = true;
           }
         }
@@ -473,22 +472,21 @@ class SafePlanner::Impl {
       planner->solve(
           ob::PlannerTerminationCondition([&] { return outOfTime() || iterationLimit(++evaluations); }));
       iterations = evaluations;
-      if (problem->hasExactSolution()) {
-        if (name != "rrt") {
-          detail::shortcutVertices(*problem->getSolutionPath()->as<og::PathGeometric>(), *si, outOfTime);
-        }
+      if (problem->hasExactSolution())
         healthy = consider(*problem->getSolutionPath()->as<og::PathGeometric>());
-      }
     }
 
     guide->reset();  // RRT* samples uniformly: its refinement must see the whole band
 
-    // The first path's inner states shortened locally (smoothStates), handed out as an
-    // improvement: the first path goes out as soon as it exists.
+    // The first path goes out as soon as it exists; then its detours are cut (shortcutVertices)
+    // and its inner states shortened locally (smoothStates), and the result goes out as an
+    // improvement. A tree planner's first path zigzags through its random samples.
     if (healthy && (name == "rrtstar" || name == "rrtconnect") && problem->hasExactSolution() &&
         !(budget.stopAtFirstSolution && !result.path.empty()) && !outOfTime()) {
       auto& first = *problem->getSolutionPath()->as<og::PathGeometric>();
-      if (detail::smoothStates(first, *si, outOfTime) > 0.0) healthy = consider(first);
+      detail::shortcutVertices(first, *si, outOfTime);
+      detail::smoothStates(first, *si, outOfTime);
+      healthy = consider(first);  // audited and kept only when shorter
     }
 
     // Phase 2: RRT* refines (from phase 1's tree and path, if any) until the budget ends.

@@ -66,6 +66,20 @@ bool everyMotionValid(const og::PathGeometric& path, const ob::SpaceInformation&
   return true;
 }
 
+/// Over a wall with a gap at x in [1300, 1700] (600 m high, 200 m thick, across the middle).
+std::shared_ptr<const SafetyMap> wallWithGapMap() {
+  const GridGeometry g(0.0, 3000.0, 10.0, 300, 300);
+  FloatGrid heights(g);
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      const double x = g.cellCentreX(c), y = g.cellCentreY(r);
+      const bool wall = std::abs(y - 1500.0) < 100.0 && (x < 1300.0 || x > 1700.0);
+      heights(c, r) = static_cast<float>(wall ? 1600.0 : 1000.0);
+    }
+  }
+  return std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), SurfaceParameters{});
+}
+
 TEST(PathShortcut, ZigzagOverFlatGroundBecomesTheDirectMotion) {
   const auto map = std::make_shared<const SafetyMap>(
       makeTerrain(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0}), SurfaceParameters{});
@@ -86,18 +100,8 @@ TEST(PathShortcut, ZigzagOverFlatGroundBecomesTheDirectMotion) {
 }
 
 TEST(PathShortcut, KeepsTheStatesThatTheTerrainRequires) {
-  // A 600 m wall across the middle with a gap at x in [1300, 1700]: the path through the gap
-  // cannot be cut to the straight line over the wall.
-  const GridGeometry g(0.0, 3000.0, 10.0, 300, 300);
-  FloatGrid heights(g);
-  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
-    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
-      const double x = g.cellCentreX(c), y = g.cellCentreY(r);
-      const bool wall = std::abs(y - 1500.0) < 100.0 && (x < 1300.0 || x > 1700.0);
-      heights(c, r) = static_cast<float>(wall ? 1600.0 : 1000.0);
-    }
-  }
-  const auto map = std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), SurfaceParameters{});
+  // The path through the gap cannot be cut to the straight line over the wall.
+  const auto map = wallWithGapMap();
   const auto si = spaceInformationOver(map);
   const double z = 1085.0;
   og::PathGeometric path = pathThrough(si, {{600.0, 600.0, z, 0.8},
@@ -126,20 +130,6 @@ TEST(PathShortcut, StopsWhenAskedAndKeepsAValidPath) {
       si, {{500.0, 500.0, 1085.0, 0.0}, {900.0, 1100.0, 1085.0, 1.2}, {1300.0, 700.0, 1085.0, -0.8}});
   EXPECT_EQ(detail::shortcutVertices(path, *si, [] { return true; }), 0u);
   EXPECT_EQ(path.getStateCount(), 3u);
-}
-
-/// Over a wall with a gap at x in [1300, 1700] (600 m high, 200 m thick, across the middle).
-std::shared_ptr<const SafetyMap> wallWithGapMap() {
-  const GridGeometry g(0.0, 3000.0, 10.0, 300, 300);
-  FloatGrid heights(g);
-  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
-    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
-      const double x = g.cellCentreX(c), y = g.cellCentreY(r);
-      const bool wall = std::abs(y - 1500.0) < 100.0 && (x < 1300.0 || x > 1700.0);
-      heights(c, r) = static_cast<float>(wall ? 1600.0 : 1000.0);
-    }
-  }
-  return std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), SurfaceParameters{});
 }
 
 TEST(PathShortcut, SmoothingStraightensAHeadingThatForcedALoop) {

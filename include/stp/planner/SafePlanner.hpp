@@ -30,7 +30,8 @@ struct PlannerOptions {
   ///   positions shortened locally, each change a pair of certified motions; RRT* prunes tree
   ///   states that cannot lie on a shorter path;
   /// - "rrtstar-unseeded": RRT* from scratch, as in the paper (much slower to a first path);
-  /// - "rrtconnect": the first safe path of "rrtstar" and its locally shortened copy;
+  /// - "rrtconnect": the first safe path of "rrtstar", then its copy with detours cut and inner
+  ///   states shortened locally;
   /// - "rrt": OMPL's RRT, returning its first safe path.
   std::string planner = "rrtstar";
   std::uint64_t seed = 1;  ///< same seed, same map, same query and an iteration budget: same path
@@ -46,9 +47,11 @@ struct PlannerOptions {
 
 /// What a planning query may spend.
 struct PlanBudget {
-  double seconds = 5.0;              ///< wall-clock limit [s], > 0
-  std::size_t maxIterations = 0;     ///< 0 = no iteration limit (RRT*-family planners only)
-  bool stopAtFirstSolution = false;  ///< return as soon as one safe path exists
+  double seconds = 5.0;           ///< wall-clock limit [s], > 0
+  std::size_t maxIterations = 0;  ///< 0 = no iteration limit (RRT*-family planners only)
+  /// Return as soon as one safe path exists (as found: before the default planners cut its
+  /// detours and shorten it locally).
+  bool stopAtFirstSolution = false;
 };
 
 /// Lets another thread stop a running plan(); plan() then returns promptly with kCancelled, or

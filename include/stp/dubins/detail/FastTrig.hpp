@@ -132,7 +132,8 @@ inline double fastAtan2(double y, double x) {
   const double ax = std::fabs(x), ay = std::fabs(y);
   const bool swap = ay > ax;
   const double num = swap ? ax : ay, den = swap ? ay : ax;
-  if (!(den > 0.0 && den <= 1.7976931348623157e308)) return std::atan2(y, x);  // 0, inf, NaN
+  // Zeros, infinities and NaN (in either argument: num <= den fails for a NaN) go to the library.
+  if (!(den > 0.0 && den <= 1.7976931348623157e308 && num <= den)) return std::atan2(y, x);
   const double r = num / den;
   const int k = static_cast<int>(r * 32.0 + 0.5);
   const double c = k * (1.0 / 32.0);
