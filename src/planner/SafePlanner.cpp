@@ -322,7 +322,8 @@ class SafePlanner::Impl {
   /// - "rrt": OMPL's RRT until its first safe path;
   /// - "rrtconnect": the shortest safe direct path, or else the corridor walk's path
   ///   (CorridorWalk.hpp), or else OMPL's RRT-Connect's first path (samples partly about the
-  ///   corridor), with its detours cut (shortcutVertices);
+  ///   corridor); handed out as found, then again with its detours cut (shortcutVertices) and its
+  ///   inner states shortened locally (smoothStates);
   /// - "rrtstar-unseeded": OMPL's RRT* from scratch, refining until the budget ends (the paper's);
   /// - "rrtstar" (default): the first path of "rrtconnect", then RRT* takes over that path (and
   ///   RRT-Connect's start tree) and refines them until the budget ends (SeededRRTstar::adopt).
