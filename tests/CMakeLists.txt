@@ -129,6 +129,7 @@ stp_add_test_module(ompl
   ompl/DubinsAirplaneStateSpaceTest.cpp
   ompl/PlannerIntegrationTest.cpp
   ompl/NearestNeighborsDubinsTest.cpp
+  ompl/BandStateSamplerTest.cpp
 )
 
 stp_add_test_module(tracking
