@@ -26,7 +26,8 @@ BandStateSampler::BandStateSampler(const ompl::base::StateSpace* space,
   if (guide_ && guide_->states.empty()) guide_.reset();
   if (guide_ && (!(guide_->share >= 0.0 && guide_->share <= 1.0) || !(guide_->spread > 0.0) ||
                  !(guide_->headingSpread >= 0.0))) {
-    throw InvalidArgumentError("BandStateSampler: guide share must be in [0, 1], its spreads positive");
+    throw InvalidArgumentError(
+        "BandStateSampler: the guide share must be in [0, 1], its spread > 0 m and its heading spread >= 0");
   }
 }
 
