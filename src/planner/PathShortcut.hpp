@@ -73,7 +73,6 @@ double smoothStates(ompl::geometric::PathGeometric& path, const ompl::base::Spac
   if (states.size() < 3) return 0.0;
   ompl::base::State* trial = si.allocState();
   double removed = 0.0;
-  auto* space = si.getStateSpace()->as<DubinsAirplaneStateSpace>();
   for (int round = 0; round < kRounds && !stop(); ++round) {
     const double scale = std::ldexp(1.0, -round);
     for (std::size_t i = 1; i + 1 < states.size() && !stop(); ++i) {
@@ -87,7 +86,7 @@ double smoothStates(ompl::geometric::PathGeometric& path, const ompl::base::Spac
                                     {s.x, s.y + d, s.z, s.heading}, {s.x, s.y - d, s.z, s.heading}};
       for (const DubinsState& m : moves) {
         trial->as<DubinsAirplaneStateSpace::StateType>()->set(m);
-        if (!space->satisfiesBounds(trial) || !si.isValid(trial)) continue;
+        if (!si.satisfiesBounds(trial) || !si.isValid(trial)) continue;
         const double length = si.distance(prev, trial) + si.distance(trial, next);
         if (!(length < current - 1e-6) || !si.checkMotion(prev, trial) || !si.checkMotion(trial, next))
           continue;
