@@ -127,10 +127,11 @@ void BM_OmplDubins2d(benchmark::State& state) {
 BENCHMARK(BM_OmplDubins2d)->Arg(0)->Arg(2)->Arg(4);
 
 void BM_Planar(benchmark::State& state) {
-  const DubinsAirplane airplane(kLimits);
-  const bool classified = state.range(1) != 0;
+  const DubinsAirplane airplane(
+      kLimits, MediumAltitudeMode::kOptimal,
+      state.range(1) != 0 ? PlanarWordSearch::kClassified : PlanarWordSearch::kExhaustive);
   runOver(state, setOf(static_cast<int>(state.range(0))),
-          [&](const Pair& p) { return airplane.planarDistance(p.from, p.to, classified); });
+          [&](const Pair& p) { return airplane.planarDistance(p.from, p.to); });
 }
 // {set, classified}
 BENCHMARK(BM_Planar)->Args({0, 1})->Args({0, 0})->Args({4, 1})->Args({4, 0});

@@ -443,22 +443,56 @@ DubinsAirplane::DubinsAirplane(const DubinsAirplaneLimits& limits, MediumAltitud
   tanDescent_ = std::tan(limits.maxDescentAngle);
 }
 
-detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsState& to) const {
+namespace detail {
+
+/// The planar problem of a pair of states in units of R, relative to the start so that large
+/// map coordinates keep their precision, with its shortest word (solved or not).
+struct PlanarProblem {
+  UnitPose a;
+  UnitPose b;
+  ShortestLength shortest;
+};
+
+}  // namespace detail
+
+detail::PlanarProblem DubinsAirplane::planarProblem(const DubinsState& from, const DubinsState& to) const {
   requireFinite(from, "start");
   requireFinite(to, "goal");
-  const double radius = limits_.turnRadius;
-  const double inv = 1.0 / radius;
-  // Planar problem in units of R, relative to the start so that large map coordinates keep
-  // their precision.
+  const double inv = 1.0 / limits_.turnRadius;
   const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
   const UnitPose b = detail::makeUnitPose((to.x - from.x) * inv, (to.y - from.y) * inv, to.heading);
-  const WordSolution shortest = wordSearch_ == PlanarWordSearch::kClassified
-                                    ? detail::shortestWordClassified(a, b)
-                                    : detail::shortestWordExhaustive(a, b);
-  const double planar = shortest.length();  // [R]
-  const double dz = to.z - from.z;
+  // Built in place (no zeroing, no copy): this runs once per distance() call.
+  if (wordSearch_ == PlanarWordSearch::kClassified) return {a, b, detail::shortestLengthClassified(a, b)};
+  const WordSolution w = detail::shortestWordExhaustive(a, b);
+  return {a, b, {w.length(), w.word, true, w}};
+}
+
+double DubinsAirplane::horizontalNeeded(double dz) const {
+  return std::fabs(dz) / (limits_.turnRadius * (dz >= 0.0 ? tanClimb_ : tanDescent_));
+}
+
+int DubinsAirplane::helixTurnsFor(double extra, double dz) {
+  const double turns = std::floor(extra / kTwoPi);
+  if (turns > kMaxHelixTurns) {
+    throw InvalidArgumentError("DubinsAirplane: altitude difference " + std::to_string(dz) +
+                               " m needs more than 1e9 helix turns");
+  }
+  return static_cast<int>(turns);
+}
+
+detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsState& to) const {
+  return planFrom(planarProblem(from, to), to.z - from.z);
+}
+
+detail::AirplanePlan DubinsAirplane::planFrom(const detail::PlanarProblem& problem, double dz) const {
+  const double radius = limits_.turnRadius;
+  const UnitPose& a = problem.a;
+  const UnitPose& b = problem.b;
+  const WordSolution shortest = detail::solveShortest(problem.shortest, a, b);
+  // The case is decided on the length distance() sees, so both always agree on it.
+  const double planar = problem.shortest.length;  // [R]
   const bool climb = dz >= 0.0;
-  const double needed = std::fabs(dz) * inv / (climb ? tanClimb_ : tanDescent_);  // L* [R]
+  const double needed = horizontalNeeded(dz);  // L* [R]
   const double extra = needed - planar;
 
   AirplanePlan plan;
@@ -467,12 +501,7 @@ detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsS
     appendWord(plan, shortest);
   } else if (extra >= kTwoPi) {
     plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kHigh);
-    const double turnsReal = std::floor(extra / kTwoPi);
-    if (turnsReal > kMaxHelixTurns) {
-      throw InvalidArgumentError("DubinsAirplane: altitude difference " + std::to_string(dz) +
-                                 " m needs more than 1e9 helix turns");
-    }
-    const int turns = static_cast<int>(turnsReal);
+    const int turns = helixTurnsFor(extra, dz);
     // k whole turns of radius rho >= R make the horizontal length exactly L*: the angle limit
     // holds with equality, the optimum |dz| / sin(gamma) (Owen et al. enlarge the radius of the
     // whole path instead; this keeps the planar word and needs no root finding).
@@ -559,19 +588,32 @@ DubinsAirplaneSolution DubinsAirplane::solve(const DubinsState& from, const Dubi
   return pathOf(plan(from, to), from, to);
 }
 
+// The low and high cases and the sub-optimal medium case have their length in closed form: it
+// needs only the planar length, which comes without the word's arcs for most pairs. Equal to
+// plan().length to rounding (tested to 1e-12 relative), same case always.
 double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to) const {
-  return plan(from, to).length;
+  const detail::PlanarProblem problem = planarProblem(from, to);
+  const double dz = to.z - from.z;
+  const double planar = problem.shortest.length;
+  const double needed = horizontalNeeded(dz);
+  const double extra = needed - planar;
+  double horizontal;  // [R]
+  if (extra <= 0.0) {
+    horizontal = planar;
+  } else if (extra >= kTwoPi) {
+    helixTurnsFor(extra, dz);  // throws where plan() does
+    horizontal = needed;
+  } else if (mediumMode_ == MediumAltitudeMode::kSubOptimal) {
+    horizontal = planar + kTwoPi;
+  } else {
+    return planFrom(problem, dz).length;
+  }
+  const double h = horizontal * limits_.turnRadius;
+  return std::sqrt(h * h + dz * dz);
 }
 
-double DubinsAirplane::planarDistance(const DubinsState& from, const DubinsState& to, bool classified) const {
-  requireFinite(from, "start");
-  requireFinite(to, "goal");
-  const double inv = 1.0 / limits_.turnRadius;
-  const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
-  const UnitPose b = detail::makeUnitPose((to.x - from.x) * inv, (to.y - from.y) * inv, to.heading);
-  const WordSolution w =
-      classified ? detail::shortestWordClassified(a, b) : detail::shortestWordExhaustive(a, b);
-  return w.length() * limits_.turnRadius;
+double DubinsAirplane::planarDistance(const DubinsState& from, const DubinsState& to) const {
+  return planarProblem(from, to).shortest.length * limits_.turnRadius;
 }
 
 }  // namespace stp

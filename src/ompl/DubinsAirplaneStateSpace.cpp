@@ -20,10 +20,13 @@ std::atomic<std::uint64_t> nextSpaceId{1};
 
 // The last ordered pair this thread asked any space about. Keyed by the space's id (never
 // reused) and the exact normalised values, so a stale entry can never answer another query.
+// distance() mostly needs no path (its length has a closed form), so the length and the path
+// are filled on demand.
 struct PairCache {
   std::uint64_t owner = 0;
   double key[8] = {};
-  detail::AirplanePlan plan;
+  bool hasLength = false;
+  double length = 0.0;
   bool hasPath = false;
   DubinsAirplaneSolution solution;
 };
@@ -112,13 +115,15 @@ double DubinsAirplaneStateSpace::distance(const ob::State* state1, const ob::Sta
   const DubinsState a = toDubinsState(state1), b = toDubinsState(state2);
   if (!caching_) return airplane_.distance(a, b);
   PairCache& cache = tPairCache;
-  if (cache.owner == id_ && sameKey(cache.key, a, b)) return cache.plan.length;
-  cache.owner = 0;  // stays invalid if plan() throws
-  cache.plan = airplane_.plan(a, b);
+  const bool hit = cache.owner == id_ && sameKey(cache.key, a, b);
+  if (hit && cache.hasLength) return cache.length;
+  cache.owner = 0;  // stays invalid if distance() throws
+  cache.length = airplane_.distance(a, b);
+  cache.hasLength = true;
+  if (!hit) cache.hasPath = false;
   fillKey(cache.key, a, b);
-  cache.hasPath = false;
   cache.owner = id_;
-  return cache.plan.length;
+  return cache.length;
 }
 
 const DubinsPath& DubinsAirplaneStateSpace::pathBetween(const ob::State* from, const ob::State* to) const {
@@ -127,10 +132,10 @@ const DubinsPath& DubinsAirplaneStateSpace::pathBetween(const ob::State* from, c
   const bool hit = caching_ && cache.owner == id_ && sameKey(cache.key, a, b);
   if (hit && cache.hasPath) return cache.solution.path;
   cache.owner = 0;
-  if (!hit) cache.plan = airplane_.plan(a, b);
-  cache.solution = airplane_.pathOf(cache.plan, a, b);
-  fillKey(cache.key, a, b);
+  cache.solution = airplane_.solve(a, b);
   cache.hasPath = true;
+  if (!hit) cache.hasLength = false;
+  fillKey(cache.key, a, b);
   cache.owner = id_;
   return cache.solution.path;
 }

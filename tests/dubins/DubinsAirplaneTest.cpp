@@ -78,17 +78,24 @@ TEST(DubinsAirplane, RandomPairsEndAtTheGoalWithinTheLimits) {
   RandomStates states(1, 600.0, 250.0);
   const int n = propertyPairCount();
   int failures = 0, cases[3] = {0, 0, 0};
+  double worstGap = 0.0;
   for (int i = 0; i < n; ++i) {
     const DubinsState from = states(), to = states();
     const DubinsAirplaneSolution sol = airplane.solve(from, to);
     ++cases[static_cast<int>(sol.altitudeCase)];
     const std::string problem = checkPathContract(sol.path, from, to, limits);
     if (!problem.empty() && ++failures <= 5) ADD_FAILURE() << "pair " << i << ": " << problem;
-    if (airplane.distance(from, to) != sol.path.length() && ++failures <= 5) {
-      ADD_FAILURE() << "pair " << i << ": distance() differs from the path length";
+    // distance() takes the closed form where there is one: the path's length to rounding.
+    const double gap =
+        std::fabs(airplane.distance(from, to) - sol.path.length()) / std::max(1.0, sol.path.length());
+    worstGap = std::max(worstGap, gap);
+    if (!(gap <= 1e-12) && ++failures <= 5) {
+      ADD_FAILURE() << "pair " << i << ": distance() " << airplane.distance(from, to)
+                    << " differs from the path length " << sol.path.length();
     }
   }
   EXPECT_EQ(failures, 0);
+  std::printf("[pairs] distance() against the path length: worst relative difference %.3g\n", worstGap);
   std::printf("[pairs] %d: low %d, medium %d, high %d\n", n, cases[0], cases[1], cases[2]);
   EXPECT_GT(cases[0], n / 20);
   EXPECT_GT(cases[1], n / 20);
@@ -132,7 +139,7 @@ TEST(DubinsAirplane, ZeroAltitudeDifferenceEqualsOmplDubinsStateSpace) {
     worst = std::max(worst, rel);
     if (rel > 1e-9 && ++failures <= 5)
       ADD_FAILURE() << "pair " << i << ": ours " << ours << " OMPL " << expected;
-    if (exhaustive.distance(from, to) != ours && ++failures <= 5)
+    if (!(std::fabs(exhaustive.distance(from, to) - ours) <= 1e-12 * std::max(1.0, ours)) && ++failures <= 5)
       ADD_FAILURE() << "pair " << i << ": exhaustive differs";
   }
   EXPECT_EQ(failures, 0);
@@ -143,11 +150,17 @@ TEST(DubinsAirplane, ZeroAltitudeDifferenceEqualsOmplDubinsStateSpace) {
 TEST(DubinsAirplane, ClassifiedAndExhaustiveWordsGiveTheSameLength) {
   const DubinsAirplaneLimits limits = testLimits();
   const DubinsAirplane classified(limits);
+  const DubinsAirplane exhaustive(limits, MediumAltitudeMode::kOptimal, PlanarWordSearch::kExhaustive);
   RandomStates states(4, 1500.0, 300.0);
   int differing = 0;
   for (int i = 0; i < propertyPairCount(); ++i) {
     const DubinsState from = states(), to = states();
-    if (classified.planarDistance(from, to, true) != classified.planarDistance(from, to, false)) ++differing;
+    const double c = classified.planarDistance(from, to), e = exhaustive.planarDistance(from, to);
+    if (!(std::fabs(c - e) <= 1e-13 * std::max(1.0, e))) ++differing;
+    // The paths take the same word with the same arcs (DubinsWords tests it bit for bit); their
+    // altitude constructions start from the two lengths, equal to rounding.
+    const double pc = classified.solve(from, to).path.length(), pe = exhaustive.solve(from, to).path.length();
+    if (!(std::fabs(pc - pe) <= 1e-12 * std::max(1.0, pe))) ++differing;
   }
   EXPECT_EQ(differing, 0);
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "stp/Heading.hpp"
@@ -14,19 +15,27 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveOnRandomLongAndShortPairs) {
   std::mt19937_64 rng(20240601);
   std::uniform_real_distribution<double> pos(-12.0, 12.0), heading(-kPi, kPi);
   const int n = stp::test::propertyPairCount() * 4;
-  int longPairs = 0, differing = 0;
-  double worst = 0.0;
+  int longPairs = 0, differing = 0, unsolved = 0;
+  double worst = 0.0, worstUnsolved = 0.0;
   for (int i = 0; i < n; ++i) {
     const UnitPose a = makeUnitPose(pos(rng), pos(rng), heading(rng));
     const UnitPose b = makeUnitPose(pos(rng), pos(rng), heading(rng));
     if ((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) > 16.0) ++longPairs;
-    const double c = shortestWordClassified(a, b).length();
-    const double e = shortestWordExhaustive(a, b).length();
-    if (c != e) ++differing;
-    worst = std::max(worst, std::fabs(c - e));
+    const ShortestLength found = shortestLengthClassified(a, b);
+    const WordSolution c = solveShortest(found, a, b);
+    const WordSolution e = shortestWordExhaustive(a, b);
+    if (c.length() != e.length() || c.word != e.word) ++differing;
+    worst = std::max(worst, std::fabs(c.length() - e.length()));
+    // The length without the arcs: the same word's length to rounding.
+    if (!found.solved) ++unsolved;
+    worstUnsolved = std::max(worstUnsolved, std::fabs(found.length - e.length()) / (1.0 + e.length()));
   }
   EXPECT_EQ(differing, 0) << "worst difference " << worst << " R";
   EXPECT_GT(longPairs, n / 2);  // the classification really ran
+  EXPECT_LE(worstUnsolved, 1e-13);
+  EXPECT_GT(unsolved, n / 4);  // most lengths really came without the arcs
+  std::printf("[words] %d of %d lengths without arcs, worst relative difference %.3g\n", unsolved, n,
+              worstUnsolved);
 }
 
 TEST(DubinsWords, ClassificationEqualsExhaustiveOnQuadrantBoundaries) {
@@ -42,6 +51,7 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveOnQuadrantBoundaries) {
           const double c = shortestWordClassified(a, b).length();
           const double e = shortestWordExhaustive(a, b).length();
           EXPECT_NEAR(c, e, 1e-12 * e) << ia << " " << ib << " " << ip << " " << d;
+          EXPECT_NEAR(shortestLengthClassified(a, b).length, e, 1e-12 * e) << ia << " " << ib << " " << ip;
           ++cases;
         }
       }
@@ -65,9 +75,10 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveStraightAhead) {
     const UnitPose a = makeUnitPose(x, y, h);
     const UnitPose b = makeUnitPose(x + d * std::cos(h) - across * std::sin(h),
                                     y + d * std::sin(h) + across * std::cos(h), h + turn);
-    const double c = shortestWordClassified(a, b).length();
+    const ShortestLength found = shortestLengthClassified(a, b);
+    const double c = solveShortest(found, a, b).length();
     const double e = shortestWordExhaustive(a, b).length();
-    if (c != e) ++differing;
+    if (c != e || !(std::fabs(found.length - e) <= 1e-13 * (1.0 + e))) ++differing;
     worst = std::max(worst, std::fabs(c - e));
     ++cases;
   }

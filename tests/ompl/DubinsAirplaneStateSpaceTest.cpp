@@ -59,10 +59,10 @@ TEST(DubinsAirplaneStateSpace, InterpolateFliesTheSamePath) {
     const State sa = makeState(space, a), sb = makeState(space, b);
     const double length = space->distance(sa.get(), sb.get());
     const DubinsPath path = space->airplane().solve(a, b).path;
-    ASSERT_EQ(path.length(), length);
+    ASSERT_NEAR(path.length(), length, 1e-12 * length);  // distance() takes the closed form
     for (double t : {0.0, 0.1, 0.37, 0.5, 0.99, 1.0}) {
       space->interpolate(sa.get(), sb.get(), t, out.get());
-      const DubinsState expected = path.stateAt(t * length);
+      const DubinsState expected = path.stateAt(t * path.length());
       const DubinsState got = DubinsAirplaneStateSpace::toDubinsState(out.get());
       ASSERT_LT(test::positionError(got, expected), 1e-9) << i << " t=" << t;
       ASSERT_LT(test::headingError(got, expected), 1e-12);

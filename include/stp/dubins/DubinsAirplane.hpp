@@ -8,6 +8,9 @@
 #include "stp/dubins/DubinsState.hpp"
 
 namespace stp {
+namespace detail {
+struct PlanarProblem;
+}  // namespace detail
 
 /// Vehicle limits of the Dubins airplane (paper Sec. III-A: kappa in [-kappa_max, kappa_max],
 /// gamma in [gamma_min, gamma_max]).
@@ -67,7 +70,7 @@ struct DubinsAirplaneSolution {
 /// arriving. Every returned path keeps |curvature| <= 1/R and the flight-path angle in
 /// [-maxDescentAngle, maxClimbAngle] everywhere, ends at the goal (within 1e-6 m and 1e-9 rad
 /// along its segments, exactly in endState()), and its length is the sum of its segment
-/// lengths; distance() returns that same number. Immutable and thread-safe.
+/// lengths; distance() returns that number to rounding. Immutable and thread-safe.
 class DubinsAirplane {
  public:
   /// Throws InvalidArgumentError unless turnRadius > 0 and both angles are in (0, pi/2) (finite).
@@ -80,8 +83,9 @@ class DubinsAirplane {
   PlanarWordSearch wordSearch() const { return wordSearch_; }
 
   /// Length [m] of the shortest path from `from` to `to` (states in the map frame, any finite
-  /// heading). Throws InvalidArgumentError for a non-finite heading or a coordinate that is not
-  /// finite or beyond +-1e9 m.
+  /// heading): solve()'s path length to rounding (1e-12 relative), computed without building
+  /// the path where the length has a closed form. Throws InvalidArgumentError for a non-finite heading or a
+  /// coordinate that is not finite or beyond +-1e9 m.
   double distance(const DubinsState& from, const DubinsState& to) const;
 
   /// The path itself, with its altitude case. Same preconditions as distance().
@@ -95,11 +99,18 @@ class DubinsAirplane {
   DubinsAirplaneSolution pathOf(const detail::AirplanePlan& plan, const DubinsState& from,
                                 const DubinsState& to) const;
 
-  /// Shortest planar Dubins length [m] between the horizontal projections, evaluated with the
-  /// classification (classified = true) or all six words. Same preconditions as distance().
-  double planarDistance(const DubinsState& from, const DubinsState& to, bool classified = true) const;
+  /// Shortest planar Dubins length [m] between the horizontal projections, by this solver's
+  /// word search. Same preconditions as distance().
+  double planarDistance(const DubinsState& from, const DubinsState& to) const;
 
  private:
+  detail::PlanarProblem planarProblem(const DubinsState& from, const DubinsState& to) const;
+  detail::AirplanePlan planFrom(const detail::PlanarProblem& problem, double dz) const;
+  /// L* = |dz| / tan(limit) [R], the horizontal length a climb or descent of dz [m] needs.
+  double horizontalNeeded(double dz) const;
+  /// Whole helix turns for `extra` [R] beyond the planar length; throws above 1e9 turns.
+  static int helixTurnsFor(double extra, double dz);
+
   DubinsAirplaneLimits limits_;
   MediumAltitudeMode mediumMode_;
   PlanarWordSearch wordSearch_;

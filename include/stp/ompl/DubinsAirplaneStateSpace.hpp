@@ -42,9 +42,10 @@ struct PositionBox {
 /// non-metric space is NearestNeighborsSqrtApprox (approximate); GNAT assumes the triangle
 /// inequality and must not be used.
 ///
-/// distance() and interpolate() on the same ordered pair share one solve: the last pair's
-/// plan and path are cached per thread (measured in benchmarks/dubins_benchmark; a 64-entry
-/// cache was tried and gave RRT* no measurable gain in iterations per second).
+/// The last ordered pair's length and path are cached per thread, each computed when first
+/// asked for: repeated distance() calls and all interpolate() calls on one pair share one
+/// solve (measured in benchmarks/dubins_benchmark; a 64-entry cache was tried and gave RRT* no
+/// measurable gain in iterations per second).
 class DubinsAirplaneStateSpace : public ompl::base::CompoundStateSpace {
  public:
   /// A state: RealVector(3) position + SO2 heading.

@@ -84,21 +84,51 @@ inline void rightCentre(const UnitPose& pose, double& cx, double& cy) {
 // CSC words: the straight is a common tangent of the two circles. For equal turn
 // directions it is the outer tangent, parallel to the centre line; for opposite directions
 // the inner tangent, whose direction psi satisfies c2 - c1 = p u(psi) -/+ 2 n(psi).
-// One branch-free kernel for the four words: turn signs s1, s2 (+1 left) of the first and last
-// arc; t = s1 (psi - heading_a), q = s2 (heading_b - psi), both mod 2 pi.
-inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+// Turn signs s1, s2 (+1 left) of the first and last arc; t = s1 (psi - heading_a),
+// q = s2 (heading_b - psi), both mod 2 pi.
+
+/// The straight of a CSC word before its angles: squared length p2 (< 0: no such tangent), its
+/// length p and its direction as a vector (dirX, dirY) of any positive length.
+struct CscStraight {
+  double p2;
+  double p;
+  double dirX;
+  double dirY;
+};
+
+/// The straight of `word` from the difference (cx, cy) of its last and first circle centres,
+/// c2 - c1 = (b - a) - s2 n(heading_b) + s1 n(heading_a) with n the left normal, which the
+/// classification forms in this same order (so both get the same bits).
+inline CscStraight cscStraight(DubinsWord word, double cx, double cy) {
   const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
-  const double ax = a.x - s1 * a.sinHeading, ay = a.y + s1 * a.cosHeading;
-  const double bx = b.x - s2 * b.sinHeading, by = b.y + s2 * b.cosHeading;
-  const double dx = bx - ax, dy = by - ay;
-  const bool opposite = s1 != s2;
-  const double p2 = dx * dx + dy * dy - (opposite ? 4.0 : 0.0);
+  const bool opposite = s1 != s2;  // branch-free: the word changes from call to call
+  const double p2 = cx * cx + cy * cy - (opposite ? 4.0 : 0.0);
   const double p = std::sqrt(p2 > 0.0 ? p2 : 0.0);
   // Opposite turns: psi = angle(c2 - c1) +/- atan2(2, p), the centre line rotated by that angle.
   const double k = 2.0 * s1;
-  const double psi = opposite ? fastAtan2(dy * p + k * dx, dx * p - k * dy) : fastAtan2(dy, dx);
-  if (!(p2 >= 0.0)) return {word, 0.0, 0.0, 0.0, false};
-  return {word, mod2pi(s1 * (psi - a.heading)), p, mod2pi(s2 * (b.heading - psi)), true};
+  return {p2, p, opposite ? cx * p - k * cy : cx, opposite ? cy * p + k * cx : cy};
+}
+
+inline void cscCentreDifference(DubinsWord word, const UnitPose& a, const UnitPose& b, double& cx,
+                                double& cy) {
+  const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
+  cx = (b.x - a.x) - s2 * b.sinHeading + s1 * a.sinHeading;
+  cy = (b.y - a.y) + s2 * b.cosHeading - s1 * a.cosHeading;
+}
+
+/// The word along a straight from cscStraight.
+inline WordSolution solveCscAlong(DubinsWord word, const UnitPose& a, const UnitPose& b,
+                                  const CscStraight& straight) {
+  if (!(straight.p2 >= 0.0)) return {word, 0.0, 0.0, 0.0, false};
+  const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
+  const double psi = fastAtan2(straight.dirY, straight.dirX);
+  return {word, mod2pi(s1 * (psi - a.heading)), straight.p, mod2pi(s2 * (b.heading - psi)), true};
+}
+
+inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+  double cx, cy;
+  cscCentreDifference(word, a, b, cx, cy);
+  return solveCscAlong(word, a, b, cscStraight(word, cx, cy));
 }
 
 inline WordSolution solveLsl(const UnitPose& a, const UnitPose& b) {
@@ -246,19 +276,58 @@ inline double cscEqualTurn(double ca, double sa, double cb, double sb, double vx
   return within ? delta : delta + kTwoPi;
 }
 
-/// Shortest word, always equal to shortestWordExhaustive (tested on random pairs and on the
-/// class boundaries): beyond 4 R only the class's CSC candidates are considered; within 4 R all
-/// six words. The lengths of LSL and RSR come without atan2 (straight + cscEqualTurn); LSR and
-/// RSL are solved only when their straight plus the least turning they need,
-/// min(delta, 2 pi - delta), can beat the best so far; then every word whose estimate is
-/// within a margin of the best is solved exactly and the shortest exact one wins (first in word
-/// order on a tie, as in the exhaustive search). The estimates differ from the exact lengths by
-/// rounding only, far below the margin, so pruning never changes the result.
-inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b) {
+// Lower bound [R] of the length of LSR (side = +1) or RSL (side = -1) along its straight: the
+// straight plus the larger of two bounds of the turning t + q, the least turning `minTurn`
+// between the headings (t - q is the heading change) and the starts of the quadrants of t and q,
+// the angles from heading a to the straight and from the straight to heading b, turned the
+// word's way (no atan2: the straight's direction is a vector). A quadrant is only trusted away
+// from rounding: an arc a hair below 2 pi is a zero arc (mod2pi), and the bound is lowered by
+// 1e-9 for the rest.
+inline double oppositeTurnLowerBound(double ca, double sa, double cb, double sb, const CscStraight& straight,
+                                     double side, double minTurn) {
+  const double px = straight.dirX, py = straight.dirY;  // |v|^2 (cos psi, sin psi)
+  const double n = straight.p2 + 4.0;
+  auto quadrantStart = [n](double c, double s) {
+    const int k = quadrant(c, s);
+    return k == 3 && -s <= 1e-9 * n ? 0.0 : k * (0.5 * kPi);
+  };
+  // LSR: t = psi - heading_a, q = psi - heading_b; RSL: both negated (mod 2 pi).
+  const double t = quadrantStart(ca * px + sa * py, side * (ca * py - sa * px));
+  const double q = quadrantStart(cb * px + sb * py, side * (cb * py - sb * px));
+  const double turn = t + q > minTurn ? t + q : minTurn;
+  return straight.p + turn - 1e-9;
+}
+
+/// Result of the classified search: the shortest length and its word, solved (t, p, q known) or
+/// not. `solution` is valid when `solved`; otherwise `word` is the only candidate within rounding
+/// of the minimum and `length` is its exact length evaluated without its arcs (an LSL or RSR
+/// straight plus its total turn), equal to solveWord(word).length() to rounding.
+struct ShortestLength {
+  double length;  // [R]
+  DubinsWord word;
+  bool solved;
+  WordSolution solution;
+};
+
+/// The shortest word's length, always equal to shortestWordExhaustive's to rounding (tested on
+/// random pairs and on the class boundaries): beyond 4 R only the class's CSC candidates are
+/// considered; within 4 R all six words. The lengths of LSL and RSR come without atan2
+/// (straight + cscEqualTurn); LSR and RSL are solved only when their straight plus a lower bound
+/// of their turning (oppositeTurnLowerBound) can beat the best so far, and the CCC words only
+/// when the best CSC word is no shorter than pi. When a single word is
+/// within a margin of the best it is the answer, unsolved if its length came without atan2
+/// (what a caller that only needs the length, e.g. distance(), keeps); otherwise every word
+/// within the margin is solved exactly and the shortest exact one wins (first in word order on a
+/// tie, as in the exhaustive search). The estimates differ from the exact lengths by rounding
+/// only, far below the margin, so pruning never changes the word.
+inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double d2 = dx * dx + dy * dy;
   const bool shortRange = d2 <= 16.0;
-  if (shortRange && coincident(a, b)) return coincidentSolution(a, b);
+  if (shortRange && coincident(a, b)) {
+    const WordSolution s = coincidentSolution(a, b);
+    return {s.length(), s.word, true, s};
+  }
   const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
   // Within 4 R every word is a candidate (CCC words included, solved below); the same bounds
   // still spare the atan2 of most CSC words. d (cos, sin) of alpha and beta:
@@ -275,68 +344,113 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
       shortRange || onBoundary ? 0xFu : classCandidates(quadrant(alphaC, alphaS), quadrant(betaC, betaS));
   constexpr double kMargin = 1e-12;
   constexpr double kNone = 1e300;
-  // Straights of the four CSC words (centre differences, unit radius).
+  // Centre differences of the four CSC words (unit radius), in cscCentreDifference's order.
   const double lslX = dx - sb + sa, lslY = dy + cb - ca;
   const double rsrX = dx + sb - sa, rsrY = dy - cb + ca;
   const double lsrX = dx + sb + sa, lsrY = dy - cb - ca;
   const double rslX = dx - sb - sa, rslY = dy + cb + ca;
   const double deltaL = mod2pi(b.heading - a.heading);
   const double deltaR = deltaL > 0.0 ? kTwoPi - deltaL : 0.0;
-  const double turnL = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
-  const double turnR = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
-  double approx[kDubinsWordCount];
-  approx[0] = (mask & 1u) ? std::sqrt(lslX * lslX + lslY * lslY) + turnL : kNone;
-  approx[1] = (mask & 2u) ? std::sqrt(rsrX * rsrX + rsrY * rsrY) + turnR : kNone;
+  // A class with a single candidate (a quarter of the long-range pairs) needs no comparison.
+  if ((mask & (mask - 1u)) == 0u) {
+    if (mask == 1u) {
+      const double turn = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
+      if (turn >= 0.0) return {std::sqrt(lslX * lslX + lslY * lslY) + turn, DubinsWord::kLsl, false, {}};
+    } else if (mask == 2u) {
+      const double turn = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
+      if (turn >= 0.0) return {std::sqrt(rsrX * rsrX + rsrY * rsrY) + turn, DubinsWord::kRsr, false, {}};
+    }
+    // LSR, RSL (their centres are more than 2 apart beyond 4 R), or a winding boundary.
+    const WordSolution only = solveCsc(static_cast<DubinsWord>(mask == 1u   ? 0
+                                                               : mask == 2u ? 1
+                                                               : mask == 4u ? 2
+                                                                            : 3),
+                                       a, b);
+    if (only.feasible) return {only.length(), only.word, true, only};
+  }
+  double approx[kDubinsWordCount] = {kNone, kNone, kNone, kNone, kNone, kNone};
   WordSolution solved[kDubinsWordCount];
   bool exact[kDubinsWordCount] = {false, false, false, false, true, true};
-  approx[4] = approx[5] = kNone;
-  if (shortRange) {
-    for (int w = 4; w < kDubinsWordCount; ++w) {
-      solved[w] = solveWord(static_cast<DubinsWord>(w), a, b);
-      if (solved[w].feasible) approx[w] = solved[w].length();
+  // LSL and RSR: straight plus total turn. Within rounding of a winding boundary (turn < 0) the
+  // word itself is solved (rare).
+  if (mask & 1u) {
+    const double turn = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
+    if (turn >= 0.0) {
+      approx[0] = std::sqrt(lslX * lslX + lslY * lslY) + turn;
+    } else {
+      solved[0] = solveCsc(DubinsWord::kLsl, a, b);
+      exact[0] = true;
+      approx[0] = solved[0].length();
     }
   }
-  if (((mask & 1u) && turnL < 0.0) || ((mask & 2u) && turnR < 0.0)) {
-    // Within rounding of a winding boundary: solve the words themselves (rare).
-    for (int w = 0; w < 2; ++w) {
-      if ((mask & (1u << w)) == 0) continue;
-      solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
-      exact[w] = true;
-      approx[w] = solved[w].length();
+  if (mask & 2u) {
+    const double turn = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
+    if (turn >= 0.0) {
+      approx[1] = std::sqrt(rsrX * rsrX + rsrY * rsrY) + turn;
+    } else {
+      solved[1] = solveCsc(DubinsWord::kRsr, a, b);
+      exact[1] = true;
+      approx[1] = solved[1].length();
     }
   }
   double best = approx[0] < approx[1] ? approx[0] : approx[1];
-  best = approx[4] < best ? approx[4] : best;
-  best = approx[5] < best ? approx[5] : best;
-  // LSR and RSL need their tangent direction; solve them only when the straight plus the least
-  // turning they need can beat the best so far.
+  // LSR and RSL need their tangent direction; solve them only when the straight plus a lower
+  // bound of their turning can beat the best so far.
   const double minTurn = deltaL < deltaR ? deltaL : deltaR;
-  const double lsr2 = lsrX * lsrX + lsrY * lsrY - 4.0, rsl2 = rslX * rslX + rslY * rslY - 4.0;
-  const double lbLsr = (mask & 4u) && lsr2 >= 0.0 ? std::sqrt(lsr2) + minTurn : kNone;
-  const double lbRsl = (mask & 8u) && rsl2 >= 0.0 ? std::sqrt(rsl2) + minTurn : kNone;
-  approx[2] = approx[3] = kNone;
-  if (lbLsr <= best + kMargin * (1.0 + best)) {
-    solved[2] = solveCsc(DubinsWord::kLsr, a, b);
-    exact[2] = true;
-    approx[2] = solved[2].length();
-    best = approx[2] < best ? approx[2] : best;
+  const double centres[2][2] = {{lsrX, lsrY}, {rslX, rslY}};
+  for (int w = 2; w < 4; ++w) {
+    if ((mask & (1u << w)) == 0u) continue;
+    const DubinsWord word = static_cast<DubinsWord>(w);
+    const CscStraight straight = cscStraight(word, centres[w - 2][0], centres[w - 2][1]);
+    if (!(straight.p2 >= 0.0)) continue;
+    const double bound = oppositeTurnLowerBound(ca, sa, cb, sb, straight, w == 2 ? 1.0 : -1.0, minTurn);
+    if (!(bound <= best + kMargin * (1.0 + best))) continue;
+    solved[w] = solveCscAlong(word, a, b, straight);
+    exact[w] = true;
+    approx[w] = solved[w].length();
+    best = approx[w] < best ? approx[w] : best;
   }
-  if (lbRsl <= best + kMargin * (1.0 + best)) {
-    solved[3] = solveCsc(DubinsWord::kRsl, a, b);
-    exact[3] = true;
-    approx[3] = solved[3].length();
-    best = approx[3] < best ? approx[3] : best;
+  // CCC words (within 4 R only). The middle arc of a shortest CCC path exceeds pi (Dubins 1957),
+  // so neither can beat a CSC word shorter than pi.
+  if (shortRange && best >= kPi - kMargin * (1.0 + kPi)) {
+    for (int w = 4; w < kDubinsWordCount; ++w) {
+      solved[w] = solveWord(static_cast<DubinsWord>(w), a, b);
+      if (solved[w].feasible) approx[w] = solved[w].length();
+      best = approx[w] < best ? approx[w] : best;
+    }
   }
-  // Every word within the margin of the best estimate is solved; the shortest exact one wins,
-  // the first in word order on a tie, as in shortestWordExhaustive.
   const double threshold = best + kMargin * (1.0 + best);
+  int within = 0, only = 0;
+  for (int w = 0; w < kDubinsWordCount; ++w) {
+    if (approx[w] <= threshold) {
+      ++within;
+      only = w;
+    }
+  }
+  if (within == 1) {
+    const DubinsWord word = static_cast<DubinsWord>(only);
+    if (!exact[only]) return {approx[only], word, false, {}};
+    if (solved[only].feasible) return {solved[only].length(), word, true, solved[only]};
+  }
+  // Near ties: every word within the margin of the best estimate is solved; the shortest exact
+  // one wins, the first in word order on a tie, as in shortestWordExhaustive.
   WordSolution result{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
   for (int w = 0; w < kDubinsWordCount; ++w) {
     if (!(approx[w] <= threshold)) continue;
     if (!exact[w]) solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
     if (solved[w].feasible && (!result.feasible || solved[w].length() < result.length())) result = solved[w];
   }
-  return result;
+  return {result.length(), result.word, true, result};
+}
+
+/// The word shortestLengthClassified found, solved: always equal to shortestWordExhaustive
+/// (the same word and the same arcs; tested).
+inline WordSolution solveShortest(const ShortestLength& s, const UnitPose& a, const UnitPose& b) {
+  return s.solved ? s.solution : solveWord(s.word, a, b);
+}
+
+inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b) {
+  return solveShortest(shortestLengthClassified(a, b), a, b);
 }
 
 }  // namespace stp::detail
