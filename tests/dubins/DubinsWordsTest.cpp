@@ -38,6 +38,28 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveOnRandomLongAndShortPairs) {
               worstUnsolved);
 }
 
+TEST(DubinsWords, ClassificationEqualsExhaustiveWithinFourRadii) {
+  // Where CCC words compete and are skipped when a CSC word is shorter than pi.
+  std::mt19937_64 rng(20261216);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0), heading(-kPi, kPi);
+  const int n = stp::test::propertyPairCount() * 2;
+  int differing = 0, ccc = 0, belowPi = 0;
+  for (int i = 0; i < n; ++i) {
+    const UnitPose a = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    const UnitPose b = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    const WordSolution c = shortestWordClassified(a, b);
+    const WordSolution e = shortestWordExhaustive(a, b);
+    if (c.length() != e.length() || c.word != e.word || c.t != e.t || c.p != e.p || c.q != e.q) ++differing;
+    if (!(std::fabs(shortestLengthClassified(a, b).length - e.length()) <= 1e-13 * (1.0 + e.length())))
+      ++differing;
+    if (static_cast<int>(e.word) >= 4) ++ccc;
+    if (e.length() < kPi) ++belowPi;
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(ccc, n / 50);      // CCC words really win some pairs
+  EXPECT_GT(belowPi, n / 20);  // and the pi cut really applies to others
+}
+
 TEST(DubinsWords, ClassificationEqualsExhaustiveOnQuadrantBoundaries) {
   // Headings on multiples of pi/8 put alpha and beta exactly on the class boundaries.
   int cases = 0;
