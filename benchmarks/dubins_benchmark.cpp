@@ -11,10 +11,12 @@
 #include <cstddef>
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "stp/Heading.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
+#include "stp/dubins/detail/DubinsWords.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 
 namespace {
@@ -135,6 +137,29 @@ void BM_Planar(benchmark::State& state) {
 }
 // {set, classified}
 BENCHMARK(BM_Planar)->Args({0, 1})->Args({0, 0})->Args({4, 1})->Args({4, 0});
+
+// The word search alone, on poses prepared outside the timed loop: what the classification
+// changes, without the argument checks and the two sincos that both searches share.
+void BM_WordSearch(benchmark::State& state) {
+  const auto& pairs = setOf(static_cast<int>(state.range(0)));
+  const bool classified = state.range(1) != 0;
+  const double inv = 1.0 / kLimits.turnRadius;
+  std::vector<std::pair<stp::detail::UnitPose, stp::detail::UnitPose>> poses;
+  for (const Pair& p : pairs) {
+    poses.emplace_back(
+        stp::detail::makeUnitPose(0.0, 0.0, p.from.heading),
+        stp::detail::makeUnitPose((p.to.x - p.from.x) * inv, (p.to.y - p.from.y) * inv, p.to.heading));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& [a, b] = poses[i];
+    benchmark::DoNotOptimize(classified ? stp::detail::shortestLengthClassified(a, b).length
+                                        : stp::detail::shortestWordExhaustive(a, b).length());
+    if (++i == poses.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_WordSearch)->Args({0, 1})->Args({0, 0})->Args({4, 1})->Args({4, 0});
 
 void BM_Distance3d(benchmark::State& state) {
   const DubinsAirplane airplane(

@@ -441,6 +441,7 @@ DubinsAirplane::DubinsAirplane(const DubinsAirplaneLimits& limits, MediumAltitud
   checkAngle(limits.maxDescentAngle, "maxDescentAngle");
   tanClimb_ = std::tan(limits.maxClimbAngle);
   tanDescent_ = std::tan(limits.maxDescentAngle);
+  invRadius_ = 1.0 / limits.turnRadius;
 }
 
 namespace detail {
@@ -458,9 +459,9 @@ struct PlanarProblem {
 detail::PlanarProblem DubinsAirplane::planarProblem(const DubinsState& from, const DubinsState& to) const {
   requireFinite(from, "start");
   requireFinite(to, "goal");
-  const double inv = 1.0 / limits_.turnRadius;
   const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
-  const UnitPose b = detail::makeUnitPose((to.x - from.x) * inv, (to.y - from.y) * inv, to.heading);
+  const UnitPose b =
+      detail::makeUnitPose((to.x - from.x) * invRadius_, (to.y - from.y) * invRadius_, to.heading);
   // Built in place (no zeroing, no copy): this runs once per distance() call.
   if (wordSearch_ == PlanarWordSearch::kClassified) return {a, b, detail::shortestLengthClassified(a, b)};
   const WordSolution w = detail::shortestWordExhaustive(a, b);

@@ -116,6 +116,7 @@ class DubinsAirplane {
   PlanarWordSearch wordSearch_;
   double tanClimb_;
   double tanDescent_;
+  double invRadius_;  // 1 / R: distance() scales every pair by it
 };
 
 }  // namespace stp
