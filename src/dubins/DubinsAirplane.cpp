@@ -93,9 +93,10 @@ UnitPose poseAfterTurn(const UnitPose& a, int side, double phi) {
 struct FamilyValue {
   double g;  // horizontal length [R] of turn + word
   bool feasible;
-  WordSolution word;
-  double centres = 0.0;   // CCC words: distance [R] of the first and last circle centres
-  double cccSlope = 0.0;  // CCC words: dg/dphi, 0 where unknown (see familyValue)
+  WordSolution word;     // valid only where `exact` (see wordAt)
+  bool exact = true;     // false: LSL/RSR valued without solving the word
+  double centres = 0.0;  // CCC words: distance [R] of the first and last circle centres
+  double slope = 0.0;    // dg/dphi, 0 where unknown (see familyValue and evaluateFamily)
 };
 
 // Below this offset [R] of the middle circle from the centre line a CCC word is at the edge of
@@ -106,7 +107,9 @@ constexpr double kCccSlopeMinOffset = 1e-3;
 // centre moves at speed 2 along the heading h, the middle circle's half-angle alpha
 // (cos alpha = d / 4) changes by cos(phi_c - h) / h_m (phi_c the centre line's direction,
 // h_m = sqrt(4 - d^2 / 4)), and g' = 2 + 4 sign(p - pi) cos(phi_c - h) / h_m, the sign telling
-// which of the two middle circles the word uses.
+// which of the two middle circles the word uses. CSC words: g' = 2 (1 - cos t), t the word's
+// first arc (its first circle centre moves at speed 2 along the heading, so g never decreases
+// between the wraps of an arc).
 FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const WordSolution& w) {
   FamilyValue v{phi + w.length(), w.feasible, w};
   if (static_cast<int>(w.word) >= 4) {
@@ -118,28 +121,38 @@ FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const 
     const double offset2 = 4.0 - 0.25 * d2;
     if (w.feasible && v.centres > 0.0 && offset2 > kCccSlopeMinOffset * kCccSlopeMinOffset) {
       const double along = (dx * q.cosHeading + dy * q.sinHeading) / (v.centres * std::sqrt(offset2));
-      v.cccSlope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
+      v.slope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
     }
+  } else if (w.feasible) {
+    double s, c;
+    detail::fastSinCos(w.t, s, c);
+    v.slope = 2.0 * (1.0 - c);
   }
   return v;
 }
 
+// g(phi) of a family. CSC words need only the length and cos t (cscLengthAndCos: no atan2 for
+// LSL and RSR, whose word is solved only where a root is taken, see wordAt).
 FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
   const UnitPose q = poseAfterTurn(a, side, phi);
-  return familyValue(phi, q, b, detail::solveWord(word, q, b));
+  if (static_cast<int>(word) >= 4) return familyValue(phi, q, b, detail::solveWord(word, q, b));
+  const detail::CscLengthCos c = detail::cscLengthAndCos(word, q, b);
+  FamilyValue v{phi + c.length, c.feasible, c.word, c.exact};
+  if (c.feasible) v.slope = 2.0 * (1.0 - c.cosT);
+  return v;
 }
 
-// dg/dphi of a CSC family (the word's first arc turns against the intermediate turn): the
-// word's first circle centre moves at speed 2 along the heading, which gives
-// g' = 2 (1 - cos t) with t the word's first arc (so g never decreases between the wraps of an
-// arc). CCC words: see familyValue. 0 where unknown.
-double familySlope(const FamilyValue& v) {
-  if (static_cast<int>(v.word.word) >= 4) return v.cccSlope;
-  if (!v.feasible) return 0.0;
-  double s, c;
-  detail::fastSinCos(v.word.t, s, c);
-  return 2.0 * (1.0 - c);
+// The solved word of a family value, and whether turn + word really lies in [target, target +
+// tolerance] (a value from cscLengthAndCos differs from the solved word's by rounding).
+bool wordAt(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi, const FamilyValue& v,
+            double target, double tolerance, WordSolution& out) {
+  out = v.exact ? v.word : detail::solveWord(word, poseAfterTurn(a, side, phi), b);
+  const double g = phi + out.length();
+  return out.feasible && g >= target && g - target <= tolerance;
 }
+
+// dg/dphi of a family value, 0 where unknown.
+double familySlope(const FamilyValue& v) { return v.slope; }
 
 // Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends:
 // safeguarded Newton with the analytic slope (aimed half a tolerance above the
@@ -175,9 +188,11 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
       bestPhi = mid;
     }
     if (best.feasible && best.g - target <= tolerance) {
-      phiOut = bestPhi;
-      wordOut = best.word;
-      return true;
+      if (wordAt(a, b, side, word, bestPhi, best, target, tolerance, wordOut)) {
+        phiOut = bestPhi;
+        return true;
+      }
+      best.feasible = false;  // rounding put the solved word outside the band: go on
     }
     if ((f < 0.0) != (fhi < 0.0)) {
       lo = hi;
@@ -323,8 +338,11 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
       FamilyValue cur = wholeTurn ? first : evaluateFamily(a, b, fam.side, fam.word, phi);
       if (wholeTurn) cur.g += kTwoPi;
       if (cur.feasible && cur.g >= target && cur.g - target <= tolerance) {
-        take(fam, phi, cur.word);
-        return true;
+        WordSolution word{};
+        if (wordAt(a, b, fam.side, fam.word, phi, cur, target, tolerance, word)) {
+          take(fam, phi, word);
+          return true;
+        }
       }
       if (prev.feasible && cur.feasible) {
         if (accept(fam, prevPhi, prev, phi, cur)) return true;

@@ -75,6 +75,49 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveStraightAhead) {
   EXPECT_EQ(cases, 20000);
 }
 
+TEST(DubinsWords, CscLengthAndCosEqualsTheSolvedWord) {
+  // Random pairs, plus pairs straight ahead (within 1e-12 R / rad), where LSL and RSR sit on a
+  // winding boundary and are solved instead.
+  std::mt19937_64 rng(20261216);
+  std::uniform_real_distribution<double> pos(-12.0, 12.0), heading(-kPi, kPi), dist(0.5, 30.0);
+  std::uniform_int_distribution<int> offset(-1, 1);
+  const int n = stp::test::propertyPairCount();
+  int fast = 0, solved = 0, infeasible = 0;
+  for (int i = 0; i < 2 * n; ++i) {
+    UnitPose a = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    UnitPose b = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    if (i >= n) {
+      const double d = dist(rng), across = 1e-12 * offset(rng), turn = 1e-12 * offset(rng);
+      b = makeUnitPose(a.x + d * a.cosHeading - across * a.sinHeading,
+                       a.y + d * a.sinHeading + across * a.cosHeading, a.heading + turn);
+    }
+    for (int w = 0; w < 4; ++w) {
+      const DubinsWord word = static_cast<DubinsWord>(w);
+      const WordSolution ref = solveCsc(word, a, b);
+      const CscLengthCos c = cscLengthAndCos(word, a, b);
+      ASSERT_EQ(c.feasible, ref.feasible) << toString(word) << " pair " << i;
+      if (!ref.feasible) {
+        ++infeasible;
+        continue;
+      }
+      EXPECT_NEAR(c.length, ref.length(), 1e-12 * (1.0 + ref.length())) << toString(word) << " pair " << i;
+      EXPECT_NEAR(c.cosT, std::cos(ref.t), 1e-12) << toString(word) << " pair " << i;
+      if (c.exact) {
+        EXPECT_EQ(c.word.t, ref.t);
+        EXPECT_EQ(c.word.p, ref.p);
+        EXPECT_EQ(c.word.q, ref.q);
+        if (w < 2) ++solved;
+      } else {
+        EXPECT_LT(w, 2) << "only LSL and RSR skip the solve";
+        ++fast;
+      }
+    }
+  }
+  EXPECT_GT(fast, n);        // the atan2-free path ran
+  EXPECT_GT(solved, n / 2);  // and the boundary path (straight ahead)
+  EXPECT_GT(infeasible, 0);
+}
+
 TEST(DubinsWords, StraightAheadIsTheDistance) {
   const UnitPose a = makeUnitPose(0.0, 0.0, 0.3);
   const UnitPose b = makeUnitPose(10.0 * std::cos(0.3), 10.0 * std::sin(0.3), 0.3);

@@ -339,4 +339,50 @@ inline WordSolution shortestWordClassified(const UnitPose& a, const UnitPose& b)
   return result;
 }
 
+/// What the 1D search of the optimal medium-altitude case needs of a CSC word: its length and
+/// cos t (t the first arc, whose cosine gives the search's slope 2 (1 - cos t)).
+struct CscLengthCos {
+  double length;  // t + p + q [R]
+  double cosT;
+  bool feasible;
+  bool exact;  // word holds the solved word (LSR, RSL, or LSL/RSR near a winding boundary)
+  WordSolution word;
+};
+
+/// Length and cos t of a CSC word, equal to solveCsc's up to rounding. LSL and RSR come without
+/// atan2: straight + the winding of cscEqualTurn, cos t from the straight's direction; within
+/// cscEqualTurn's band of a winding boundary (or for LSR and RSL, whose tangent direction needs
+/// the atan2 anyway) the word is solved with solveCsc's expressions and returned in `word`.
+inline CscLengthCos cscLengthAndCos(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+  const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
+  const double ax = a.x - s1 * a.sinHeading, ay = a.y + s1 * a.cosHeading;
+  const double bx = b.x - s2 * b.sinHeading, by = b.y + s2 * b.cosHeading;
+  const double dx = bx - ax, dy = by - ay;
+  const double ca = a.cosHeading, cb = b.cosHeading;
+  const double d2 = dx * dx + dy * dy;
+  if (s1 == s2) {
+    // Equal turns: the straight is c2 - c1 itself; RSR is LSL's mirror image (y -> -y).
+    const double deltaL = mod2pi(b.heading - a.heading);
+    const double delta = s1 > 0.0 ? deltaL : (deltaL > 0.0 ? kTwoPi - deltaL : 0.0);
+    const double turn = cscEqualTurn(ca, s1 * a.sinHeading, cb, s1 * b.sinHeading, dx, s1 * dy, delta);
+    if (turn >= 0.0) {
+      const double p = std::sqrt(d2);
+      return {p + turn, (dx * ca + dy * a.sinHeading) / p, true, false, {word, 0.0, p, 0.0, true}};
+    }
+    const WordSolution w = solveCsc(word, a, b);
+    double s, c;
+    fastSinCos(w.t, s, c);
+    return {w.length(), c, true, true, w};
+  }
+  // Opposite turns: as solveCsc; the straight's direction is (dx p - k dy, dy p + k dx) / d^2.
+  const double p2 = d2 - 4.0;
+  if (!(p2 >= 0.0)) return {0.0, 1.0, false, true, {word, 0.0, 0.0, 0.0, false}};
+  const double p = std::sqrt(p2);
+  const double k = 2.0 * s1;
+  const double ux = dx * p - k * dy, uy = dy * p + k * dx;
+  const double psi = fastAtan2(uy, ux);
+  const WordSolution w{word, mod2pi(s1 * (psi - a.heading)), p, mod2pi(s2 * (b.heading - psi)), true};
+  return {w.length(), (ux * ca + uy * a.sinHeading) / d2, true, true, w};
+}
+
 }  // namespace stp::detail
