@@ -404,9 +404,11 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   const double tolerance = kSearchTolerance * std::max(1.0, extra);
   const double c = std::cbrt(1.5 * extra), c2 = c * c;
   double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));
+  double sinTheta = 0.0, cosTheta = 1.0;
+  bool current = false;  // sinTheta and cosTheta are those of theta
   for (int it = 0; it < kSearchMaxIterations; ++it) {
-    double sinTheta, cosTheta;
     detail::fastSinCos(theta, sinTheta, cosTheta);
+    current = true;
     const double h = 4.0 * (theta - sinTheta) - extra;
     if (h >= 0.0 && h <= tolerance) break;
     const double slope = 4.0 * (1.0 - cosTheta);
@@ -414,9 +416,9 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
     const double next = theta - (h - 0.5 * tolerance) / slope;
     if (!(next > 0.0 && next <= kPi) || next == theta) break;
     theta = next;
+    current = false;
   }
-  double sinTheta, cosTheta;
-  detail::fastSinCos(theta, sinTheta, cosTheta);
+  if (!current) detail::fastSinCos(theta, sinTheta, cosTheta);
   const double gain = 4.0 * (theta - sinTheta);
   if (!(gain >= extra) || gain > extra + kSearchTolerance * std::max(1.0, extra) + 1e-12) return false;
   const double chord = 4.0 * sinTheta;
