@@ -90,6 +90,18 @@ UnitPose poseAfterTurn(const UnitPose& a, int side, double phi) {
   return {a.x + side * (s - a.sinHeading), a.y - side * (c - a.cosHeading), heading, c, s};
 }
 
+// The same at the sample phi = 2 pi k / kSearchSamples: the heading's cosine and sine come from
+// rotating a's by constants (within an ulp of poseAfterTurn's), no sincos.
+UnitPose poseAtSample(const UnitPose& a, int side, int k, double phi) {
+  static_assert(kSearchSamples == 8, "the rotations below are eighths of a turn");
+  constexpr double kR = 0.70710678118654752440;  // cos(pi / 4)
+  static constexpr double kCos[9] = {1.0, kR, 0.0, -kR, -1.0, -kR, 0.0, kR, 1.0};
+  static constexpr double kSin[9] = {0.0, kR, 1.0, kR, 0.0, -kR, -1.0, -kR, 0.0};
+  const double cr = kCos[k], sr = side * kSin[k];
+  const double c = a.cosHeading * cr - a.sinHeading * sr, s = a.sinHeading * cr + a.cosHeading * sr;
+  return {a.x + side * (s - a.sinHeading), a.y - side * (c - a.cosHeading), a.heading + side * phi, c, s};
+}
+
 struct FamilyValue {
   double g;  // horizontal length [R] of turn + word
   bool feasible;
@@ -133,13 +145,16 @@ FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const 
 
 // g(phi) of a family. CSC words need only the length and cos t (cscLengthAndCos: no atan2 for
 // LSL and RSR, whose word is solved only where a root is taken, see wordAt).
-FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
-  const UnitPose q = poseAfterTurn(a, side, phi);
+FamilyValue evaluateFamilyAt(double phi, const UnitPose& q, const UnitPose& b, DubinsWord word) {
   if (static_cast<int>(word) >= 4) return familyValue(phi, q, b, detail::solveWord(word, q, b));
   const detail::CscLengthCos c = detail::cscLengthAndCos(word, q, b);
   FamilyValue v{phi + c.length, c.feasible, c.word, c.exact};
   if (c.feasible) v.slope = 2.0 * (1.0 - c.cosT);
   return v;
+}
+
+FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
+  return evaluateFamilyAt(phi, poseAfterTurn(a, side, phi), b, word);
 }
 
 // The solved word of a family value, and whether turn + word really lies in [target, target +
@@ -307,8 +322,7 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     // The primary family starts at the shortest word itself (g(0) = L exactly). A CCC primary
     // first tries phi = L* - L, which brackets the root whenever g climbs at least as fast as
     // the turn.
-    FamilyValue prev =
-        f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    FamilyValue prev = f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamilyAt(0.0, a, b, fam.word);
     const FamilyValue first = prev;
     double prevPhi = 0.0;
     const double guess = f == 0 && !csc ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
@@ -334,8 +348,12 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
       }
       // A whole turn brings the pose back to the start: g(2 pi) = g(0) + 2 pi, the same word.
       const bool wholeTurn = grid && i == kSearchSamples;
+      const int sample = grid ? i : 0;  // phi = 2 pi sample / kSearchSamples where > 0
       if (grid) ++i;
-      FamilyValue cur = wholeTurn ? first : evaluateFamily(a, b, fam.side, fam.word, phi);
+      FamilyValue cur = wholeTurn ? first
+                        : sample > 0
+                            ? evaluateFamilyAt(phi, poseAtSample(a, fam.side, sample, phi), b, fam.word)
+                            : evaluateFamily(a, b, fam.side, fam.word, phi);
       if (wholeTurn) cur.g += kTwoPi;
       if (cur.feasible && cur.g >= target && cur.g - target <= tolerance) {
         WordSolution word{};
