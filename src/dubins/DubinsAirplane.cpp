@@ -169,6 +169,34 @@ bool wordAt(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, dou
 // dg/dphi of a family value, 0 where unknown.
 double familySlope(const FamilyValue& v) { return v.slope; }
 
+// True when a CSC family's g reaches [target, target + tolerance] nowhere in [lo, hi], so that
+// refineBracket would fail there. Where the word exists throughout the bracket, g rises with
+// 0 <= g' <= 4 between jumps of a multiple of 2 pi (an arc wrapping), so g(phi) = g(lo) + rise -
+// 2 pi n with the rise in [0, R], R = g(hi) - g(lo) mod 2 pi <= 4 width < 2 pi (width <= pi / 4):
+// g mod 2 pi stays on the arc [g(lo), g(lo) + R], whatever the jumps. A band off that arc (by a
+// margin far above rounding) is reached nowhere. LSR and RSL exist while their centres are 2
+// apart; the centre distance sqrt(p^2 + 4) moves at speed at most 2.
+bool cscBracketMissesTarget(DubinsWord word, double lo, const FamilyValue& vlo, double hi,
+                            const FamilyValue& vhi, double target, double tolerance) {
+  const double width = hi - lo;
+  if (!(width > 0.0 && width <= kTwoPi / kSearchSamples * (1.0 + 1e-12))) return false;
+  const double margin = 1e-9 * std::max(1.0, target);
+  if (word == DubinsWord::kLsr || word == DubinsWord::kRsl) {
+    const double dLo = std::sqrt(vlo.word.p * vlo.word.p + 4.0),
+                 dHi = std::sqrt(vhi.word.p * vhi.word.p + 4.0);
+    if (!(0.5 * (dLo + dHi) - width > 2.0 + margin)) return false;
+  }
+  const double diff = vhi.g - vlo.g;
+  double rise = diff - kTwoPi * std::floor(diff / kTwoPi);
+  if (rise > kTwoPi - margin) rise = 0.0;  // a rise of 0 seen through rounding
+  if (!(rise <= 4.0 * width + margin)) return false;
+  // Position of the target on the circle of g mod 2 pi, from the arc's start (less the margin).
+  const double start = vlo.g - margin;
+  const double offset = target - start;
+  const double r = offset - kTwoPi * std::floor(offset / kTwoPi);
+  return r > rise + 2.0 * margin && r + tolerance + margin < kTwoPi;
+}
+
 // Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends:
 // safeguarded Newton with the analytic slope (aimed half a tolerance above the
 // target, so that it lands inside the accepted band), Illinois false position otherwise or when
@@ -305,8 +333,13 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
     appendWord(plan, word);
   };
+  const double tolerance = kSearchTolerance * std::max(1.0, target);
   auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
     if ((vlo.g < target) == (vhi.g < target)) return false;
+    if (static_cast<int>(fam.word) < 4 &&
+        cscBracketMissesTarget(fam.word, lo, vlo, hi, vhi, target, tolerance)) {
+      return false;
+    }
     double root = 0.0;
     WordSolution word{};
     if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo, hi, vhi, root, word)) {
@@ -315,7 +348,6 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     take(fam, root, word);
     return true;
   };
-  const double tolerance = kSearchTolerance * std::max(1.0, target);
   for (int f = 0; f < n; ++f) {
     const Family& fam = families[f];
     const bool csc = static_cast<int>(fam.word) < 4;
