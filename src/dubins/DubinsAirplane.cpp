@@ -157,6 +157,19 @@ FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, Dubin
   return evaluateFamilyAt(phi, poseAfterTurn(a, side, phi), b, word);
 }
 
+// Whether the family's word exists at phi, exactly as evaluateFamily decides it (the same
+// centres and test), without solving the word: LSR and RSL need their centres at least 2
+// apart, CCC words at most 4.
+bool familyExistsAt(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
+  if (word == DubinsWord::kLsl || word == DubinsWord::kRsr) return true;
+  const UnitPose q = poseAfterTurn(a, side, phi);
+  const double s1 = detail::dubinsLetter(word, 0), s2 = detail::dubinsLetter(word, 2);
+  const double dx = (b.x - s2 * b.sinHeading) - (q.x - s1 * q.sinHeading);
+  const double dy = (b.y + s2 * b.cosHeading) - (q.y + s1 * q.cosHeading);
+  const double d2 = dx * dx + dy * dy;
+  return static_cast<int>(word) >= 4 ? !(d2 > 16.0) : d2 - 4.0 >= 0.0;
+}
+
 // The solved word of a family value, and whether turn + word really lies in [target, target +
 // tolerance] (a value from cscLengthAndCos differs from the solved word's by rounding).
 bool wordAt(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi, const FamilyValue& v,
@@ -408,17 +421,16 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
           for (double nudge : {1e-12, 1e-9, 1e-7}) {
             const double x = edgePhi + (in < out ? -nudge : nudge);
             if (!(x > std::min(in, out) && x < std::max(in, out))) break;
+            if (!familyExistsAt(a, b, fam.side, fam.word, x)) continue;
             edge = evaluateFamily(a, b, fam.side, fam.word, x);
-            if (edge.feasible) {
-              in = x;
-              break;
-            }
+            in = x;
+            break;
           }
         }
         if (!edge.feasible) {
           for (int it = 0; it < kEdgeBisections; ++it) {
             const double mid = 0.5 * (in + out);
-            (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+            (familyExistsAt(a, b, fam.side, fam.word, mid) ? in : out) = mid;
           }
           edge = evaluateFamily(a, b, fam.side, fam.word, in);
         }
