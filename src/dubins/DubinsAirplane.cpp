@@ -466,6 +466,10 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   const double tolerance = kSearchTolerance * std::max(1.0, extra);
   const double c = std::cbrt(1.5 * extra), c2 = c * c;
   double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));
+  // The detour's chord is 4 sin(theta) = 4 theta - gain at the solution, and theta lies right of
+  // the start: a straight shorter than 4 theta_start - extra (less the tolerance) cannot hold
+  // it, so the solve below would end with the chord test failing.
+  if (4.0 * theta - extra - tolerance - 1e-9 > w.p) return false;
   double sinTheta = 0.0, cosTheta = 1.0;
   bool current = false;  // sinTheta and cosTheta are those of theta
   for (int it = 0; it < kSearchMaxIterations; ++it) {
