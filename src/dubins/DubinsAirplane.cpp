@@ -136,8 +136,24 @@ FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const 
       v.slope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
     }
   } else if (w.feasible) {
-    double s, c;
-    detail::fastSinCos(w.t, s, c);
+    // cos t from the straight's direction (as in cscLengthAndCos), without a sincos of t.
+    const double s1 = detail::dubinsLetter(w.word, 0), s2 = detail::dubinsLetter(w.word, 2);
+    const double dx = (b.x - s2 * b.sinHeading) - (q.x - s1 * q.sinHeading);
+    const double dy = (b.y + s2 * b.cosHeading) - (q.y + s1 * q.cosHeading);
+    const double d2 = dx * dx + dy * dy;
+    double ux = dx, uy = dy, norm = w.p;  // equal turns: the straight is c2 - c1
+    if (s1 != s2) {
+      ux = dx * w.p - 2.0 * s1 * dy;
+      uy = dy * w.p + 2.0 * s1 * dx;
+      norm = d2;
+    }
+    double c = 1.0;
+    if (norm > 1e-6) {
+      c = (ux * q.cosHeading + uy * q.sinHeading) / norm;
+    } else {
+      double s;
+      detail::fastSinCos(w.t, s, c);
+    }
     v.slope = 2.0 * (1.0 - c);
   }
   return v;
@@ -467,8 +483,9 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   const double c = std::cbrt(1.5 * extra), c2 = c * c;
   double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));
   // The detour's chord is 4 sin(theta) = 4 theta - gain at the solution, and theta lies right of
-  // the start: a straight shorter than 4 theta_start - extra (less the tolerance) cannot hold
-  // it, so the solve below would end with the chord test failing.
+  // the start (by the series; on a dense grid of extra in (0, 2 pi) the start exceeds the root
+  // by rounding only, < 3e-15): a straight shorter than 4 theta_start - extra (less the
+  // tolerance) cannot hold the detour, so the solve below would end with the chord test failing.
   if (4.0 * theta - extra - tolerance - 1e-9 > w.p) return false;
   double sinTheta = 0.0, cosTheta = 1.0;
   bool current = false;  // sinTheta and cosTheta are those of theta
