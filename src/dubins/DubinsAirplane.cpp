@@ -203,8 +203,9 @@ double familySlope(const FamilyValue& v) { return v.slope; }
 // 0 <= g' <= 4 between jumps of a multiple of 2 pi (an arc wrapping), so g(phi) = g(lo) + rise -
 // 2 pi n with the rise in [0, R], R = g(hi) - g(lo) mod 2 pi <= 4 width < 2 pi (width <= pi / 4):
 // g mod 2 pi stays on the arc [g(lo), g(lo) + R], whatever the jumps. A band off that arc (by a
-// margin far above rounding) is reached nowhere. LSR and RSL exist while their centres are 2
-// apart; the centre distance sqrt(p^2 + 4) moves at speed at most 2.
+// margin far above rounding) is reached nowhere. LSR and RSL exist while their centres are at
+// least 2 apart; the centre distance sqrt(p^2 + 4) moves at speed at most 2, so the mean of the
+// ends less the width bounds it inside the bracket.
 bool cscBracketMissesTarget(DubinsWord word, double lo, const FamilyValue& vlo, double hi,
                             const FamilyValue& vhi, double target, double tolerance) {
   const double width = hi - lo;
