@@ -90,12 +90,25 @@ UnitPose poseAfterTurn(const UnitPose& a, int side, double phi) {
   return {a.x + side * (s - a.sinHeading), a.y - side * (c - a.cosHeading), heading, c, s};
 }
 
+// The same at the sample phi = 2 pi k / kSearchSamples: the heading's cosine and sine come from
+// rotating a's by constants (within an ulp of poseAfterTurn's), no sincos.
+UnitPose poseAtSample(const UnitPose& a, int side, int k, double phi) {
+  static_assert(kSearchSamples == 8, "the rotations below are eighths of a turn");
+  constexpr double kR = 0.70710678118654752440;  // cos(pi / 4)
+  static constexpr double kCos[9] = {1.0, kR, 0.0, -kR, -1.0, -kR, 0.0, kR, 1.0};
+  static constexpr double kSin[9] = {0.0, kR, 1.0, kR, 0.0, -kR, -1.0, -kR, 0.0};
+  const double cr = kCos[k], sr = side * kSin[k];
+  const double c = a.cosHeading * cr - a.sinHeading * sr, s = a.sinHeading * cr + a.cosHeading * sr;
+  return {a.x + side * (s - a.sinHeading), a.y - side * (c - a.cosHeading), a.heading + side * phi, c, s};
+}
+
 struct FamilyValue {
   double g;  // horizontal length [R] of turn + word
   bool feasible;
-  WordSolution word;
-  double centres = 0.0;   // CCC words: distance [R] of the first and last circle centres
-  double cccSlope = 0.0;  // CCC words: dg/dphi, 0 where unknown (see familyValue)
+  WordSolution word;     // valid only where `exact` (see wordAt)
+  bool exact = true;     // false: LSL/RSR valued without solving the word
+  double centres = 0.0;  // CCC words: distance [R] of the first and last circle centres
+  double slope = 0.0;    // dg/dphi, 0 where unknown (see familyValue and evaluateFamily)
 };
 
 // Below this offset [R] of the middle circle from the centre line a CCC word is at the edge of
@@ -106,7 +119,9 @@ constexpr double kCccSlopeMinOffset = 1e-3;
 // centre moves at speed 2 along the heading h, the middle circle's half-angle alpha
 // (cos alpha = d / 4) changes by cos(phi_c - h) / h_m (phi_c the centre line's direction,
 // h_m = sqrt(4 - d^2 / 4)), and g' = 2 + 4 sign(p - pi) cos(phi_c - h) / h_m, the sign telling
-// which of the two middle circles the word uses.
+// which of the two middle circles the word uses. CSC words: g' = 2 (1 - cos t), t the word's
+// first arc (its first circle centre moves at speed 2 along the heading, so g never decreases
+// between the wraps of an arc).
 FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const WordSolution& w) {
   FamilyValue v{phi + w.length(), w.feasible, w};
   if (static_cast<int>(w.word) >= 4) {
@@ -118,27 +133,98 @@ FamilyValue familyValue(double phi, const UnitPose& q, const UnitPose& b, const 
     const double offset2 = 4.0 - 0.25 * d2;
     if (w.feasible && v.centres > 0.0 && offset2 > kCccSlopeMinOffset * kCccSlopeMinOffset) {
       const double along = (dx * q.cosHeading + dy * q.sinHeading) / (v.centres * std::sqrt(offset2));
-      v.cccSlope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
+      v.slope = 2.0 + (w.p > kPi ? 4.0 : -4.0) * along;
     }
+  } else if (w.feasible) {
+    // cos t from the straight's direction (as in cscLengthAndCos), without a sincos of t.
+    const double s1 = detail::dubinsLetter(w.word, 0), s2 = detail::dubinsLetter(w.word, 2);
+    const double dx = (b.x - s2 * b.sinHeading) - (q.x - s1 * q.sinHeading);
+    const double dy = (b.y + s2 * b.cosHeading) - (q.y + s1 * q.cosHeading);
+    const double d2 = dx * dx + dy * dy;
+    double ux = dx, uy = dy, norm = w.p;  // equal turns: the straight is c2 - c1
+    if (s1 != s2) {
+      ux = dx * w.p - 2.0 * s1 * dy;
+      uy = dy * w.p + 2.0 * s1 * dx;
+      norm = d2;
+    }
+    double c = 1.0;
+    if (norm > 1e-6) {
+      c = (ux * q.cosHeading + uy * q.sinHeading) / norm;
+    } else {
+      double s;
+      detail::fastSinCos(w.t, s, c);
+    }
+    v.slope = 2.0 * (1.0 - c);
   }
   return v;
 }
 
-FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
-  const UnitPose q = poseAfterTurn(a, side, phi);
-  return familyValue(phi, q, b, detail::solveWord(word, q, b));
+// g(phi) of a family. CSC words need only the length and cos t (cscLengthAndCos: no atan2 for
+// LSL and RSR, whose word is solved only where a root is taken, see wordAt).
+FamilyValue evaluateFamilyAt(double phi, const UnitPose& q, const UnitPose& b, DubinsWord word) {
+  if (static_cast<int>(word) >= 4) return familyValue(phi, q, b, detail::solveWord(word, q, b));
+  const detail::CscLengthCos c = detail::cscLengthAndCos(word, q, b);
+  FamilyValue v{phi + c.length, c.feasible, c.word, c.exact};
+  if (c.feasible) v.slope = 2.0 * (1.0 - c.cosT);
+  return v;
 }
 
-// dg/dphi of a CSC family (the word's first arc turns against the intermediate turn): the
-// word's first circle centre moves at speed 2 along the heading, which gives
-// g' = 2 (1 - cos t) with t the word's first arc (so g never decreases between the wraps of an
-// arc). CCC words: see familyValue. 0 where unknown.
-double familySlope(const FamilyValue& v) {
-  if (static_cast<int>(v.word.word) >= 4) return v.cccSlope;
-  if (!v.feasible) return 0.0;
-  double s, c;
-  detail::fastSinCos(v.word.t, s, c);
-  return 2.0 * (1.0 - c);
+FamilyValue evaluateFamily(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
+  return evaluateFamilyAt(phi, poseAfterTurn(a, side, phi), b, word);
+}
+
+// Whether the family's word exists at phi, exactly as evaluateFamily decides it (the same
+// centres and test), without solving the word: LSR and RSL need their centres at least 2
+// apart, CCC words at most 4.
+bool familyExistsAt(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi) {
+  if (word == DubinsWord::kLsl || word == DubinsWord::kRsr) return true;
+  const UnitPose q = poseAfterTurn(a, side, phi);
+  const double s1 = detail::dubinsLetter(word, 0), s2 = detail::dubinsLetter(word, 2);
+  const double dx = (b.x - s2 * b.sinHeading) - (q.x - s1 * q.sinHeading);
+  const double dy = (b.y + s2 * b.cosHeading) - (q.y + s1 * q.cosHeading);
+  const double d2 = dx * dx + dy * dy;
+  return static_cast<int>(word) >= 4 ? !(d2 > 16.0) : d2 - 4.0 >= 0.0;
+}
+
+// The solved word of a family value, and whether turn + word really lies in [target, target +
+// tolerance] (a value from cscLengthAndCos differs from the solved word's by rounding).
+bool wordAt(const UnitPose& a, const UnitPose& b, int side, DubinsWord word, double phi, const FamilyValue& v,
+            double target, double tolerance, WordSolution& out) {
+  out = v.exact ? v.word : detail::solveWord(word, poseAfterTurn(a, side, phi), b);
+  const double g = phi + out.length();
+  return out.feasible && g >= target && g - target <= tolerance;
+}
+
+// dg/dphi of a family value, 0 where unknown.
+double familySlope(const FamilyValue& v) { return v.slope; }
+
+// True when a CSC family's g reaches [target, target + tolerance] nowhere in [lo, hi], so that
+// refineBracket would fail there. Where the word exists throughout the bracket, g rises with
+// 0 <= g' <= 4 between jumps of a multiple of 2 pi (an arc wrapping), so g(phi) = g(lo) + rise -
+// 2 pi n with the rise in [0, R], R = g(hi) - g(lo) mod 2 pi <= 4 width < 2 pi (width <= pi / 4):
+// g mod 2 pi stays on the arc [g(lo), g(lo) + R], whatever the jumps. A band off that arc (by a
+// margin far above rounding) is reached nowhere. LSR and RSL exist while their centres are at
+// least 2 apart; the centre distance sqrt(p^2 + 4) moves at speed at most 2, so the mean of the
+// ends less the width bounds it inside the bracket.
+bool cscBracketMissesTarget(DubinsWord word, double lo, const FamilyValue& vlo, double hi,
+                            const FamilyValue& vhi, double target, double tolerance) {
+  const double width = hi - lo;
+  if (!(width > 0.0 && width <= kTwoPi / kSearchSamples * (1.0 + 1e-12))) return false;
+  const double margin = 1e-9 * std::max(1.0, target);
+  if (word == DubinsWord::kLsr || word == DubinsWord::kRsl) {
+    const double dLo = std::sqrt(vlo.word.p * vlo.word.p + 4.0),
+                 dHi = std::sqrt(vhi.word.p * vhi.word.p + 4.0);
+    if (!(0.5 * (dLo + dHi) - width > 2.0 + margin)) return false;
+  }
+  const double diff = vhi.g - vlo.g;
+  double rise = diff - kTwoPi * std::floor(diff / kTwoPi);
+  if (rise > kTwoPi - margin) rise = 0.0;  // a rise of 0 seen through rounding
+  if (!(rise <= 4.0 * width + margin)) return false;
+  // Position of the target on the circle of g mod 2 pi, from the arc's start (less the margin).
+  const double start = vlo.g - margin;
+  const double offset = target - start;
+  const double r = offset - kTwoPi * std::floor(offset / kTwoPi);
+  return r > rise + 2.0 * margin && r + tolerance + margin < kTwoPi;
 }
 
 // Refines a bracket [lo, hi] of g(phi) = target with f = g - target of opposite signs at its ends:
@@ -175,9 +261,11 @@ bool refineBracket(const UnitPose& a, const UnitPose& b, int side, DubinsWord wo
       bestPhi = mid;
     }
     if (best.feasible && best.g - target <= tolerance) {
-      phiOut = bestPhi;
-      wordOut = best.word;
-      return true;
+      if (wordAt(a, b, side, word, bestPhi, best, target, tolerance, wordOut)) {
+        phiOut = bestPhi;
+        return true;
+      }
+      best.feasible = false;  // rounding put the solved word outside the band: go on
     }
     if ((f < 0.0) != (fhi < 0.0)) {
       lo = hi;
@@ -275,8 +363,13 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
     appendWord(plan, word);
   };
+  const double tolerance = kSearchTolerance * std::max(1.0, target);
   auto accept = [&](const Family& fam, double lo, const FamilyValue& vlo, double hi, const FamilyValue& vhi) {
     if ((vlo.g < target) == (vhi.g < target)) return false;
+    if (static_cast<int>(fam.word) < 4 &&
+        cscBracketMissesTarget(fam.word, lo, vlo, hi, vhi, target, tolerance)) {
+      return false;
+    }
     double root = 0.0;
     WordSolution word{};
     if (!refineBracket(a, b, fam.side, fam.word, target, lo, vlo, hi, vhi, root, word)) {
@@ -285,15 +378,13 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     take(fam, root, word);
     return true;
   };
-  const double tolerance = kSearchTolerance * std::max(1.0, target);
   for (int f = 0; f < n; ++f) {
     const Family& fam = families[f];
     const bool csc = static_cast<int>(fam.word) < 4;
     // The primary family starts at the shortest word itself (g(0) = L exactly). A CCC primary
     // first tries phi = L* - L, which brackets the root whenever g climbs at least as fast as
     // the turn.
-    FamilyValue prev =
-        f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamily(a, b, fam.side, fam.word, 0.0);
+    FamilyValue prev = f == 0 ? familyValue(0.0, a, b, shortest) : evaluateFamilyAt(0.0, a, b, fam.word);
     const FamilyValue first = prev;
     double prevPhi = 0.0;
     const double guess = f == 0 && !csc ? std::min(target - shortest.length(), kTwoPi / kSearchSamples) : 0.0;
@@ -319,12 +410,19 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
       }
       // A whole turn brings the pose back to the start: g(2 pi) = g(0) + 2 pi, the same word.
       const bool wholeTurn = grid && i == kSearchSamples;
+      const int sample = grid ? i : 0;  // phi = 2 pi sample / kSearchSamples where > 0
       if (grid) ++i;
-      FamilyValue cur = wholeTurn ? first : evaluateFamily(a, b, fam.side, fam.word, phi);
+      FamilyValue cur = wholeTurn ? first
+                        : sample > 0
+                            ? evaluateFamilyAt(phi, poseAtSample(a, fam.side, sample, phi), b, fam.word)
+                            : evaluateFamily(a, b, fam.side, fam.word, phi);
       if (wholeTurn) cur.g += kTwoPi;
       if (cur.feasible && cur.g >= target && cur.g - target <= tolerance) {
-        take(fam, phi, cur.word);
-        return true;
+        WordSolution word{};
+        if (wordAt(a, b, fam.side, fam.word, phi, cur, target, tolerance, word)) {
+          take(fam, phi, word);
+          return true;
+        }
       }
       if (prev.feasible && cur.feasible) {
         if (accept(fam, prevPhi, prev, phi, cur)) return true;
@@ -340,17 +438,16 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
           for (double nudge : {1e-12, 1e-9, 1e-7}) {
             const double x = edgePhi + (in < out ? -nudge : nudge);
             if (!(x > std::min(in, out) && x < std::max(in, out))) break;
+            if (!familyExistsAt(a, b, fam.side, fam.word, x)) continue;
             edge = evaluateFamily(a, b, fam.side, fam.word, x);
-            if (edge.feasible) {
-              in = x;
-              break;
-            }
+            in = x;
+            break;
           }
         }
         if (!edge.feasible) {
           for (int it = 0; it < kEdgeBisections; ++it) {
             const double mid = 0.5 * (in + out);
-            (evaluateFamily(a, b, fam.side, fam.word, mid).feasible ? in : out) = mid;
+            (familyExistsAt(a, b, fam.side, fam.word, mid) ? in : out) = mid;
           }
           edge = evaluateFamily(a, b, fam.side, fam.word, in);
         }
@@ -386,9 +483,16 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   const double tolerance = kSearchTolerance * std::max(1.0, extra);
   const double c = std::cbrt(1.5 * extra), c2 = c * c;
   double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));
+  // The detour's chord is 4 sin(theta) = 4 theta - gain at the solution, and theta lies right of
+  // the start (by the series; on a dense grid of extra in (0, 2 pi) the start exceeds the root
+  // by rounding only, < 3e-15): a straight shorter than 4 theta_start - extra (less the
+  // tolerance) cannot hold the detour, so the solve below would end with the chord test failing.
+  if (4.0 * theta - extra - tolerance - 1e-9 > w.p) return false;
+  double sinTheta = 0.0, cosTheta = 1.0;
+  bool current = false;  // sinTheta and cosTheta are those of theta
   for (int it = 0; it < kSearchMaxIterations; ++it) {
-    double sinTheta, cosTheta;
     detail::fastSinCos(theta, sinTheta, cosTheta);
+    current = true;
     const double h = 4.0 * (theta - sinTheta) - extra;
     if (h >= 0.0 && h <= tolerance) break;
     const double slope = 4.0 * (1.0 - cosTheta);
@@ -396,9 +500,9 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
     const double next = theta - (h - 0.5 * tolerance) / slope;
     if (!(next > 0.0 && next <= kPi) || next == theta) break;
     theta = next;
+    current = false;
   }
-  double sinTheta, cosTheta;
-  detail::fastSinCos(theta, sinTheta, cosTheta);
+  if (!current) detail::fastSinCos(theta, sinTheta, cosTheta);
   const double gain = 4.0 * (theta - sinTheta);
   if (!(gain >= extra) || gain > extra + kSearchTolerance * std::max(1.0, extra) + 1e-12) return false;
   const double chord = 4.0 * sinTheta;
