@@ -472,37 +472,32 @@ struct CscLengthCos {
 /// Length and cos t of a CSC word, equal to solveCsc's up to rounding. LSL and RSR come without
 /// atan2: straight + the winding of cscEqualTurn, cos t from the straight's direction; within
 /// cscEqualTurn's band of a winding boundary (or for LSR and RSL, whose tangent direction needs
-/// the atan2 anyway) the word is solved with solveCsc's expressions and returned in `word`.
+/// the atan2 anyway) the word is solved along the same straight as solveCsc and returned in
+/// `word`.
 inline CscLengthCos cscLengthAndCos(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+  double cx, cy;
+  cscCentreDifference(word, a, b, cx, cy);
+  const CscStraight straight = cscStraight(word, cx, cy);
+  if (!(straight.p2 >= 0.0)) return {0.0, 1.0, false, true, {word, 0.0, 0.0, 0.0, false}};
   const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
-  const double ax = a.x - s1 * a.sinHeading, ay = a.y + s1 * a.cosHeading;
-  const double bx = b.x - s2 * b.sinHeading, by = b.y + s2 * b.cosHeading;
-  const double dx = bx - ax, dy = by - ay;
-  const double ca = a.cosHeading, cb = b.cosHeading;
-  const double d2 = dx * dx + dy * dy;
+  // cos t = cos(psi - heading_a) for either turn, from the straight's direction vector, whose
+  // length is |c2 - c1| (equal turns) or |c2 - c1|^2 (opposite turns).
+  const double norm = s1 == s2 ? straight.p : straight.p2 + 4.0;
+  const double cosT = (straight.dirX * a.cosHeading + straight.dirY * a.sinHeading) / norm;
   if (s1 == s2) {
-    // Equal turns: the straight is c2 - c1 itself; RSR is LSL's mirror image (y -> -y).
+    // Equal turns: RSR is LSL's mirror image (y -> -y).
     const double deltaL = mod2pi(b.heading - a.heading);
     const double delta = s1 > 0.0 ? deltaL : (deltaL > 0.0 ? kTwoPi - deltaL : 0.0);
-    const double turn = cscEqualTurn(ca, s1 * a.sinHeading, cb, s1 * b.sinHeading, dx, s1 * dy, delta);
-    if (turn >= 0.0) {
-      const double p = std::sqrt(d2);
-      return {p + turn, (dx * ca + dy * a.sinHeading) / p, true, false, {word, 0.0, p, 0.0, true}};
-    }
-    const WordSolution w = solveCsc(word, a, b);
-    double s, c;
-    fastSinCos(w.t, s, c);
-    return {w.length(), c, true, true, w};
+    const double turn =
+        cscEqualTurn(a.cosHeading, s1 * a.sinHeading, b.cosHeading, s1 * b.sinHeading, cx, s1 * cy, delta);
+    if (turn >= 0.0) return {straight.p + turn, cosT, true, false, {word, 0.0, straight.p, 0.0, true}};
   }
-  // Opposite turns: as solveCsc; the straight's direction is (dx p - k dy, dy p + k dx) / d^2.
-  const double p2 = d2 - 4.0;
-  if (!(p2 >= 0.0)) return {0.0, 1.0, false, true, {word, 0.0, 0.0, 0.0, false}};
-  const double p = std::sqrt(p2);
-  const double k = 2.0 * s1;
-  const double ux = dx * p - k * dy, uy = dy * p + k * dx;
-  const double psi = fastAtan2(uy, ux);
-  const WordSolution w{word, mod2pi(s1 * (psi - a.heading)), p, mod2pi(s2 * (b.heading - psi)), true};
-  return {w.length(), (ux * ca + uy * a.sinHeading) / d2, true, true, w};
+  const WordSolution w = solveCscAlong(word, a, b, straight);
+  if (norm > 0.0) return {w.length(), cosT, true, true, w};
+  // Coincident circles: the straight has no direction, t decides.
+  double sinT, cosFromT;
+  fastSinCos(w.t, sinT, cosFromT);
+  return {w.length(), cosFromT, true, true, w};
 }
 
 }  // namespace stp::detail
