@@ -43,14 +43,19 @@ constexpr double kMaxHelixTurns = 1e9;
 // keeps every squared distance finite.
 constexpr double kMaxCoordinate = 1e9;
 
-void requireFinite(const DubinsState& s, const char* which) {
+[[noreturn]] __attribute__((noinline, cold)) void throwNotFinite(const DubinsState& s, const char* which) {
+  std::ostringstream msg;
+  msg.precision(17);
+  msg << "DubinsAirplane: " << which << " state (" << s.x << ", " << s.y << ", " << s.z << ", " << s.heading
+      << ") is not finite or beyond 1e9 m";
+  throw InvalidArgumentError(msg.str());
+}
+
+// Inline: it runs twice per distance() call; the message is built out of line.
+inline void requireFinite(const DubinsState& s, const char* which) {
   if (!(std::fabs(s.x) <= kMaxCoordinate) || !(std::fabs(s.y) <= kMaxCoordinate) ||
       !(std::fabs(s.z) <= kMaxCoordinate) || !std::isfinite(s.heading)) {
-    std::ostringstream msg;
-    msg.precision(17);
-    msg << "DubinsAirplane: " << which << " state (" << s.x << ", " << s.y << ", " << s.z << ", " << s.heading
-        << ") is not finite or beyond 1e9 m";
-    throw InvalidArgumentError(msg.str());
+    throwNotFinite(s, which);
   }
 }
 
@@ -519,6 +524,21 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   return true;
 }
 
+// True when bumpInStraight's detour certainly fits a CSC straight of p [R] for a gain `extra` in
+// (0, 2 pi), without solving for theta: the chord 4 sin(theta) <= p with 4 (theta - sin theta) =
+// extra. A straight of at least 4 takes any chord; a shorter one takes theta up to
+// theta_c = asin(p / 4) or from pi - theta_c, i.e. a gain up to 4 theta_c - p or from
+// 4 (pi - theta_c) - p. The 1e-9 margin covers the search tolerance of theta (6.3e-10 in the
+// gain); near p = 4, where the chord no longer moves with theta, it answers false (unsure).
+bool detourCertainlyFits(double p, double extra) {
+  constexpr double kMargin = 1e-9;
+  if (p >= 4.0 + kMargin) return true;
+  if (!(p > 0.0) || p > 4.0 - 1e-6) return false;
+  const double s = 0.25 * p;
+  const double thetaC = detail::fastAtan2(s, std::sqrt(1.0 - s * s));
+  return extra <= 4.0 * thetaC - p - kMargin || extra >= 4.0 * (kPi - thetaC) - p + kMargin;
+}
+
 // Reverses a horizontal plan: the same curve flown backwards (order reversed, turns mirrored).
 void reversePieces(AirplanePlan& plan) {
   std::reverse(plan.pieces, plan.pieces + plan.count);
@@ -569,11 +589,7 @@ detail::PlanarProblem DubinsAirplane::planarProblem(const DubinsState& from, con
   // Built in place (no zeroing, no copy): this runs once per distance() call.
   if (wordSearch_ == PlanarWordSearch::kClassified) return {a, b, detail::shortestLengthClassified(a, b)};
   const WordSolution w = detail::shortestWordExhaustive(a, b);
-  return {a, b, {w.length(), w.word, true, w}};
-}
-
-double DubinsAirplane::horizontalNeeded(double dz) const {
-  return std::fabs(dz) / (limits_.turnRadius * (dz >= 0.0 ? tanClimb_ : tanDescent_));
+  return {a, b, {w.length(), w.word, true, w.p, w}};
 }
 
 int DubinsAirplane::helixTurnsFor(double extra, double dz) {
@@ -693,9 +709,10 @@ DubinsAirplaneSolution DubinsAirplane::solve(const DubinsState& from, const Dubi
   return pathOf(plan(from, to), from, to);
 }
 
-// The low and high cases and the sub-optimal medium case have their length in closed form: it
-// needs only the planar length, which comes without the word's arcs for most pairs. Equal to
-// plan().length to rounding (tested to 1e-12 relative), same case always.
+// The low and high cases, the sub-optimal medium case and the medium pairs whose S-detour
+// certainly fits have their length in closed form: it needs only the planar length, which comes
+// without the word's arcs for most pairs. Equal to plan().length to rounding (tested to 1e-12
+// relative), same case always; for the detour plan() reaches L* to the search tolerance (1e-10).
 double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to) const {
   const detail::PlanarProblem problem = planarProblem(from, to);
   const double dz = to.z - from.z;
@@ -710,6 +727,10 @@ double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to) 
     horizontal = needed;
   } else if (mediumMode_ == MediumAltitudeMode::kSubOptimal) {
     horizontal = planar + kTwoPi;
+  } else if (static_cast<int>(problem.shortest.word) < 4 &&
+             detourCertainlyFits(problem.shortest.middle, extra)) {
+    // The S-detour makes the horizontal length L* (plan() finds it to the search tolerance).
+    horizontal = needed;
   } else {
     return planFrom(problem, dz).length;
   }

@@ -78,24 +78,29 @@ TEST(DubinsAirplane, RandomPairsEndAtTheGoalWithinTheLimits) {
   RandomStates states(1, 600.0, 250.0);
   const int n = propertyPairCount();
   int failures = 0, cases[3] = {0, 0, 0};
-  double worstGap = 0.0;
+  double worstGap = 0.0, worstMediumGap = 0.0;
   for (int i = 0; i < n; ++i) {
     const DubinsState from = states(), to = states();
     const DubinsAirplaneSolution sol = airplane.solve(from, to);
     ++cases[static_cast<int>(sol.altitudeCase)];
     const std::string problem = checkPathContract(sol.path, from, to, limits);
     if (!problem.empty() && ++failures <= 5) ADD_FAILURE() << "pair " << i << ": " << problem;
-    // distance() takes the closed form where there is one: the path's length to rounding.
-    const double gap =
-        std::fabs(airplane.distance(from, to) - sol.path.length()) / std::max(1.0, sol.path.length());
-    worstGap = std::max(worstGap, gap);
-    if (!(gap <= 1e-12) && ++failures <= 5) {
-      ADD_FAILURE() << "pair " << i << ": distance() " << airplane.distance(from, to)
-                    << " differs from the path length " << sol.path.length();
+    // distance() takes the closed form where there is one: the path's length to rounding, or in
+    // the optimal medium case the optimum L*, which the path reaches to the search tolerance
+    // (1e-10 relative) and never undercuts.
+    const double distance = airplane.distance(from, to), length = sol.path.length();
+    const bool medium = sol.altitudeCase == AltitudeCase::kMedium && !sol.mediumFallback;
+    const double gap = std::fabs(distance - length) / std::max(1.0, length);
+    (medium ? worstMediumGap : worstGap) = std::max(medium ? worstMediumGap : worstGap, gap);
+    if (!(gap <= (medium ? 1e-9 : 1e-12)) || (medium && distance > length * (1.0 + 1e-15))) {
+      if (++failures <= 5)
+        ADD_FAILURE() << "pair " << i << ": distance() " << distance << ", path " << length;
     }
   }
   EXPECT_EQ(failures, 0);
-  std::printf("[pairs] distance() against the path length: worst relative difference %.3g\n", worstGap);
+  std::printf(
+      "[pairs] distance() against the path length: worst relative difference %.3g, optimal medium %.3g\n",
+      worstGap, worstMediumGap);
   std::printf("[pairs] %d: low %d, medium %d, high %d\n", n, cases[0], cases[1], cases[2]);
   EXPECT_GT(cases[0], n / 20);
   EXPECT_GT(cases[1], n / 20);

@@ -24,7 +24,7 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveOnRandomLongAndShortPairs) {
     const ShortestLength found = shortestLengthClassified(a, b);
     const WordSolution c = solveShortest(found, a, b);
     const WordSolution e = shortestWordExhaustive(a, b);
-    if (c.length() != e.length() || c.word != e.word) ++differing;
+    if (c.length() != e.length() || c.word != e.word || found.middle != c.p) ++differing;
     worst = std::max(worst, std::fabs(c.length() - e.length()));
     // The length without the arcs: the same word's length to rounding.
     if (!found.solved) ++unsolved;

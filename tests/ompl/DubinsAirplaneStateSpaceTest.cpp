@@ -59,7 +59,9 @@ TEST(DubinsAirplaneStateSpace, InterpolateFliesTheSamePath) {
     const State sa = makeState(space, a), sb = makeState(space, b);
     const double length = space->distance(sa.get(), sb.get());
     const DubinsPath path = space->airplane().solve(a, b).path;
-    ASSERT_NEAR(path.length(), length, 1e-12 * length);  // distance() takes the closed form
+    // distance() takes the closed form: the optimum, which an optimal medium path reaches to
+    // the search tolerance, else the path's length to rounding.
+    ASSERT_NEAR(path.length(), length, 1e-9 * length);
     for (double t : {0.0, 0.1, 0.37, 0.5, 0.99, 1.0}) {
       space->interpolate(sa.get(), sb.get(), t, out.get());
       const DubinsState expected = path.stateAt(t * path.length());

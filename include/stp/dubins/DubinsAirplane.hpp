@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "stp/dubins/detail/AirplanePlan.hpp"
@@ -107,7 +108,9 @@ class DubinsAirplane {
   detail::PlanarProblem planarProblem(const DubinsState& from, const DubinsState& to) const;
   detail::AirplanePlan planFrom(const detail::PlanarProblem& problem, double dz) const;
   /// L* = |dz| / tan(limit) [R], the horizontal length a climb or descent of dz [m] needs.
-  double horizontalNeeded(double dz) const;
+  double horizontalNeeded(double dz) const {
+    return std::fabs(dz) / (limits_.turnRadius * (dz >= 0.0 ? tanClimb_ : tanDescent_));
+  }
   /// Whole helix turns for `extra` [R] beyond the planar length; throws above 1e9 turns.
   static int helixTurnsFor(double extra, double dz);
 

@@ -306,6 +306,7 @@ struct ShortestLength {
   double length;  // [R]
   DubinsWord word;
   bool solved;
+  double middle;  // the word's p [R] (the straight of a CSC word), solved or not
   WordSolution solution;
 };
 
@@ -326,7 +327,7 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   const bool shortRange = d2 <= 16.0;
   if (shortRange && coincident(a, b)) {
     const WordSolution s = coincidentSolution(a, b);
-    return {s.length(), s.word, true, s};
+    return {s.length(), s.word, true, s.p, s};
   }
   const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
   // Within 4 R every word is a candidate (CCC words included, solved below); the same bounds
@@ -355,10 +356,12 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   if ((mask & (mask - 1u)) == 0u) {
     if (mask == 1u) {
       const double turn = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
-      if (turn >= 0.0) return {std::sqrt(lslX * lslX + lslY * lslY) + turn, DubinsWord::kLsl, false, {}};
+      const double p = std::sqrt(lslX * lslX + lslY * lslY);
+      if (turn >= 0.0) return {p + turn, DubinsWord::kLsl, false, p, {}};
     } else if (mask == 2u) {
       const double turn = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
-      if (turn >= 0.0) return {std::sqrt(rsrX * rsrX + rsrY * rsrY) + turn, DubinsWord::kRsr, false, {}};
+      const double p = std::sqrt(rsrX * rsrX + rsrY * rsrY);
+      if (turn >= 0.0) return {p + turn, DubinsWord::kRsr, false, p, {}};
     }
     // LSR, RSL (their centres are more than 2 apart beyond 4 R), or a winding boundary.
     const WordSolution only = solveCsc(static_cast<DubinsWord>(mask == 1u   ? 0
@@ -366,9 +369,10 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
                                                                : mask == 4u ? 2
                                                                             : 3),
                                        a, b);
-    if (only.feasible) return {only.length(), only.word, true, only};
+    if (only.feasible) return {only.length(), only.word, true, only.p, only};
   }
   double approx[kDubinsWordCount] = {kNone, kNone, kNone, kNone, kNone, kNone};
+  double equalStraight[2] = {0.0, 0.0};  // p of LSL and RSR where estimated
   WordSolution solved[kDubinsWordCount];
   bool exact[kDubinsWordCount] = {false, false, false, false, true, true};
   // LSL and RSR: straight plus total turn. Within rounding of a winding boundary (turn < 0) the
@@ -376,7 +380,8 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   if (mask & 1u) {
     const double turn = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
     if (turn >= 0.0) {
-      approx[0] = std::sqrt(lslX * lslX + lslY * lslY) + turn;
+      equalStraight[0] = std::sqrt(lslX * lslX + lslY * lslY);
+      approx[0] = equalStraight[0] + turn;
     } else {
       solved[0] = solveCsc(DubinsWord::kLsl, a, b);
       exact[0] = true;
@@ -386,7 +391,8 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   if (mask & 2u) {
     const double turn = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
     if (turn >= 0.0) {
-      approx[1] = std::sqrt(rsrX * rsrX + rsrY * rsrY) + turn;
+      equalStraight[1] = std::sqrt(rsrX * rsrX + rsrY * rsrY);
+      approx[1] = equalStraight[1] + turn;
     } else {
       solved[1] = solveCsc(DubinsWord::kRsr, a, b);
       exact[1] = true;
@@ -435,8 +441,8 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   }
   if (within == 1) {
     const DubinsWord word = static_cast<DubinsWord>(only);
-    if (!exact[only]) return {approx[only], word, false, {}};
-    if (solved[only].feasible) return {solved[only].length(), word, true, solved[only]};
+    if (!exact[only]) return {approx[only], word, false, equalStraight[only], {}};
+    if (solved[only].feasible) return {solved[only].length(), word, true, solved[only].p, solved[only]};
   }
   // Near ties: every word within the margin of the best estimate is solved; the shortest exact
   // one wins, the first in word order on a tie, as in shortestWordExhaustive.
@@ -446,7 +452,7 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
     if (!exact[w]) solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
     if (solved[w].feasible && (!result.feasible || solved[w].length() < result.length())) result = solved[w];
   }
-  return {result.length(), result.word, true, result};
+  return {result.length(), result.word, true, result.p, result};
 }
 
 /// The word shortestLengthClassified found, solved: always equal to shortestWordExhaustive
