@@ -417,15 +417,21 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
     best = approx[w] < best ? approx[w] : best;
   }
   // CCC words (within 4 R only). The middle arc of a shortest CCC path exceeds pi (Dubins 1957):
-  // with D the distance of its end circles' centres it is 2 pi - 2 asin(D / 4) (the middle
-  // circle touches both), at least pi (2 - D / 4) as asin(x) <= pi x / 2. A CCC word whose
-  // bound cannot beat the best so far is not solved (neither is beyond D = 4).
+  // with D the distance of its end circles' centres (the middle circle touches both) it is
+  // p = 2 pi - 2 asin(D / 4). Its end arcs turn t + q = delta + p (LRL) or p - delta (RLR) mod
+  // 2 pi, delta = heading_b - heading_a, so the word is at least p + that remainder. A CCC word
+  // whose bound cannot beat the best so far is not solved (neither is one beyond D = 4).
   if (shortRange) {
     const double centreDistance[2] = {std::sqrt(rsrX * rsrX + rsrY * rsrY),   // RLR: right circles
                                       std::sqrt(lslX * lslX + lslY * lslY)};  // LRL: left circles
+    const double endTurn[2] = {deltaR, deltaL};
     for (int w = 4; w < kDubinsWordCount; ++w) {
-      const double d = centreDistance[w - 4];
-      if (!(d <= 4.0 + 1e-9) || kPi * (2.0 - 0.25 * d) - 1e-9 > best + kMargin * (1.0 + best)) continue;
+      const double half = 0.25 * centreDistance[w - 4];
+      if (!(half <= 1.0 + 1e-9)) continue;
+      const double s = half < 1.0 ? half : 1.0;
+      const double middle = kTwoPi - 2.0 * fastAtan2(s, std::sqrt(1.0 - s * s));
+      const double bound = middle + mod2pi(middle + endTurn[w - 4]) - 1e-9;
+      if (bound > best + kMargin * (1.0 + best)) continue;
       solved[w] = solveWord(static_cast<DubinsWord>(w), a, b);
       if (solved[w].feasible) approx[w] = solved[w].length();
       best = approx[w] < best ? approx[w] : best;
