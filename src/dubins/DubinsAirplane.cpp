@@ -602,10 +602,38 @@ int DubinsAirplane::helixTurnsFor(double extra, double dz) {
 }
 
 detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsState& to) const {
-  return planFrom(planarProblem(from, to), to.z - from.z);
+  const detail::PlanarProblem problem = planarProblem(from, to);
+  const double dz = to.z - from.z;
+  return planFrom(problem, dz, closedFormHorizontal(problem, dz));
 }
 
-detail::AirplanePlan DubinsAirplane::planFrom(const detail::PlanarProblem& problem, double dz) const {
+// The low and high cases, the sub-optimal medium case and the medium pairs whose S-detour
+// certainly fits have their length in closed form: it needs only the planar length, which comes
+// without the word's arcs for most pairs. For the detour plan() reaches L* to the search
+// tolerance (1e-10); elsewhere the closed form is the plan's length to rounding.
+double DubinsAirplane::closedFormHorizontal(const detail::PlanarProblem& problem, double dz) const {
+  const double planar = problem.shortest.length;
+  const double needed = horizontalNeeded(dz);
+  const double extra = needed - planar;
+  if (extra <= 0.0) return planar;
+  if (extra >= kTwoPi) {
+    helixTurnsFor(extra, dz);  // throws where the plan would
+    return needed;
+  }
+  if (mediumMode_ == MediumAltitudeMode::kSubOptimal) return planar + kTwoPi;
+  if (static_cast<int>(problem.shortest.word) < 4 && detourCertainlyFits(problem.shortest.middle, extra)) {
+    return needed;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double DubinsAirplane::lengthOver(double horizontal, double dz) const {
+  const double h = horizontal * limits_.turnRadius;
+  return std::sqrt(h * h + dz * dz);
+}
+
+detail::AirplanePlan DubinsAirplane::planFrom(const detail::PlanarProblem& problem, double dz,
+                                              double closedForm) const {
   const double radius = limits_.turnRadius;
   const UnitPose& a = problem.a;
   const UnitPose& b = problem.b;
@@ -674,6 +702,7 @@ detail::AirplanePlan DubinsAirplane::planFrom(const detail::PlanarProblem& probl
     for (int i = 0; i < plan.count; ++i) length += plan.pieces[i].length * radius * secant;
     plan.length = length;
   }
+  plan.distance = std::isnan(closedForm) ? plan.length : lengthOver(closedForm, dz);
   return plan;
 }
 
@@ -709,33 +738,20 @@ DubinsAirplaneSolution DubinsAirplane::solve(const DubinsState& from, const Dubi
   return pathOf(plan(from, to), from, to);
 }
 
-// The low and high cases, the sub-optimal medium case and the medium pairs whose S-detour
-// certainly fits have their length in closed form: it needs only the planar length, which comes
-// without the word's arcs for most pairs. Equal to plan().length to rounding (tested to 1e-12
-// relative), same case always; for the detour plan() reaches L* to the search tolerance (1e-10).
 double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to) const {
+  return distance(from, to, nullptr);
+}
+
+double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to,
+                                detail::AirplanePlan* built) const {
+  if (built != nullptr) built->count = 0;
   const detail::PlanarProblem problem = planarProblem(from, to);
   const double dz = to.z - from.z;
-  const double planar = problem.shortest.length;
-  const double needed = horizontalNeeded(dz);
-  const double extra = needed - planar;
-  double horizontal;  // [R]
-  if (extra <= 0.0) {
-    horizontal = planar;
-  } else if (extra >= kTwoPi) {
-    helixTurnsFor(extra, dz);  // throws where plan() does
-    horizontal = needed;
-  } else if (mediumMode_ == MediumAltitudeMode::kSubOptimal) {
-    horizontal = planar + kTwoPi;
-  } else if (static_cast<int>(problem.shortest.word) < 4 &&
-             detourCertainlyFits(problem.shortest.middle, extra)) {
-    // The S-detour makes the horizontal length L* (plan() finds it to the search tolerance).
-    horizontal = needed;
-  } else {
-    return planFrom(problem, dz).length;
-  }
-  const double h = horizontal * limits_.turnRadius;
-  return std::sqrt(h * h + dz * dz);
+  const double closedForm = closedFormHorizontal(problem, dz);
+  if (!std::isnan(closedForm)) return lengthOver(closedForm, dz);
+  const AirplanePlan plan = planFrom(problem, dz, closedForm);
+  if (built != nullptr) *built = plan;
+  return plan.distance;
 }
 
 double DubinsAirplane::planarDistance(const DubinsState& from, const DubinsState& to) const {

@@ -21,12 +21,14 @@ std::atomic<std::uint64_t> nextSpaceId{1};
 // The last ordered pair this thread asked any space about. Keyed by the space's id (never
 // reused) and the exact normalised values, so a stale entry can never answer another query.
 // distance() mostly needs no path (its length has a closed form), so the length and the path
-// are filled on demand.
+// are filled on demand; where distance() had to build the plan (the expensive medium searches)
+// the path reuses it, and a path's plan carries the length (AirplanePlan::distance).
 struct PairCache {
   std::uint64_t owner = 0;
   double key[8] = {};
   bool hasLength = false;
   double length = 0.0;
+  detail::AirplanePlan plan;  // valid where plan.count > 0 (built by distance(), see there)
   bool hasPath = false;
   DubinsAirplaneSolution solution;
 };
@@ -117,10 +119,15 @@ double DubinsAirplaneStateSpace::distance(const ob::State* state1, const ob::Sta
   PairCache& cache = tPairCache;
   const bool hit = cache.owner == id_ && sameKey(cache.key, a, b);
   if (hit && cache.hasLength) return cache.length;
+  if (hit && cache.hasPath) {
+    cache.length = cache.plan.distance;
+    cache.hasLength = true;
+    return cache.length;
+  }
   cache.owner = 0;  // stays invalid if distance() throws
-  cache.length = airplane_.distance(a, b);
+  cache.length = airplane_.distance(a, b, &cache.plan);
   cache.hasLength = true;
-  if (!hit) cache.hasPath = false;
+  cache.hasPath = false;
   fillKey(cache.key, a, b);
   cache.owner = id_;
   return cache.length;
@@ -132,9 +139,11 @@ const DubinsPath& DubinsAirplaneStateSpace::pathBetween(const ob::State* from, c
   const bool hit = caching_ && cache.owner == id_ && sameKey(cache.key, a, b);
   if (hit && cache.hasPath) return cache.solution.path;
   cache.owner = 0;
-  cache.solution = airplane_.solve(a, b);
+  if (!hit || cache.plan.count == 0) cache.plan = airplane_.plan(a, b);
+  cache.solution = airplane_.pathOf(cache.plan, a, b);
   cache.hasPath = true;
-  if (!hit) cache.hasLength = false;
+  cache.length = cache.plan.distance;
+  cache.hasLength = true;
   fillKey(cache.key, a, b);
   cache.owner = id_;
   return cache.solution.path;

@@ -89,6 +89,10 @@ TEST(DubinsAirplane, RandomPairsEndAtTheGoalWithinTheLimits) {
     // the optimal medium case the optimum L*, which the path reaches to the search tolerance
     // (1e-10 relative) and never undercuts.
     const double distance = airplane.distance(from, to), length = sol.path.length();
+    // What a cache that solved the pair first answers: the same number, bit for bit.
+    if (airplane.plan(from, to).distance != distance && ++failures <= 5) {
+      ADD_FAILURE() << "pair " << i << ": the plan's distance differs from distance()";
+    }
     const bool medium = sol.altitudeCase == AltitudeCase::kMedium && !sol.mediumFallback;
     const double gap = std::fabs(distance - length) / std::max(1.0, length);
     (medium ? worstMediumGap : worstGap) = std::max(medium ? worstMediumGap : worstGap, gap);

@@ -97,6 +97,9 @@ TEST(DubinsAirplaneStateSpace, CachedAndUncachedAnswersAreIdentical) {
       ASSERT_EQ(out1->getZ(), out2->getZ());
       ASSERT_EQ(out1->getHeading(), out2->getHeading());
     }
+    // A motion check's order: the path first, then its cost from the same cache entry.
+    cached->interpolate(sb.get(), sa.get(), 0.5, out1.get());
+    ASSERT_EQ(cached->distance(sb.get(), sa.get()), uncached->distance(sb.get(), sa.get()));
   }
 }
 

@@ -84,10 +84,17 @@ class DubinsAirplane {
   PlanarWordSearch wordSearch() const { return wordSearch_; }
 
   /// Length [m] of the shortest path from `from` to `to` (states in the map frame, any finite
-  /// heading): solve()'s path length to rounding (1e-12 relative), computed without building
-  /// the path where the length has a closed form. Throws InvalidArgumentError for a non-finite heading or a
-  /// coordinate that is not finite or beyond +-1e9 m.
+  /// heading): solve()'s path length to rounding (1e-12 relative; in the optimal medium case
+  /// the optimum, which the path reaches to the search tolerance, 1e-10 relative), computed
+  /// without building the path where the length has a closed form. Throws InvalidArgumentError for a
+  /// non-finite heading or a coordinate that is not finite or beyond +-1e9 m.
   double distance(const DubinsState& from, const DubinsState& to) const;
+
+  /// distance() for a caller that may fly the pair next (the OMPL state space): where the length
+  /// needed the plan (the optimal medium case outside the S-detour's closed form, the expensive
+  /// one) the plan is stored in `*built` (then built->count > 0); elsewhere built->count is 0.
+  /// Every plan carries this number as `distance`.
+  double distance(const DubinsState& from, const DubinsState& to, detail::AirplanePlan* built) const;
 
   /// The path itself, with its altitude case. Same preconditions as distance().
   DubinsAirplaneSolution solve(const DubinsState& from, const DubinsState& to) const;
@@ -106,7 +113,12 @@ class DubinsAirplane {
 
  private:
   detail::PlanarProblem planarProblem(const DubinsState& from, const DubinsState& to) const;
-  detail::AirplanePlan planFrom(const detail::PlanarProblem& problem, double dz) const;
+  /// `closedForm`: closedFormHorizontal(problem, dz).
+  detail::AirplanePlan planFrom(const detail::PlanarProblem& problem, double dz, double closedForm) const;
+  /// The horizontal length [R] distance() flies in closed form, NaN where it needs the plan.
+  double closedFormHorizontal(const detail::PlanarProblem& problem, double dz) const;
+  /// 3D length [m] of a constant flight-path angle over `horizontal` [R] climbing dz [m].
+  double lengthOver(double horizontal, double dz) const;
   /// L* = |dz| / tan(limit) [R], the horizontal length a climb or descent of dz [m] needs.
   double horizontalNeeded(double dz) const {
     return std::fabs(dz) / (limits_.turnRadius * (dz >= 0.0 ? tanClimb_ : tanDescent_));

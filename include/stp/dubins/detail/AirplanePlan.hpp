@@ -22,6 +22,8 @@ struct AirplanePlan {
   double horizontalLength = 0.0;  // [m]
   double dz = 0.0;                // altitude difference [m]
   double length = 0.0;            // 3D length [m], the sum of the segment lengths
+  double distance = 0.0;          // DubinsAirplane::distance() of the pair [m]: `length`, or the
+                                  // optimum it reaches to the search tolerance (closed form)
   std::uint8_t altitudeCase = 0;  // stp::AltitudeCase
   bool mediumFallback = false;
   int helixTurns = 0;
