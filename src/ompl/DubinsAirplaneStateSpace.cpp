@@ -26,9 +26,8 @@ std::atomic<std::uint64_t> nextSpaceId{1};
 struct PairCache {
   std::uint64_t owner = 0;
   double key[8] = {};
-  bool hasLength = false;
-  double length = 0.0;
-  detail::AirplanePlan plan;  // valid where plan.count > 0 (built by distance(), see there)
+  double length = 0.0;        // distance(), always known for the pair
+  detail::AirplanePlan plan;  // where built (count > 0): by distance() for a 1D search, or for the path
   bool hasPath = false;
   DubinsAirplaneSolution solution;
 };
@@ -118,15 +117,9 @@ double DubinsAirplaneStateSpace::distance(const ob::State* state1, const ob::Sta
   if (!caching_) return airplane_.distance(a, b);
   PairCache& cache = tPairCache;
   const bool hit = cache.owner == id_ && sameKey(cache.key, a, b);
-  if (hit && cache.hasLength) return cache.length;
-  if (hit && cache.hasPath) {
-    cache.length = cache.plan.distance;
-    cache.hasLength = true;
-    return cache.length;
-  }
+  if (hit) return cache.length;
   cache.owner = 0;  // stays invalid if distance() throws
   cache.length = airplane_.distance(a, b, &cache.plan);
-  cache.hasLength = true;
   cache.hasPath = false;
   fillKey(cache.key, a, b);
   cache.owner = id_;
@@ -143,7 +136,6 @@ const DubinsPath& DubinsAirplaneStateSpace::pathBetween(const ob::State* from, c
   cache.solution = airplane_.pathOf(cache.plan, a, b);
   cache.hasPath = true;
   cache.length = cache.plan.distance;
-  cache.hasLength = true;
   fillKey(cache.key, a, b);
   cache.owner = id_;
   return cache.solution.path;

@@ -375,28 +375,22 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   double equalStraight[2] = {0.0, 0.0};  // p of LSL and RSR where estimated
   WordSolution solved[kDubinsWordCount];
   bool exact[kDubinsWordCount] = {false, false, false, false, true, true};
-  // LSL and RSR: straight plus total turn. Within rounding of a winding boundary (turn < 0) the
-  // word itself is solved (rare).
-  if (mask & 1u) {
-    const double turn = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
+  // LSL and RSR (RSR is LSL's mirror image, y -> -y): straight plus total turn. Within rounding of
+  // a winding boundary (turn < 0) the word itself is solved (rare).
+  const double equalCentres[2][2] = {{lslX, lslY}, {rsrX, rsrY}};
+  for (int w = 0; w < 2; ++w) {
+    if ((mask & (1u << w)) == 0u) continue;
+    const double mirror = w == 0 ? 1.0 : -1.0;
+    const double cx = equalCentres[w][0], cy = equalCentres[w][1];
+    const double turn =
+        cscEqualTurn(ca, mirror * sa, cb, mirror * sb, cx, mirror * cy, w == 0 ? deltaL : deltaR);
     if (turn >= 0.0) {
-      equalStraight[0] = std::sqrt(lslX * lslX + lslY * lslY);
-      approx[0] = equalStraight[0] + turn;
+      equalStraight[w] = std::sqrt(cx * cx + cy * cy);
+      approx[w] = equalStraight[w] + turn;
     } else {
-      solved[0] = solveCsc(DubinsWord::kLsl, a, b);
-      exact[0] = true;
-      approx[0] = solved[0].length();
-    }
-  }
-  if (mask & 2u) {
-    const double turn = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
-    if (turn >= 0.0) {
-      equalStraight[1] = std::sqrt(rsrX * rsrX + rsrY * rsrY);
-      approx[1] = equalStraight[1] + turn;
-    } else {
-      solved[1] = solveCsc(DubinsWord::kRsr, a, b);
-      exact[1] = true;
-      approx[1] = solved[1].length();
+      solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
+      exact[w] = true;
+      approx[w] = solved[w].length();
     }
   }
   double best = approx[0] < approx[1] ? approx[0] : approx[1];
