@@ -314,9 +314,9 @@ struct ShortestLength {
 /// random pairs and on the class boundaries): beyond 4 R only the class's CSC candidates are
 /// considered; within 4 R all six words. The lengths of LSL and RSR come without atan2
 /// (straight + cscEqualTurn); LSR and RSL are solved only when their straight plus a lower bound
-/// of their turning (oppositeTurnLowerBound) can beat the best so far, and the CCC words only
-/// when the best CSC word is no shorter than pi. When a single word is
-/// within a margin of the best it is the answer, unsolved if its length came without atan2
+/// of their turning (oppositeTurnLowerBound) can beat the best so far, and a CCC word only when
+/// its middle arc plus the end turning it forces can. When a single word is within a margin of
+/// the best it is the answer, unsolved if its length came without atan2
 /// (what a caller that only needs the length, e.g. distance(), keeps); otherwise every word
 /// within the margin is solved exactly and the shortest exact one wins (first in word order on a
 /// tie, as in the exhaustive search). The estimates differ from the exact lengths by rounding
@@ -420,9 +420,9 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
                                       std::sqrt(lslX * lslX + lslY * lslY)};  // LRL: left circles
     const double endTurn[2] = {deltaR, deltaL};
     for (int w = 4; w < kDubinsWordCount; ++w) {
-      const double half = 0.25 * centreDistance[w - 4];
-      if (!(half <= 1.0 + 1e-9)) continue;
-      const double s = half < 1.0 ? half : 1.0;
+      const double quarter = 0.25 * centreDistance[w - 4];  // D / 4: sin of half the apex angle
+      if (!(quarter <= 1.0 + 1e-9)) continue;
+      const double s = quarter < 1.0 ? quarter : 1.0;
       const double middle = kTwoPi - 2.0 * fastAtan2(s, std::sqrt(1.0 - s * s));
       const double bound = middle + mod2pi(middle + endTurn[w - 4]) - 1e-9;
       if (bound > best + kMargin * (1.0 + best)) continue;
