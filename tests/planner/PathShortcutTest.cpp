@@ -67,6 +67,11 @@ bool everyMotionValid(const og::PathGeometric& path, const ob::SpaceInformation&
 }
 
 /// Over a wall with a gap at x in [1300, 1700] (600 m high, 200 m thick, across the middle).
+std::shared_ptr<const SafetyMap> flatMap() {
+  return std::make_shared<const SafetyMap>(
+      makeTerrain(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0}), SurfaceParameters{});
+}
+
 std::shared_ptr<const SafetyMap> wallWithGapMap() {
   const GridGeometry g(0.0, 3000.0, 10.0, 300, 300);
   FloatGrid heights(g);
@@ -81,8 +86,7 @@ std::shared_ptr<const SafetyMap> wallWithGapMap() {
 }
 
 TEST(PathShortcut, ZigzagOverFlatGroundBecomesTheDirectMotion) {
-  const auto map = std::make_shared<const SafetyMap>(
-      makeTerrain(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0}), SurfaceParameters{});
+  const auto map = flatMap();
   const auto si = spaceInformationOver(map);
   const double z = 1085.0;
   og::PathGeometric path = pathThrough(si, {{500.0, 500.0, z, 0.0},
@@ -123,8 +127,7 @@ TEST(PathShortcut, KeepsTheStatesThatTheTerrainRequires) {
 }
 
 TEST(PathShortcut, StopsWhenAskedAndKeepsAValidPath) {
-  const auto map = std::make_shared<const SafetyMap>(
-      makeTerrain(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0}), SurfaceParameters{});
+  const auto map = flatMap();
   const auto si = spaceInformationOver(map);
   og::PathGeometric path = pathThrough(
       si, {{500.0, 500.0, 1085.0, 0.0}, {900.0, 1100.0, 1085.0, 1.2}, {1300.0, 700.0, 1085.0, -0.8}});
@@ -133,8 +136,7 @@ TEST(PathShortcut, StopsWhenAskedAndKeepsAValidPath) {
 }
 
 TEST(PathShortcut, SmoothingStraightensAHeadingThatForcedALoop) {
-  const auto map = std::make_shared<const SafetyMap>(
-      makeTerrain(GridGeometry(0.0, 3000.0, 10.0, 300, 300), FlatTerrain{1000.0}), SurfaceParameters{});
+  const auto map = flatMap();
   const auto si = spaceInformationOver(map);
   const double z = 1085.0;
   // The middle state points north across a west-east line: both motions through it need turns.

@@ -131,19 +131,6 @@ inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose&
   return solveCscAlong(word, a, b, cscStraight(word, cx, cy));
 }
 
-inline WordSolution solveLsl(const UnitPose& a, const UnitPose& b) {
-  return solveCsc(DubinsWord::kLsl, a, b);
-}
-inline WordSolution solveRsr(const UnitPose& a, const UnitPose& b) {
-  return solveCsc(DubinsWord::kRsr, a, b);
-}
-inline WordSolution solveLsr(const UnitPose& a, const UnitPose& b) {
-  return solveCsc(DubinsWord::kLsr, a, b);
-}
-inline WordSolution solveRsl(const UnitPose& a, const UnitPose& b) {
-  return solveCsc(DubinsWord::kRsl, a, b);
-}
-
 // CCC words: a middle circle of opposite direction touches both end circles (centre distance
 // 2 from each). Both middle circles are tried; the shorter is kept. With phi the direction of
 // the centre line and alpha = atan2(h, d / 2) its angle to the first and last centre-to-middle
@@ -213,7 +200,7 @@ inline WordSolution coincidentSolution(const UnitPose& a, const UnitPose& b) {
 /// Shortest word by evaluating all six (the reference for the classification).
 inline WordSolution shortestWordExhaustive(const UnitPose& a, const UnitPose& b) {
   if (coincident(a, b)) return coincidentSolution(a, b);
-  WordSolution best = solveLsl(a, b);
+  WordSolution best = solveCsc(DubinsWord::kLsl, a, b);
   for (int w = 1; w < kDubinsWordCount; ++w) {
     const WordSolution s = solveWord(static_cast<DubinsWord>(w), a, b);
     if (s.feasible && s.length() < best.length()) best = s;
