@@ -151,6 +151,62 @@ TEST(DubinsWords, CscLengthAndCosEqualsTheSolvedWord) {
   EXPECT_GT(infeasible, 0);
 }
 
+TEST(DubinsWords, EverySetOfCandidatesGivesItsShortestWord) {
+  // The search compiled for each set of CSC words (and the one for all six words) against the
+  // shortest of those words solved one by one, on long- and short-range pairs: a bound that
+  // pruned a winner, or a candidate evaluated as the wrong word, shows here whatever the class
+  // table says.
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> pos(-8.0, 8.0), heading(-kPi, kPi);
+  const int n = stp::test::propertyPairCount() / 4;
+  int differing = 0, sets = 0, noWord = 0;
+  for (int i = 0; i < n; ++i) {
+    const UnitPose a = makeUnitPose(0.0, 0.0, heading(rng));
+    const UnitPose b = makeUnitPose(pos(rng), pos(rng), heading(rng));
+    if (coincident(a, b)) continue;
+    const classified::PairTerms terms = classified::pairTerms(a, b);
+    for (unsigned words = 1; words <= 16; ++words) {
+      const bool all = words == 16;
+      const unsigned set = all ? 0x3Fu : words;
+      const ShortestLength found =
+          all ? classified::kAllWordsSearch(terms) : classified::kClassSearches[words](terms);
+      WordSolution best{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
+      for (int w = 0; w < kDubinsWordCount; ++w) {
+        if (((set >> w) & 1u) == 0u) continue;
+        const WordSolution s = solveWord(static_cast<DubinsWord>(w), a, b);
+        if (s.feasible && (!best.feasible || s.length() < best.length())) best = s;
+      }
+      const WordSolution solved = solveShortest(found, a, b);
+      if (!best.feasible) ++noWord;
+      if (solved.feasible != best.feasible ||
+          !(solved.word == best.word && solved.t == best.t && solved.p == best.p && solved.q == best.q) ||
+          !(std::fabs(found.length - best.length()) <= 1e-13 * (1.0 + best.length())) ||
+          found.middle != solved.p) {
+        ++differing;
+      }
+      ++sets;
+    }
+  }
+  EXPECT_EQ(differing, 0) << "of " << sets;
+  EXPECT_GT(sets, 15 * n);
+  EXPECT_GT(noWord, 0);  // sets of LSR and RSL only, within 4 R, can have no word at all
+}
+
+TEST(DubinsWords, QuadrantsSplitTheHalfPlanesBySineAndCosine) {
+  EXPECT_EQ(quadrant(1.0, 0.5), 0);
+  EXPECT_EQ(quadrant(-1.0, 0.5), 1);
+  EXPECT_EQ(quadrant(-1.0, -0.5), 2);
+  EXPECT_EQ(quadrant(1.0, -0.5), 3);
+  // On the axes: c = 0 belongs to the odd quadrant of its half plane, and a sine of -0 to the
+  // lower half plane.
+  EXPECT_EQ(quadrant(0.0, 1.0), 1);
+  EXPECT_EQ(quadrant(0.0, -1.0), 3);
+  EXPECT_EQ(quadrant(1.0, 0.0), 0);
+  EXPECT_EQ(quadrant(-1.0, 0.0), 1);
+  EXPECT_EQ(quadrant(-1.0, -0.0), 2);
+  EXPECT_EQ(quadrant(1.0, -0.0), 3);
+}
+
 TEST(DubinsWords, StraightAheadIsTheDistance) {
   const UnitPose a = makeUnitPose(0.0, 0.0, 0.3);
   const UnitPose b = makeUnitPose(10.0 * std::cos(0.3), 10.0 * std::sin(0.3), 0.3);

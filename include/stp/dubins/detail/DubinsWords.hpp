@@ -7,8 +7,11 @@
 // canonical frame), so the same kernel serves the 2D problem and the 1D search of the
 // optimal medium-altitude case, whose start pose moves along a circle.
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "stp/Heading.hpp"
 #include "stp/dubins/detail/FastTrig.hpp"
@@ -64,9 +67,11 @@ struct WordSolution {
 /// contract promises, whereas keeping it would add a spurious full circle.
 inline constexpr double kArcSnap = 1e-12;
 
-inline double mod2pi(double angle) {
-  // Fast path for the differences of two normalised angles this kernel produces.
-  double m = angle < 0.0 ? angle + kTwoPi : angle;
+[[gnu::always_inline]] inline double mod2pi(double angle) {
+  // Fast path for the differences of two normalised angles this kernel produces. Written as a
+  // masked addition, which compiles without a branch (the sign of a random difference is
+  // unpredictable).
+  double m = angle + (angle < 0.0 ? kTwoPi : 0.0);
   if (!(m >= 0.0 && m < kTwoPi)) m = angle - kTwoPi * std::floor(angle / kTwoPi);
   return m >= kTwoPi - kArcSnap || m < 0.0 ? 0.0 : m;
 }
@@ -117,15 +122,15 @@ inline void cscCentreDifference(DubinsWord word, const UnitPose& a, const UnitPo
 }
 
 /// The word along a straight from cscStraight.
-inline WordSolution solveCscAlong(DubinsWord word, const UnitPose& a, const UnitPose& b,
-                                  const CscStraight& straight) {
+[[gnu::always_inline]] inline WordSolution solveCscAlong(DubinsWord word, const UnitPose& a,
+                                                         const UnitPose& b, const CscStraight& straight) {
   if (!(straight.p2 >= 0.0)) return {word, 0.0, 0.0, 0.0, false};
   const double s1 = dubinsLetter(word, 0), s2 = dubinsLetter(word, 2);
   const double psi = fastAtan2(straight.dirY, straight.dirX);
   return {word, mod2pi(s1 * (psi - a.heading)), straight.p, mod2pi(s2 * (b.heading - psi)), true};
 }
 
-inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+[[gnu::always_inline]] inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose& b) {
   double cx, cy;
   cscCentreDifference(word, a, b, cx, cy);
   return solveCscAlong(word, a, b, cscStraight(word, cx, cy));
@@ -137,7 +142,7 @@ inline WordSolution solveCsc(DubinsWord word, const UnitPose& a, const UnitPose&
 // lines, the middle circle on side sigma is reached along theta1 = phi + sigma alpha and left
 // along theta2 = phi - sigma alpha; the tangency headings are theta -/+ pi/2 (left circle +,
 // right circle -), so two atan2 serve both candidates.
-inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
+[[gnu::always_inline]] inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
   double ax, ay, bx, by;
   if (outer > 0) {
     leftCentre(a, ax, ay);
@@ -177,7 +182,7 @@ inline WordSolution solveCcc(const UnitPose& a, const UnitPose& b, int outer) {
   return best;
 }
 
-inline WordSolution solveWord(DubinsWord word, const UnitPose& a, const UnitPose& b) {
+[[gnu::always_inline]] inline WordSolution solveWord(DubinsWord word, const UnitPose& a, const UnitPose& b) {
   if (static_cast<int>(word) < 4) return solveCsc(word, a, b);
   return solveCcc(a, b, word == DubinsWord::kLrl ? 1 : -1);
 }
@@ -198,7 +203,7 @@ inline WordSolution coincidentSolution(const UnitPose& a, const UnitPose& b) {
 }
 
 /// Shortest word by evaluating all six (the reference for the classification).
-inline WordSolution shortestWordExhaustive(const UnitPose& a, const UnitPose& b) {
+[[gnu::always_inline]] inline WordSolution shortestWordExhaustive(const UnitPose& a, const UnitPose& b) {
   if (coincident(a, b)) return coincidentSolution(a, b);
   WordSolution best = solveCsc(DubinsWord::kLsl, a, b);
   for (int w = 1; w < kDubinsWordCount; ++w) {
@@ -235,11 +240,15 @@ inline std::uint8_t classCandidates(int quadrantAlpha, int quadrantBeta) {
   return kTable[quadrantAlpha][quadrantBeta];
 }
 
-/// Quadrant 0..3 of an angle given its cosine and sine, with [k pi/2, (k+1) pi/2) -> k.
+/// Quadrant 0..3 of the direction (c, s), [k pi/2, (k+1) pi/2) -> k away from the axes. On them:
+/// the upper half plane (s >= +0) is 0 for c > 0 and 1 for c <= 0, the lower one (s < 0 or -0) 2
+/// for c < 0 and 3 for c >= 0. The classification keeps away from the axes (its band) and the
+/// bounds use only a quadrant's start, a lower bound on either side of an axis.
 inline int quadrant(double c, double s) {
-  // Branch-free: the quadrant of a random direction is unpredictable.
-  const int lower = s < 0.0;
-  return 2 * lower + (lower ? c >= 0.0 : c <= 0.0);
+  // Branch-free (the quadrant of a random direction is unpredictable): the lower half plane is
+  // folded onto the upper one by the sign of s, and there the odd quadrant is c <= 0.
+  const int lower = std::signbit(s);
+  return 2 * lower + (std::copysign(1.0, s) * c <= 0.0);
 }
 
 // Total turn t + q of LSL without atan2 (RSR: call it on the mirror image, y -> -y): the arcs
@@ -258,9 +267,12 @@ inline double cscEqualTurn(double ca, double sa, double cb, double sb, double vx
       (std::fabs(cross) <= kBand * nv && xa * xb + ya * yb > 0.0)) {
     return -1.0;
   }
-  const bool lowerV = xa < 0.0, lowerB = xb < 0.0;
-  const bool within = lowerV != lowerB ? lowerB : cross >= 0.0;
-  return within ? delta : delta + kTwoPi;
+  // Branch-free (the winding of a random pair is unpredictable): v lies in the sweep when it is
+  // below the axis and heading_b above it, or both on one side with v before heading_b.
+  const int lowerV = xa < 0.0, lowerB = xb < 0.0, before = cross >= 0.0;
+  const int within = before ^ ((lowerV ^ lowerB) & (lowerB ^ before));  // lowerV != lowerB ? lowerB : before
+  static constexpr double kExtraTurn[2] = {kTwoPi, 0.0};
+  return delta + kExtraTurn[within];
 }
 
 // Lower bound [R] of the length of LSR (side = +1) or RSL (side = -1) along its straight: the
@@ -275,8 +287,10 @@ inline double oppositeTurnLowerBound(double ca, double sa, double cb, double sb,
   const double px = straight.dirX, py = straight.dirY;  // |v|^2 (cos psi, sin psi)
   const double n = straight.p2 + 4.0;
   auto quadrantStart = [n](double c, double s) {
+    static constexpr double kStart[4] = {0.0, 0.5 * kPi, kPi, 1.5 * kPi};
     const int k = quadrant(c, s);
-    return k == 3 && -s <= 1e-9 * n ? 0.0 : k * (0.5 * kPi);
+    const int nearZero = (k == 3) & (-s <= 1e-9 * n);
+    return kStart[k & (nearZero - 1)];  // nearZero ? 0 : k, as a mask (no branch)
   };
   // LSR: t = psi - heading_a, q = psi - heading_b; RSL: both negated (mod 2 pi).
   const double t = quadrantStart(ca * px + sa * py, side * (ca * py - sa * px));
@@ -297,28 +311,197 @@ struct ShortestLength {
   WordSolution solution;
 };
 
+namespace classified {
+
+/// Length of a word that is not a candidate, or whose lower bound cannot beat the best so far.
+inline constexpr double kNotCandidate = 1e300;
+
+/// Words within this relative margin of the best are near ties, which only their exact lengths
+/// tell apart (the estimates differ from them by rounding, far below the margin).
+inline constexpr double kTieMargin = 1e-12;
+inline double tieThreshold(double best) { return best + kTieMargin * (1.0 + best); }
+
+/// What every candidate word is computed from: the headings' cosines and sines, the centre
+/// differences of the four CSC words (in cscCentreDifference's order, so a solved word has the
+/// bits solveCsc gives it) and the heading change turned left and right.
+struct PairTerms {
+  const UnitPose* a;
+  const UnitPose* b;
+  double ca, sa, cb, sb;
+  double cx[4], cy[4];
+  double deltaL, deltaR;
+};
+
+inline PairTerms pairTerms(const UnitPose& a, const UnitPose& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
+  const double deltaL = mod2pi(b.heading - a.heading);
+  return {&a,
+          &b,
+          ca,
+          sa,
+          cb,
+          sb,
+          {dx - sb + sa, dx + sb - sa, dx + sb + sa, dx - sb - sa},
+          {dy + cb - ca, dy - cb + ca, dy - cb - ca, dy + cb + ca},
+          deltaL,
+          deltaL > 0.0 ? kTwoPi - deltaL : 0.0};
+}
+
+/// The candidates by word: length [R] (kNotCandidate: not a candidate, pruned or infeasible) and,
+/// for the words that were solved, their arcs. An unsolved word (LSL or RSR) has its exact length
+/// from its straight p and its total turn.
+struct Candidates {
+  double length[kDubinsWordCount];
+  double t[kDubinsWordCount];
+  double p[kDubinsWordCount];
+  double q[kDubinsWordCount];
+  bool solved[kDubinsWordCount];
+
+  void setSolved(const WordSolution& s) {
+    const int w = static_cast<int>(s.word);
+    length[w] = s.feasible ? s.length() : kNotCandidate;
+    t[w] = s.t;
+    p[w] = s.p;
+    q[w] = s.q;
+    solved[w] = true;
+  }
+  WordSolution solution(int w) const { return {static_cast<DubinsWord>(w), t[w], p[w], q[w], solved[w]}; }
+};
+
+// LSL or RSR (RSR is LSL's mirror image, y -> -y): straight plus total turn, no atan2; within
+// rounding of a winding boundary (rare) the word itself is solved.
+template <DubinsWord kWord>
+[[gnu::always_inline]] inline void offerEqualTurns(const PairTerms& in, Candidates& c, double& best) {
+  constexpr int w = static_cast<int>(kWord);
+  constexpr double mirror = kWord == DubinsWord::kLsl ? 1.0 : -1.0;
+  const double cx = in.cx[w], cy = in.cy[w];
+  const double turn = cscEqualTurn(in.ca, mirror * in.sa, in.cb, mirror * in.sb, cx, mirror * cy,
+                                   kWord == DubinsWord::kLsl ? in.deltaL : in.deltaR);
+  if (turn >= 0.0) {
+    const double p = std::sqrt(cx * cx + cy * cy);
+    c.length[w] = p + turn;
+    c.t[w] = 0.0;
+    c.p[w] = p;
+    c.q[w] = 0.0;
+    c.solved[w] = false;
+  } else {
+    c.setSolved(solveCsc(kWord, *in.a, *in.b));
+  }
+  best = c.length[w] < best ? c.length[w] : best;
+}
+
+// LSR or RSL: they need their tangent direction (an atan2), so they are solved only when their
+// straight plus a lower bound of their turning can beat the best so far.
+template <DubinsWord kWord>
+[[gnu::always_inline]] inline void offerOppositeTurns(const PairTerms& in, Candidates& c, double& best) {
+  constexpr int w = static_cast<int>(kWord);
+  c.length[w] = kNotCandidate;
+  const CscStraight straight = cscStraight(kWord, in.cx[w], in.cy[w]);
+  if (!(straight.p2 >= 0.0)) return;
+  const double minTurn = in.deltaL < in.deltaR ? in.deltaL : in.deltaR;
+  const double side = kWord == DubinsWord::kLsr ? 1.0 : -1.0;
+  const double bound = oppositeTurnLowerBound(in.ca, in.sa, in.cb, in.sb, straight, side, minTurn);
+  if (!(bound <= tieThreshold(best))) return;
+  c.setSolved(solveCscAlong(kWord, *in.a, *in.b, straight));
+  best = c.length[w] < best ? c.length[w] : best;
+}
+
+// RLR or LRL (within 4 R only). The middle arc of a shortest CCC path exceeds pi (Dubins 1957):
+// with D the distance of its end circles' centres (the middle circle touches both) it is
+// p = 2 pi - 2 asin(D / 4). Its end arcs turn t + q = delta + p (LRL) or p - delta (RLR) mod
+// 2 pi, delta = heading_b - heading_a, so the word is at least p + that remainder. A word whose
+// bound cannot beat the best so far is not solved (neither is one beyond D = 4).
+template <DubinsWord kWord>
+[[gnu::always_inline]] inline void offerCcc(const PairTerms& in, Candidates& c, double& best) {
+  constexpr int w = static_cast<int>(kWord);
+  constexpr int ends = kWord == DubinsWord::kRlr ? 1 : 0;  // RLR: RSR's circles, LRL: LSL's
+  c.length[w] = kNotCandidate;
+  const double quarter = 0.25 * std::sqrt(in.cx[ends] * in.cx[ends] + in.cy[ends] * in.cy[ends]);
+  if (!(quarter <= 1.0 + 1e-9)) return;
+  const double s = quarter < 1.0 ? quarter : 1.0;  // sin of half the apex angle
+  const double middle = kTwoPi - 2.0 * fastAtan2(s, std::sqrt(1.0 - s * s));
+  const double bound = middle + mod2pi(middle + (kWord == DubinsWord::kRlr ? in.deltaR : in.deltaL)) - 1e-9;
+  if (bound > tieThreshold(best)) return;
+  c.setSolved(solveCcc(*in.a, *in.b, kWord == DubinsWord::kLrl ? 1 : -1));
+  best = c.length[w] < best ? c.length[w] : best;
+}
+
+// Near ties: every word within the margin of the best is solved; the shortest exact one wins, the
+// first in word order on a tie, as in shortestWordExhaustive. When no word of the set exists
+// (possible only for LSR and RSL within 4 R) the solution is infeasible.
+inline ShortestLength shortestAmongNearTies(const Candidates& c, unsigned words, double threshold,
+                                            const UnitPose& a, const UnitPose& b) {
+  WordSolution result{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
+  for (int w = 0; w < kDubinsWordCount; ++w) {
+    if (((words >> w) & 1u) == 0u || !(c.length[w] <= threshold && c.length[w] < kNotCandidate)) continue;
+    const WordSolution s = c.solved[w] ? c.solution(w) : solveCsc(static_cast<DubinsWord>(w), a, b);
+    if (s.feasible && (!result.feasible || s.length() < result.length())) result = s;
+  }
+  return {result.length(), result.word, true, result.p, result};
+}
+
+/// The shortest of the words in kWords (bit w = word w), each evaluated only as far as needed.
+/// A template per candidate set: the set is known at compile time, so no test on it remains.
+template <unsigned kWords>
+[[gnu::noinline]] ShortestLength shortestOf(const PairTerms& in) {
+  Candidates c;
+  double best = kNotCandidate;
+  if constexpr ((kWords & wordBit(DubinsWord::kLsl)) != 0u) offerEqualTurns<DubinsWord::kLsl>(in, c, best);
+  if constexpr ((kWords & wordBit(DubinsWord::kRsr)) != 0u) offerEqualTurns<DubinsWord::kRsr>(in, c, best);
+  if constexpr ((kWords & wordBit(DubinsWord::kLsr)) != 0u) offerOppositeTurns<DubinsWord::kLsr>(in, c, best);
+  if constexpr ((kWords & wordBit(DubinsWord::kRsl)) != 0u) offerOppositeTurns<DubinsWord::kRsl>(in, c, best);
+  if constexpr ((kWords & wordBit(DubinsWord::kRlr)) != 0u) offerCcc<DubinsWord::kRlr>(in, c, best);
+  if constexpr ((kWords & wordBit(DubinsWord::kLrl)) != 0u) offerCcc<DubinsWord::kLrl>(in, c, best);
+  // When a single word is within the margin of the best it is the answer, unsolved if its length
+  // came without atan2 (what a caller that only needs the length, e.g. distance(), keeps).
+  const double threshold = tieThreshold(best);
+  int within = 0, only = 0;
+  for (int w = 0; w < kDubinsWordCount; ++w) {
+    if (((kWords >> w) & 1u) == 0u) continue;
+    const bool isWithin = c.length[w] <= threshold;
+    within += isWithin;
+    only = isWithin ? w : only;
+  }
+  if (within != 1 || !(best < kNotCandidate))
+    return shortestAmongNearTies(c, kWords, threshold, *in.a, *in.b);
+  return {c.length[only], static_cast<DubinsWord>(only), c.solved[only], c.p[only], c.solution(only)};
+}
+
+using ClassSearch = ShortestLength (*)(const PairTerms&);
+
+template <std::size_t... kMask>
+constexpr std::array<ClassSearch, sizeof...(kMask)> classSearches(std::index_sequence<kMask...>) {
+  return {&shortestOf<static_cast<unsigned>(kMask)>...};
+}
+
+/// shortestOf for every set of CSC words, indexed by the set's bits, and for all six words. Called
+/// through pointers: inlined, the searches would crowd their callers' inlining of the kernels.
+inline constexpr std::array<ClassSearch, 16> kClassSearches = classSearches(std::make_index_sequence<16>{});
+inline constexpr ClassSearch kAllWordsSearch = &shortestOf<0x3Fu>;
+
+}  // namespace classified
+
 /// The shortest word's length, always equal to shortestWordExhaustive's to rounding (tested on
-/// random pairs and on the class boundaries): beyond 4 R only the class's CSC candidates are
-/// considered; within 4 R all six words. The lengths of LSL and RSR come without atan2
-/// (straight + cscEqualTurn); LSR and RSL are solved only when their straight plus a lower bound
-/// of their turning (oppositeTurnLowerBound) can beat the best so far, and a CCC word only when
-/// its middle arc plus the end turning it forces can. When a single word is within a margin of
-/// the best it is the answer, unsolved if its length came without atan2
-/// (what a caller that only needs the length, e.g. distance(), keeps); otherwise every word
-/// within the margin is solved exactly and the shortest exact one wins (first in word order on a
-/// tie, as in the exhaustive search). The estimates differ from the exact lengths by rounding
-/// only, far below the margin, so pruning never changes the word.
+/// random pairs and on the class boundaries): beyond 4 R only the CSC candidates of the pair's
+/// class are evaluated (classified::shortestOf for that set of words); within 4 R all six words.
+/// The lengths of LSL and RSR come without atan2 (straight + cscEqualTurn); LSR and RSL are solved
+/// only when their straight plus a lower bound of their turning (oppositeTurnLowerBound) can beat
+/// the best so far, and a CCC word only when its middle arc plus the end turning it forces can.
+/// Pruning never changes the word: bounds and estimates are exact to rounding, far below the
+/// margin within which near ties are solved exactly.
 inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose& b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double d2 = dx * dx + dy * dy;
-  const bool shortRange = d2 <= 16.0;
-  if (shortRange && coincident(a, b)) {
-    const WordSolution s = coincidentSolution(a, b);
-    return {s.length(), s.word, true, s.p, s};
+  if (d2 <= 16.0) {
+    if (coincident(a, b)) {
+      const WordSolution s = coincidentSolution(a, b);
+      return {s.length(), s.word, true, s.p, s};
+    }
+    return classified::kAllWordsSearch(classified::pairTerms(a, b));
   }
   const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
-  // Within 4 R every word is a candidate (CCC words included, solved below); the same bounds
-  // still spare the atan2 of most CSC words. d (cos, sin) of alpha and beta:
+  // d (cos, sin) of alpha and beta.
   const double alphaC = ca * dx + sa * dy, alphaS = sa * dx - ca * dy;
   const double betaC = cb * dx + sb * dy, betaS = sb * dx - cb * dy;
   // Within rounding of a quadrant boundary (e.g. straight ahead, alpha = beta = 0) the words of
@@ -328,118 +511,9 @@ inline ShortestLength shortestLengthClassified(const UnitPose& a, const UnitPose
   const double band = kQuadrantBand * kQuadrantBand * d2;
   const bool onBoundary =
       alphaC * alphaC <= band || alphaS * alphaS <= band || betaC * betaC <= band || betaS * betaS <= band;
-  const unsigned mask =
-      shortRange || onBoundary ? 0xFu : classCandidates(quadrant(alphaC, alphaS), quadrant(betaC, betaS));
-  constexpr double kMargin = 1e-12;
-  constexpr double kNone = 1e300;
-  // Centre differences of the four CSC words (unit radius), in cscCentreDifference's order.
-  const double lslX = dx - sb + sa, lslY = dy + cb - ca;
-  const double rsrX = dx + sb - sa, rsrY = dy - cb + ca;
-  const double lsrX = dx + sb + sa, lsrY = dy - cb - ca;
-  const double rslX = dx - sb - sa, rslY = dy + cb + ca;
-  const double deltaL = mod2pi(b.heading - a.heading);
-  const double deltaR = deltaL > 0.0 ? kTwoPi - deltaL : 0.0;
-  // A class with a single candidate (a quarter of the long-range pairs) needs no comparison.
-  if ((mask & (mask - 1u)) == 0u) {
-    if (mask == 1u) {
-      const double turn = cscEqualTurn(ca, sa, cb, sb, lslX, lslY, deltaL);
-      const double p = std::sqrt(lslX * lslX + lslY * lslY);
-      if (turn >= 0.0) return {p + turn, DubinsWord::kLsl, false, p, {}};
-    } else if (mask == 2u) {
-      const double turn = cscEqualTurn(ca, -sa, cb, -sb, rsrX, -rsrY, deltaR);
-      const double p = std::sqrt(rsrX * rsrX + rsrY * rsrY);
-      if (turn >= 0.0) return {p + turn, DubinsWord::kRsr, false, p, {}};
-    }
-    // LSR, RSL (their centres are more than 2 apart beyond 4 R), or a winding boundary.
-    const WordSolution only = solveCsc(static_cast<DubinsWord>(mask == 1u   ? 0
-                                                               : mask == 2u ? 1
-                                                               : mask == 4u ? 2
-                                                                            : 3),
-                                       a, b);
-    if (only.feasible) return {only.length(), only.word, true, only.p, only};
-  }
-  double approx[kDubinsWordCount] = {kNone, kNone, kNone, kNone, kNone, kNone};
-  double equalStraight[2] = {0.0, 0.0};  // p of LSL and RSR where estimated
-  WordSolution solved[kDubinsWordCount];
-  bool exact[kDubinsWordCount] = {false, false, false, false, true, true};
-  // LSL and RSR (RSR is LSL's mirror image, y -> -y): straight plus total turn. Within rounding of
-  // a winding boundary (turn < 0) the word itself is solved (rare).
-  const double equalCentres[2][2] = {{lslX, lslY}, {rsrX, rsrY}};
-  for (int w = 0; w < 2; ++w) {
-    if ((mask & (1u << w)) == 0u) continue;
-    const double mirror = w == 0 ? 1.0 : -1.0;
-    const double cx = equalCentres[w][0], cy = equalCentres[w][1];
-    const double turn =
-        cscEqualTurn(ca, mirror * sa, cb, mirror * sb, cx, mirror * cy, w == 0 ? deltaL : deltaR);
-    if (turn >= 0.0) {
-      equalStraight[w] = std::sqrt(cx * cx + cy * cy);
-      approx[w] = equalStraight[w] + turn;
-    } else {
-      solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
-      exact[w] = true;
-      approx[w] = solved[w].length();
-    }
-  }
-  double best = approx[0] < approx[1] ? approx[0] : approx[1];
-  // LSR and RSL need their tangent direction; solve them only when the straight plus a lower
-  // bound of their turning can beat the best so far.
-  const double minTurn = deltaL < deltaR ? deltaL : deltaR;
-  const double centres[2][2] = {{lsrX, lsrY}, {rslX, rslY}};
-  for (int w = 2; w < 4; ++w) {
-    if ((mask & (1u << w)) == 0u) continue;
-    const DubinsWord word = static_cast<DubinsWord>(w);
-    const CscStraight straight = cscStraight(word, centres[w - 2][0], centres[w - 2][1]);
-    if (!(straight.p2 >= 0.0)) continue;
-    const double bound = oppositeTurnLowerBound(ca, sa, cb, sb, straight, w == 2 ? 1.0 : -1.0, minTurn);
-    if (!(bound <= best + kMargin * (1.0 + best))) continue;
-    solved[w] = solveCscAlong(word, a, b, straight);
-    exact[w] = true;
-    approx[w] = solved[w].length();
-    best = approx[w] < best ? approx[w] : best;
-  }
-  // CCC words (within 4 R only). The middle arc of a shortest CCC path exceeds pi (Dubins 1957):
-  // with D the distance of its end circles' centres (the middle circle touches both) it is
-  // p = 2 pi - 2 asin(D / 4). Its end arcs turn t + q = delta + p (LRL) or p - delta (RLR) mod
-  // 2 pi, delta = heading_b - heading_a, so the word is at least p + that remainder. A CCC word
-  // whose bound cannot beat the best so far is not solved (neither is one beyond D = 4).
-  if (shortRange) {
-    const double centreDistance[2] = {std::sqrt(rsrX * rsrX + rsrY * rsrY),   // RLR: right circles
-                                      std::sqrt(lslX * lslX + lslY * lslY)};  // LRL: left circles
-    const double endTurn[2] = {deltaR, deltaL};
-    for (int w = 4; w < kDubinsWordCount; ++w) {
-      const double quarter = 0.25 * centreDistance[w - 4];  // D / 4: sin of half the apex angle
-      if (!(quarter <= 1.0 + 1e-9)) continue;
-      const double s = quarter < 1.0 ? quarter : 1.0;
-      const double middle = kTwoPi - 2.0 * fastAtan2(s, std::sqrt(1.0 - s * s));
-      const double bound = middle + mod2pi(middle + endTurn[w - 4]) - 1e-9;
-      if (bound > best + kMargin * (1.0 + best)) continue;
-      solved[w] = solveWord(static_cast<DubinsWord>(w), a, b);
-      if (solved[w].feasible) approx[w] = solved[w].length();
-      best = approx[w] < best ? approx[w] : best;
-    }
-  }
-  const double threshold = best + kMargin * (1.0 + best);
-  int within = 0, only = 0;
-  for (int w = 0; w < kDubinsWordCount; ++w) {
-    if (approx[w] <= threshold) {
-      ++within;
-      only = w;
-    }
-  }
-  if (within == 1) {
-    const DubinsWord word = static_cast<DubinsWord>(only);
-    if (!exact[only]) return {approx[only], word, false, equalStraight[only], {}};
-    if (solved[only].feasible) return {solved[only].length(), word, true, solved[only].p, solved[only]};
-  }
-  // Near ties: every word within the margin of the best estimate is solved; the shortest exact
-  // one wins, the first in word order on a tie, as in shortestWordExhaustive.
-  WordSolution result{DubinsWord::kLsl, 0.0, 0.0, 0.0, false};
-  for (int w = 0; w < kDubinsWordCount; ++w) {
-    if (!(approx[w] <= threshold)) continue;
-    if (!exact[w]) solved[w] = solveCsc(static_cast<DubinsWord>(w), a, b);
-    if (solved[w].feasible && (!result.feasible || solved[w].length() < result.length())) result = solved[w];
-  }
-  return {result.length(), result.word, true, result.p, result};
+  const unsigned words =
+      onBoundary ? 0xFu : classCandidates(quadrant(alphaC, alphaS), quadrant(betaC, betaS));
+  return classified::kClassSearches[words](classified::pairTerms(a, b));
 }
 
 /// The word shortestLengthClassified found, solved: always equal to shortestWordExhaustive

@@ -12,7 +12,9 @@
 // are the Taylor series (coefficients 1/n! and 1/(2n+1)), truncated where the remainder falls
 // below 1e-18 on the reduced interval.
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace stp::detail {
@@ -93,10 +95,25 @@ inline constexpr FastTrigHiLo kAtanTable[33] = {
     {0.7853981633974483, 3.061616997868383e-17},
 };
 
+/// sin(k pi / 64) for k = 0..127, the whole circle, from the quarter table by the symmetries
+/// sin(pi - x) = sin(x) and sin(pi + x) = -sin(x), which hold exactly for the rounded values:
+/// the sine and cosine of any k are table[k] and table[k + 32], with no quadrant logic (whose
+/// selects compile to branches that a random angle mispredicts half the time).
+inline constexpr std::array<double, 128> kSinCircle = [] {
+  std::array<double, 128> t{};
+  for (int k = 0; k < 128; ++k) {
+    const int inHalf = k % 64;
+    const double v = kSinTable[inHalf <= 32 ? inHalf : 64 - inHalf];
+    t[static_cast<std::size_t>(k)] = k < 64 ? v : -v;
+  }
+  return t;
+}();
+
 /// sin(x) and cos(x) [x in rad]. Reduction by pi/64 (Cody-Waite, pi/64 split in three parts so
 /// that k * part is exact for |k| < 2^20), a table value at k pi/64 and Taylor polynomials on
-/// |r| <= pi/128: sin r to r^7, 1 - cos r to r^6 (remainders below 1e-18).
-inline void fastSinCos(double x, double& sinOut, double& cosOut) {
+/// |r| <= pi/128: sin r to r^7, 1 - cos r to r^6 (remainders below 1e-18). Branch-free apart
+/// from the range check.
+[[gnu::always_inline]] inline void fastSinCos(double x, double& sinOut, double& cosOut) {
   constexpr double kLimit = 1.0e5;
   if (!(std::fabs(x) <= kLimit)) {
     sinOut = std::sin(x);
@@ -113,22 +130,18 @@ inline void fastSinCos(double x, double& sinOut, double& cosOut) {
   const double r2 = r * r;
   const double sinR = r + r * r2 * (-1.0 / 6.0 + r2 * (1.0 / 120.0 + r2 * (-1.0 / 5040.0)));
   const double oneMinusCosR = r2 * (0.5 + r2 * (-1.0 / 24.0 + r2 * (1.0 / 720.0)));
+  // Angle = k pi/64 + r; k mod 128 in two's complement also for negative k.
   const std::int64_t k = static_cast<std::int64_t>(kf);
-  const int j = static_cast<int>(k & 31), quarter = static_cast<int>((k >> 5) & 3);
-  const double sj = kSinTable[j], cj = kSinTable[32 - j];
-  // Angle = quarter pi/2 + j pi/64 + r.
-  const double s0 = sj + (cj * sinR - sj * oneMinusCosR);
-  const double c0 = cj - (sj * sinR + cj * oneMinusCosR);
-  const bool odd = (quarter & 1) != 0;
-  const double s1 = odd ? c0 : s0, c1 = odd ? s0 : c0;
-  sinOut = (quarter & 2) != 0 ? -s1 : s1;
-  cosOut = ((quarter + 1) & 2) != 0 ? -c1 : c1;
+  const double sk = kSinCircle[static_cast<std::size_t>(k & 127)];
+  const double ck = kSinCircle[static_cast<std::size_t>((k + 32) & 127)];
+  sinOut = sk + (ck * sinR - sk * oneMinusCosR);
+  cosOut = ck - (sk * sinR + ck * oneMinusCosR);
 }
 
 /// atan2(y, x) [rad] in [-pi, pi]. Octant folding to r = min / max in [0, 1], then
 /// atan(r) = atan(c) + atan((r - c) / (1 + r c)) with c = k / 32 the nearest table point, and the
 /// Taylor series of atan to u^9 on |u| <= 1/64 (remainder below 1e-19).
-inline double fastAtan2(double y, double x) {
+[[gnu::always_inline]] inline double fastAtan2(double y, double x) {
   const double ax = std::fabs(x), ay = std::fabs(y);
   const bool swap = ay > ax;
   const double num = swap ? ax : ay, den = swap ? ay : ax;
