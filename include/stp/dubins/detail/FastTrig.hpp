@@ -143,10 +143,11 @@ inline constexpr std::array<double, 128> kSinCircle = [] {
 /// Taylor series of atan to u^9 on |u| <= 1/64 (remainder below 1e-19).
 [[gnu::always_inline]] inline double fastAtan2(double y, double x) {
   const double ax = std::fabs(x), ay = std::fabs(y);
-  const bool swap = ay > ax;
-  const double num = swap ? ax : ay, den = swap ? ay : ax;
-  // Zeros, infinities and NaN (in either argument: num <= den fails for a NaN) go to the library.
-  if (!(den > 0.0 && den <= 1.7976931348623157e308 && num <= den)) return std::atan2(y, x);
+  // Branch-free (which argument is larger, and the signs, are unpredictable): min and max compile
+  // to minsd/maxsd, and the unfolding constants come from a table.
+  const double num = ay < ax ? ay : ax, den = ax < ay ? ay : ax;
+  // Zeros, infinities and NaN (a NaN x makes den NaN) go to the library.
+  if (!(den > 0.0 && den <= 1.7976931348623157e308 && ay == ay)) return std::atan2(y, x);
   const double r = num / den;
   const int k = static_cast<int>(r * 32.0 + 0.5);
   const double c = k * (1.0 / 32.0);
@@ -155,14 +156,16 @@ inline constexpr std::array<double, 128> kSinCircle = [] {
   const double tail = u2 * (-1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (-1.0 / 7.0 + u2 * (1.0 / 9.0))));
   const FastTrigHiLo t = kAtanTable[k];
   const double small = t.lo + (u + u * tail);
-  // Unfold: base + sign * atan(r), base in {0, pi/2, pi} carried as a double plus its error.
+  // Unfold: base + sign * atan(r), base in {0, pi/2, pi} carried as a double plus its error;
+  // indexed by how r was folded: bit 1 |y| > |x| (swapped), bit 0 x negative.
   constexpr double kPio2 = 1.5707963267948966, kPio2Lo = 6.123233995736766e-17;
   constexpr double kPiHi = 3.141592653589793, kPiLo = 1.2246467991473532e-16;
-  const bool negX = std::signbit(x);
-  const double sign = swap != negX ? -1.0 : 1.0;
-  const double baseHi = swap ? kPio2 : (negX ? kPiHi : 0.0);
-  const double baseLo = swap ? kPio2Lo : (negX ? kPiLo : 0.0);
-  return std::copysign((baseHi + sign * t.hi) + (baseLo + sign * small), y);
+  static constexpr FastTrigHiLo kBase[4] = {{0.0, 0.0}, {kPiHi, kPiLo}, {kPio2, kPio2Lo}, {kPio2, kPio2Lo}};
+  static constexpr double kSign[4] = {1.0, -1.0, -1.0, 1.0};
+  const int fold = 2 * (ay > ax) + static_cast<int>(std::signbit(x));
+  const FastTrigHiLo base = kBase[fold];
+  const double sign = kSign[fold];
+  return std::copysign((base.hi + sign * t.hi) + (base.lo + sign * small), y);
 }
 
 }  // namespace stp::detail
