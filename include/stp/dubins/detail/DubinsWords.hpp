@@ -475,8 +475,9 @@ constexpr std::array<ClassSearch, sizeof...(kMask)> classSearches(std::index_seq
   return {&shortestOf<static_cast<unsigned>(kMask)>...};
 }
 
-/// shortestOf for every set of CSC words, indexed by the set's bits, and for all six words. Called
-/// through pointers: inlined, the searches would crowd their callers' inlining of the kernels.
+/// shortestOf for every set of CSC words, indexed by the set's bits, and for all six words: a pair
+/// pays one indirect call to its class's search. The searches are never inlined (noinline), so
+/// that GCC's inlining budget goes to the kernels inside them.
 inline constexpr std::array<ClassSearch, 16> kClassSearches = classSearches(std::make_index_sequence<16>{});
 inline constexpr ClassSearch kAllWordsSearch = &shortestOf<0x3Fu>;
 
