@@ -322,8 +322,8 @@ inline constexpr double kTieMargin = 1e-12;
 inline double tieThreshold(double best) { return best + kTieMargin * (1.0 + best); }
 
 /// What every candidate word is computed from: the headings' cosines and sines, the centre
-/// differences of the four CSC words (in cscCentreDifference's order, so a solved word has the
-/// bits solveCsc gives it) and the heading change turned left and right.
+/// differences of the four CSC words (cscCentreDifference's, so a solved word has the bits
+/// solveCsc gives it) and the heading change turned left and right.
 struct PairTerms {
   const UnitPose* a;
   const UnitPose* b;
@@ -333,19 +333,11 @@ struct PairTerms {
 };
 
 inline PairTerms pairTerms(const UnitPose& a, const UnitPose& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double ca = a.cosHeading, sa = a.sinHeading, cb = b.cosHeading, sb = b.sinHeading;
-  const double deltaL = mod2pi(b.heading - a.heading);
-  return {&a,
-          &b,
-          ca,
-          sa,
-          cb,
-          sb,
-          {dx - sb + sa, dx + sb - sa, dx + sb + sa, dx - sb - sa},
-          {dy + cb - ca, dy - cb + ca, dy - cb - ca, dy + cb + ca},
-          deltaL,
-          deltaL > 0.0 ? kTwoPi - deltaL : 0.0};
+  PairTerms in{&a, &b, a.cosHeading, a.sinHeading, b.cosHeading, b.sinHeading, {}, {}, 0.0, 0.0};
+  for (int w = 0; w < 4; ++w) cscCentreDifference(static_cast<DubinsWord>(w), a, b, in.cx[w], in.cy[w]);
+  in.deltaL = mod2pi(b.heading - a.heading);
+  in.deltaR = in.deltaL > 0.0 ? kTwoPi - in.deltaL : 0.0;
+  return in;
 }
 
 /// The candidates by word: length [R] (kNotCandidate: not a candidate, pruned or infeasible) and,
