@@ -2,20 +2,19 @@ cmake_minimum_required(VERSION 3.20)
 project(safe_terrain_planner VERSION 0.1.0 LANGUAGES CXX
   DESCRIPTION "Safe low-altitude path planning for fixed-wing aircraft over steep terrain")
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-
-# Tests, benchmarks and examples default on only when this is the top-level project, so that
-# add_subdirectory() users get just the library.
+# Tests, benchmarks, examples and the tool default on only when this is the top-level project, so
+# that add_subdirectory() users get just the library; the build type too is ours to set only there.
 set(_stp_top_level OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(_stp_top_level ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
 endif()
 option(STP_BUILD_TESTS "Build the GoogleTest unit suite" ${_stp_top_level})
 option(STP_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ${_stp_top_level})
 option(STP_BUILD_EXAMPLES "Build the examples in-tree" ${_stp_top_level})
-option(STP_BUILD_CLI "Build and install the stp command-line tool" ON)
+option(STP_BUILD_CLI "Build and install the stp command-line tool" ${_stp_top_level})
 option(STP_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(STP_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. 'address;undefined' or 'thread'")
 
@@ -23,7 +22,6 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL REQUIRED)
 include(StpOmpl)
 
@@ -46,45 +44,79 @@ target_compile_options(stp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 
 configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/version.hpp" @ONLY)
 
-add_library(safe_terrain_planner
-  src/io/GeoTiff.cpp
-  src/io/PngWriter.cpp
+# The components, lowest first; each links only those before it (tests/layering checks the
+# includes). Every component is one library exported as safe_terrain_planner::<name>.
+#   core     grids, surfaces, Dubins geometry, paths, tracking, safety: the standard library only
+#   io       GeoTIFF, geodetic transforms and mission exports (GDAL and PROJ, linked privately)
+#   ompl     the OMPL state space, validity checkers, sampler, circle goal (OMPL in its headers)
+#   planner  the SafePlanner facade (OMPL private)
+function(stp_add_component name)
+  add_library(stp_${name} ${ARGN})
+  add_library(safe_terrain_planner::${name} ALIAS stp_${name})
+  target_compile_features(stp_${name} PUBLIC cxx_std_17)
+  set_target_properties(stp_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME safe_terrain_planner_${name}
+                                               CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(stp_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(stp_${name} PRIVATE $<BUILD_INTERFACE:stp_warnings>)
+endfunction()
+
+stp_add_component(core
   src/grid/SyntheticTerrain.cpp
-  src/dubins/DubinsPath.cpp
-  src/dubins/DubinsAirplane.cpp
-  src/path/FlightPath.cpp
-  src/tracking/PathTracker.cpp
-  src/planner/PathAudit.cpp
-  src/planner/SafePlanner.cpp
-  src/planner/BandCorridor.cpp
-  src/ompl/TerrainValidity.cpp
-  src/ompl/BandStateSampler.cpp
-  src/ompl/CircleGoalRegion.cpp
   src/surfaces/SurfaceKernels.cpp
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp
   src/surfaces/SafetyMap.cpp
+  src/dubins/DubinsPath.cpp
+  src/dubins/DubinsAirplane.cpp
+  src/path/FlightPath.cpp
+  src/path/PathSamples.cpp
+  src/tracking/PathTracker.cpp
+  src/safety/LoiterPlacement.cpp
+  src/safety/PathAudit.cpp
+  src/safety/MissionWaypoints.cpp
+)
+
+stp_add_component(io
+  src/io/GeoTiff.cpp
+  src/io/GeodeticTransform.cpp
+  src/io/PathFiles.cpp
+  src/io/MavlinkMission.cpp
+)
+target_link_libraries(stp_io PUBLIC stp_core PRIVATE GDAL::GDAL)
+
+stp_add_component(ompl
   src/ompl/DubinsAirplaneStateSpace.cpp
   src/ompl/DubinsAirplaneLengthObjective.cpp
-  src/export/PathSamples.cpp
-  src/export/GeodeticTransform.cpp
-  src/export/PathFiles.cpp
-  src/export/MavlinkMission.cpp
-  src/export/MissionWaypoints.cpp
-  src/render/MissionPictures.cpp
+  src/ompl/TerrainValidity.cpp
+  src/ompl/BandStateSampler.cpp
+  src/ompl/CircleGoalRegion.cpp
 )
+target_link_libraries(stp_ompl PUBLIC stp_core ompl::ompl)
+
+stp_add_component(planner
+  src/planner/SafePlanner.cpp
+  src/planner/BandCorridor.cpp
+)
+target_link_libraries(stp_planner PUBLIC stp_core PRIVATE stp_ompl)
+
+# Everything at once, as one target: what most applications link.
+add_library(safe_terrain_planner INTERFACE)
 add_library(safe_terrain_planner::safe_terrain_planner ALIAS safe_terrain_planner)
-target_compile_features(safe_terrain_planner PUBLIC cxx_std_17)
-set_target_properties(safe_terrain_planner PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON)
-target_include_directories(safe_terrain_planner PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(safe_terrain_planner
-  PUBLIC Eigen3::Eigen ompl::ompl
-  PRIVATE GDAL::GDAL $<BUILD_INTERFACE:stp_warnings>)
+target_link_libraries(safe_terrain_planner INTERFACE stp_core stp_io stp_ompl stp_planner)
 
 if(STP_BUILD_CLI)
+  # The tool's pictures (hillshade, maps, profiles, PNG through GDAL): the tool's own code, not
+  # installed; the render tests link it too.
+  add_library(stp_render STATIC
+    src/cli/render/MissionPictures.cpp
+    src/cli/render/PngWriter.cpp
+  )
+  target_include_directories(stp_render PUBLIC "${PROJECT_SOURCE_DIR}/src/cli"
+                                        PRIVATE "${PROJECT_SOURCE_DIR}/src")  # io/GdalSession.hpp
+  target_link_libraries(stp_render PUBLIC stp_core PRIVATE GDAL::GDAL stp_warnings)
   add_executable(stp
     src/cli/main.cpp
     src/cli/InfoCommand.cpp
@@ -93,7 +125,7 @@ if(STP_BUILD_CLI)
     src/cli/PlanCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
-  target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)
+  target_link_libraries(stp PRIVATE stp_render stp_io stp_planner stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
@@ -111,15 +143,22 @@ if(STP_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
-# Package export: headers, library, config, version file, and the OMPL wrapper.
+# Package export: headers, one export set per component (so that a consumer of core needs neither
+# GDAL nor OMPL), the config with its components, the version file and the OMPL wrapper.
 install(DIRECTORY include/stp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${PROJECT_BINARY_DIR}/include/stp/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stp)
-install(TARGETS safe_terrain_planner EXPORT safe_terrain_plannerTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(_stp_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/safe_terrain_planner)
-install(EXPORT safe_terrain_plannerTargets NAMESPACE safe_terrain_planner:: DESTINATION ${_stp_cmake_dir})
+foreach(_component core io ompl planner)
+  install(TARGETS stp_${_component} EXPORT safe_terrain_planner_${_component}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT safe_terrain_planner_${_component} NAMESPACE safe_terrain_planner::
+    FILE safe_terrain_planner-${_component}-targets.cmake DESTINATION ${_stp_cmake_dir})
+endforeach()
+install(TARGETS safe_terrain_planner EXPORT safe_terrain_planner_all)
+install(EXPORT safe_terrain_planner_all NAMESPACE safe_terrain_planner::
+  FILE safe_terrain_planner-all-targets.cmake DESTINATION ${_stp_cmake_dir})
 configure_package_config_file(cmake/safe_terrain_plannerConfig.cmake.in
   "${PROJECT_BINARY_DIR}/safe_terrain_plannerConfig.cmake" INSTALL_DESTINATION ${_stp_cmake_dir})
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/safe_terrain_plannerConfigVersion.cmake"

@@ -40,8 +40,8 @@
 #include "stp/ompl/BandStateSampler.hpp"
 #include "stp/ompl/NearestNeighborsDubins.hpp"
 #include "stp/ompl/TerrainValidity.hpp"
-#include "stp/planner/BandCertifier.hpp"
 #include "stp/planner/SafePlanner.hpp"
+#include "stp/safety/BandCertifier.hpp"
 #include "support/BenchmarkDems.hpp"
 #include "support/PaperScenario.hpp"
 

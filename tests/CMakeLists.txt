@@ -5,10 +5,11 @@ include(GoogleTest)
 # them skip with a message when the folder is absent. STP_DEM_DIR in the environment overrides.
 set(STP_TEST_DEM_DIR "${PROJECT_SOURCE_DIR}/../shared/dems" CACHE PATH "Folder with the shared real DEMs")
 
-# One test binary per module: stp_add_test_module(<module> <sources...>) builds <module>_test.
-function(stp_add_test_module module)
+# One test binary per module: stp_add_test_module(<module> <library> <sources...>) builds
+# <module>_test against <library>: a core module's test links the core component alone.
+function(stp_add_test_module module library)
   add_executable(${module}_test ${ARGN})
-  target_link_libraries(${module}_test PRIVATE safe_terrain_planner GTest::gtest GTest::gtest_main stp_warnings)
+  target_link_libraries(${module}_test PRIVATE ${library} GTest::gtest GTest::gtest_main stp_warnings)
   target_include_directories(${module}_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${module}_test PRIVATE
     STP_TEST_DEM_DIR="${STP_TEST_DEM_DIR}"
@@ -16,15 +17,12 @@ function(stp_add_test_module module)
   gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-stp_add_test_module(grid
+stp_add_test_module(grid safe_terrain_planner::core
   grid/GridGeometryTest.cpp
   grid/ElevationGridTest.cpp
   grid/HeadingTest.cpp
-  grid/GeoTiffTest.cpp
   grid/SyntheticTerrainTest.cpp
 )
-# The grid tests write hostile rasters with GDAL directly (tests/support/RasterFixtures.hpp).
-target_link_libraries(grid_test PRIVATE GDAL::GDAL)
 
 # --- The stp tool, run as a user runs it: exit codes (0 ok, 2 usage, 3 bad input) and output.
 if(TARGET stp)
@@ -88,15 +86,21 @@ if(TARGET stp)
             -DREFERENCE=${_demo} -P ${PROJECT_SOURCE_DIR}/data/regenerate.cmake)
 endif()
 
-# Pictures (src/render, src/io/PngWriter): private to the tool, so the test reaches into src/.
-stp_add_test_module(render render/ImageTest.cpp render/MissionPicturesTest.cpp)
-target_include_directories(render_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(render_test PRIVATE GDAL::GDAL)
+# Pictures (src/cli/render): the tool's own code, built with it.
+if(TARGET stp_render)
+  stp_add_test_module(render stp_render render/ImageTest.cpp render/MissionPicturesTest.cpp)
+  target_link_libraries(render_test PRIVATE GDAL::GDAL)
+endif()
 
-stp_add_test_module(planner
-  planner/BandCertifierTest.cpp
-  planner/LoiterTest.cpp
-  planner/PathAuditTest.cpp
+stp_add_test_module(safety safe_terrain_planner::core
+  safety/BandCertifierTest.cpp
+  safety/LoiterTest.cpp
+  safety/LoiterPlacementTest.cpp
+  safety/PathAuditTest.cpp
+  safety/MissionWaypointsTest.cpp
+)
+
+stp_add_test_module(planner safe_terrain_planner::safe_terrain_planner
   planner/SafePlannerTest.cpp
   planner/PlannerPropertyTest.cpp
   planner/PathShortcutTest.cpp
@@ -105,16 +109,18 @@ stp_add_test_module(planner
 # PathShortcutTest and BandCorridorTest reach private headers of src/planner.
 target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
-stp_add_test_module(path path/FlightPathTest.cpp)
+stp_add_test_module(path safe_terrain_planner::core path/FlightPathTest.cpp path/PathSamplesTest.cpp)
 
-stp_add_test_module(dubins
+# The Dubins tests cross-check against OMPL's own DubinsStateSpace.
+stp_add_test_module(dubins safe_terrain_planner::safe_terrain_planner
   dubins/FastTrigTest.cpp
   dubins/DubinsWordsTest.cpp
   dubins/DubinsPathTest.cpp
   dubins/DubinsAirplaneTest.cpp
 )
 
-stp_add_test_module(surfaces
+# The surfaces tests read the shared DEMs and write layers back through GDAL.
+stp_add_test_module(surfaces safe_terrain_planner::safe_terrain_planner
   surfaces/OffsetSurfaceTest.cpp
   surfaces/HorizontalOffsetTest.cpp
   surfaces/ConservativeTerrainTest.cpp
@@ -125,28 +131,29 @@ add_test(NAME surfaces_test.baseline_kernels
   COMMAND surfaces_test --gtest_filter=OffsetSurface.*:HorizontalOffset.*:ConservativeTerrain.*:SafetyMap.*)
 set_tests_properties(surfaces_test.baseline_kernels PROPERTIES ENVIRONMENT STP_BASELINE_KERNELS=1 TIMEOUT 600)
 
-stp_add_test_module(ompl
+stp_add_test_module(ompl safe_terrain_planner::safe_terrain_planner
   ompl/DubinsAirplaneStateSpaceTest.cpp
   ompl/PlannerIntegrationTest.cpp
   ompl/NearestNeighborsDubinsTest.cpp
   ompl/BandStateSamplerTest.cpp
 )
 
-stp_add_test_module(tracking
+# The follower flies planned paths over the demo and shared DEMs.
+stp_add_test_module(tracking safe_terrain_planner::safe_terrain_planner
   tracking/PathTrackerTest.cpp
   tracking/FollowerTest.cpp
 )
 target_compile_definitions(tracking_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-stp_add_test_module(export
-  export/PathSamplesTest.cpp
-  export/GeodeticTransformTest.cpp
-  export/MissionExportTest.cpp
-  export/MissionWaypointsTest.cpp
-  export/RealDemMissionTest.cpp
+stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
+  io/GeoTiffTest.cpp
+  io/GeodeticTransformTest.cpp
+  io/MissionExportTest.cpp
+  io/RealDemMissionTest.cpp
 )
-# The export tests read the files back with GDAL/OGR, as QGIS does.
-target_link_libraries(export_test PRIVATE GDAL::GDAL)
+# The io tests write hostile rasters with GDAL directly (tests/support/RasterFixtures.hpp) and read
+# the exports back with GDAL/OGR, as QGIS does.
+target_link_libraries(io_test PRIVATE GDAL::GDAL)
 
 # The facade hides OMPL and GDAL: the umbrella header compiles with only the project's include
 # directories on the path.
@@ -154,8 +161,13 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp "#include <stp/stp.hp
 add_test(NAME package.umbrella_header_needs_no_ompl_or_gdal
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
                  -I${PROJECT_BINARY_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp)
-# Reliability (issue 7): hostile input through the planner, parameter validation, determinism.
-stp_add_test_module(reliability
+# The header-only part of the core compiles and links with the include directories alone.
+add_test(NAME package.header_only_core_needs_no_library
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include
+                 ${PROJECT_SOURCE_DIR}/examples/header_only/main.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/header_only)
+
+# Reliability: hostile input through the planner, parameter validation, determinism.
+stp_add_test_module(reliability safe_terrain_planner::safe_terrain_planner
   reliability/HostileInputTest.cpp
   reliability/DeterminismTest.cpp
 )
@@ -163,9 +175,9 @@ stp_add_test_module(reliability
 # Long plan/clear run (LeakSanitizer under .ci/sanitize). ASan's quarantine of freed blocks
 # counts as resident memory: a small one keeps the RSS growth measurable under ASan too.
 add_executable(longrun_test reliability/LongRunTest.cpp)
-target_link_libraries(longrun_test PRIVATE safe_terrain_planner GTest::gtest GTest::gtest_main stp_warnings)
+target_link_libraries(longrun_test PRIVATE safe_terrain_planner::safe_terrain_planner GTest::gtest GTest::gtest_main stp_warnings)
 gtest_discover_tests(longrun_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=16")
 
 # Several planners over one shared SafetyMap at once (ThreadSanitizer in .ci/tsan).
-stp_add_test_module(concurrency concurrency/SharedMapConcurrencyTest.cpp)
+stp_add_test_module(concurrency safe_terrain_planner::safe_terrain_planner concurrency/SharedMapConcurrencyTest.cpp)

@@ -11,7 +11,7 @@
 #include "BenchmarkDems.hpp"
 #include "stp/Error.hpp"
 #include "stp/io/GeoTiff.hpp"
-#include "stp/planner/Loiter.hpp"
+#include "stp/safety/LoiterPlacement.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 namespace stp::bench {
@@ -30,9 +30,9 @@ inline PaperScenario makePaperScenario(const std::string& path) {
   const GridGeometry& g = map->geometry();
   const Bounds b = g.bounds();
   const auto snap = [&](double x, double y) {
-    const auto c = map->nearestValidLoiterCentre(x, y);
-    if (!c) throw InvalidArgumentError(path + ": no valid loiter centre");
-    return Loiter{c->centreX, c->centreY, c->altitude, c->radius, LoiterDirection::kCounterClockwise};
+    const auto loiter = nearestValidLoiter(*map, x, y, LoiterDirection::kCounterClockwise);
+    if (!loiter) throw InvalidArgumentError(path + ": no valid loiter centre");
+    return *loiter;
   };
   const Loiter start = snap(g.centreX() + 0.4 * b.width(), g.centreY() - 0.35 * b.height());
   const Loiter goal = snap(g.centreX() - 0.4 * b.width(), g.centreY() + 0.4 * b.height());

@@ -7,17 +7,17 @@
 #include <optional>
 #include <sstream>
 
-#include "../io/PngWriter.hpp"
-#include "../render/MissionPictures.hpp"
 #include "../util/JsonWriter.hpp"
 #include "Commands.hpp"
 #include "ProgressBar.hpp"
+#include "render/MissionPictures.hpp"
+#include "render/PngWriter.hpp"
 #include "stp/Heading.hpp"
-#include "stp/export/GeodeticTransform.hpp"
-#include "stp/export/MissionExport.hpp"
-#include "stp/export/MissionWaypoints.hpp"
 #include "stp/io/GeoTiff.hpp"
+#include "stp/io/GeodeticTransform.hpp"
+#include "stp/io/MissionExport.hpp"
 #include "stp/planner/SafePlanner.hpp"
+#include "stp/safety/MissionWaypoints.hpp"
 
 namespace stp::cli {
 namespace {

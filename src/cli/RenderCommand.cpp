@@ -2,10 +2,10 @@
 #include <iostream>
 #include <memory>
 
-#include "../io/PngWriter.hpp"
-#include "../render/MissionPictures.hpp"
 #include "Commands.hpp"
 #include "ProgressBar.hpp"
+#include "render/MissionPictures.hpp"
+#include "render/PngWriter.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 

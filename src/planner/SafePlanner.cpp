@@ -29,7 +29,8 @@
 #include "stp/ompl/CircleGoalRegion.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 #include "stp/ompl/TerrainValidity.hpp"
-#include "stp/planner/TerrainBand.hpp"
+#include "stp/safety/LoiterPlacement.hpp"
+#include "stp/safety/TerrainBand.hpp"
 
 namespace stp {
 namespace {
@@ -38,7 +39,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kCentreTolerance = 1e-6;  // [m] a loiter centre must be a cell centre
 // The corridor that guides the first-path search is found on blocks of half a turn radius: fine
 // enough for the valleys a loiter circle fits in, coarse enough to search in a millisecond.
 constexpr double kCorridorBlockTurnRadii = 0.5;
@@ -117,77 +117,11 @@ class SafePlanner::Impl {
   const SafetyMap& map() const { return band_->map(); }
 
   Loiter makeLoiter(double x, double y, LoiterDirection direction) const {
-    if (!std::isfinite(x) || !std::isfinite(y)) throw InvalidArgumentError("loiter centre must be finite");
-    const SafetyMap& m = map();
-    auto nearest = [&]() -> std::optional<Loiter> {
-      const auto circle = m.nearestValidLoiterCentre(x, y);
-      if (!circle) return std::nullopt;
-      return Loiter{circle->centreX, circle->centreY, circle->altitude, circle->radius, direction};
-    };
-    auto describeNearest = [](const std::optional<Loiter>& l) {
-      return l ? "; the nearest valid centre is (" + metres(l->centreX) + ", " + metres(l->centreY) + ")"
-               : std::string("; the map has no valid loiter centre");
-    };
-    const std::string where = "(" + metres(x) + ", " + metres(y) + ")";
-    const auto cell = m.geometry().cellAt(x, y);
-    if (!cell) {
-      const auto n = nearest();
-      throw LoiterPlacementError("loiter centre " + where + " is off the map" + describeNearest(n),
-                                 LoiterRefusal::kOffMap, n);
-    }
-    if (const auto circle = m.loiterCircleAt(x, y)) {
-      return {circle->centreX, circle->centreY, circle->altitude, circle->radius, direction};
-    }
-    const double floor = m.loiterFloorLayer()(cell->col, cell->row);
-    const double ceiling = m.loiterCeilingLayer()(cell->col, cell->row);
-    const auto n = nearest();
-    if (std::isnan(floor) || std::isnan(ceiling)) {
-      throw LoiterPlacementError("the loiter circle about " + where +
-                                     " reaches unknown terrain (the map edge or a nodata hole)" +
-                                     describeNearest(n),
-                                 LoiterRefusal::kUnknownTerrain, n);
-    }
-    throw LoiterPlacementError("the loiter circle about " + where +
-                                   " does not fit in the band: its floor H- is " + metres(floor) +
-                                   " m and its ceiling H+ " + metres(ceiling) + " m" + describeNearest(n),
-                               LoiterRefusal::kBandTooNarrow, n);
+    return placeLoiter(map(), x, y, direction);
   }
 
   /// Why a loiter cannot be a start or goal, or nullopt when it can.
-  std::optional<std::string> loiterProblem(const Loiter& l) const {
-    const SafetyMap& m = map();
-    if (!std::isfinite(l.centreX) || !std::isfinite(l.centreY) || !std::isfinite(l.altitude)) {
-      return std::string("its centre or altitude is not finite");
-    }
-    if (!(std::abs(l.radius - m.parameters().loiterRadius) <= 1e-9 * m.parameters().loiterRadius)) {
-      return "its radius " + metres(l.radius, 2) + " m is not the map's loiter radius " +
-             metres(m.parameters().loiterRadius, 2) + " m";
-    }
-    const auto cell = m.geometry().cellAt(l.centreX, l.centreY);
-    if (!cell) return std::string("its centre is off the map");
-    if (std::abs(m.geometry().cellCentreX(cell->col) - l.centreX) > kCentreTolerance ||
-        std::abs(m.geometry().cellCentreY(cell->row) - l.centreY) > kCentreTolerance) {
-      return std::string("its centre is not a cell centre (build it with SafePlanner::makeLoiter)");
-    }
-    if (m.validLoiterMask()(cell->col, cell->row) == 0)
-      return std::string("its centre is not a valid loiter centre");
-    const double floor = m.loiterFloorLayer()(cell->col, cell->row);
-    const double ceiling = m.loiterCeilingLayer()(cell->col, cell->row);
-    if (!(l.altitude > floor && l.altitude < ceiling)) {
-      return "its altitude " + metres(l.altitude) + " m is outside the safe range (" + metres(floor) + ", " +
-             metres(ceiling) + ") m";
-    }
-    // The circle itself, certified like any flown path: with the weaker loiter tests
-    // (LoiterTest::kDisk, TerrainModel::kSamples) a valid centre's circle can still leave the band
-    // of the interpolated layers, and the aircraft would circle there indefinitely.
-    const DubinsPath orbit = l.orbitFrom(0.0);
-    if (!band_->certifier().certify(orbit, orbit.maxVerticalSlope()).safe) {
-      return std::string(
-          "its circle leaves the band between D- and D+ (the map's loiter test is weaker than "
-          "the band; use LoiterTest::kRing)");
-    }
-    return std::nullopt;
-  }
+  std::optional<std::string> loiterProblem(const Loiter& l) const { return stp::loiterProblem(*band_, l); }
 
   PlanResult planFromLoiter(const Loiter& start, const Loiter& goal, const PlanBudget& budget,
                             const PlanCallbacks& callbacks) const {

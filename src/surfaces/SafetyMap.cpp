@@ -60,21 +60,15 @@ SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& paramete
   }
 }
 
-LoiterCircle SafetyMap::circleOf(CellIndex cell) const {
-  const GridGeometry& g = geometry();
-  return {g.cellCentreX(cell.col), g.cellCentreY(cell.row), loiterAltitude_(cell.col, cell.row),
-          parameters_.loiterRadius, cell};
-}
-
 bool SafetyMap::isValidLoiterCentre(double x, double y) const {
   const auto cell = geometry().cellAt(x, y);
   return cell && valid_(cell->col, cell->row) != 0;
 }
 
-std::optional<LoiterCircle> SafetyMap::loiterCircleAt(double x, double y) const {
+std::optional<CellIndex> SafetyMap::validLoiterCellAt(double x, double y) const {
   const auto cell = geometry().cellAt(x, y);
   if (!cell || valid_(cell->col, cell->row) == 0) return std::nullopt;
-  return circleOf(*cell);
+  return cell;
 }
 
 double SafetyMap::loiterAltitude(double x, double y) const {
@@ -87,7 +81,7 @@ double SafetyMap::loiterAltitude(double x, double y) const {
   return loiterAltitude_(cell->col, cell->row);
 }
 
-std::optional<LoiterCircle> SafetyMap::nearestValidLoiterCentre(double x, double y) const {
+std::optional<CellIndex> SafetyMap::nearestValidLoiterCell(double x, double y) const {
   if (!std::isfinite(x) || !std::isfinite(y)) {
     throw InvalidArgumentError("nearest loiter centre query at a non-finite point " + point(x, y));
   }
@@ -129,8 +123,7 @@ std::optional<LoiterCircle> SafetyMap::nearestValidLoiterCentre(double x, double
       if (k > 0) consider(c0 + k, r);
     }
   }
-  if (!bestCell) return std::nullopt;
-  return circleOf(*bestCell);
+  return bestCell;
 }
 
 double SafetyMap::surfaceOrThrow(const FloatGrid& layer, double x, double y, const char* what) const {

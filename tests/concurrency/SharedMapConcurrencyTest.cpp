@@ -154,7 +154,7 @@ TEST(SharedMapConcurrency, PlannersConstructedAndCancelledConcurrentlyAreClean) 
       const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", qs[i].seed});
       const Loiter start = planner.makeLoiter(qs[i].sx, qs[i].sy, LoiterDirection::kClockwise);
       const Loiter goal = planner.makeLoiter(qs[i].gx, qs[i].gy, LoiterDirection::kClockwise);
-      (void)map->nearestValidLoiterCentre(qs[i].gx + 15.0, qs[i].gy - 15.0);
+      (void)map->nearestValidLoiterCell(qs[i].gx + 15.0, qs[i].gy - 15.0);
       PlanBudget budget;
       budget.seconds = 60.0;
       PlanCallbacks callbacks;

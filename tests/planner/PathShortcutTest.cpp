@@ -14,7 +14,7 @@
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 #include "stp/ompl/TerrainValidity.hpp"
-#include "stp/planner/TerrainBand.hpp"
+#include "stp/safety/TerrainBand.hpp"
 
 namespace stp {
 namespace {

@@ -55,8 +55,8 @@
 
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
-#include "stp/planner/BandCertifier.hpp"
 #include "stp/planner/SafePlanner.hpp"
+#include "stp/safety/BandCertifier.hpp"
 #include "support/TestData.hpp"
 
 namespace stp {
@@ -286,7 +286,7 @@ TEST(HostileInput, LoiterRadiusLargerThanTheMapLeavesNoValidLoiter) {
   const auto map =
       mapOf(makeTerrain(GridGeometry(0.0, 400.0, 10.0, 40, 40), FlatTerrain{1000.0}).heights(), p);
   EXPECT_EQ(map->validLoiterCount(), 0u);
-  EXPECT_FALSE(map->nearestValidLoiterCentre(200.0, 200.0).has_value());
+  EXPECT_FALSE(map->nearestValidLoiterCell(200.0, 200.0).has_value());
   const SafePlanner planner(map, kLimits);  // a 66.67 m turn flies a 600 m loiter
   try {
     (void)planner.makeLoiter(200.0, 200.0, LoiterDirection::kClockwise);
@@ -301,8 +301,8 @@ TEST(HostileInput, LoiterRadiusLargerThanTheMapLeavesNoValidLoiter) {
   const auto ignoring =
       mapOf(makeTerrain(GridGeometry(0.0, 400.0, 10.0, 40, 40), FlatTerrain{1000.0}).heights(), p);
   const SafePlanner optimistic(ignoring, kLimits);
-  if (const auto c = ignoring->nearestValidLoiterCentre(200.0, 200.0)) {
-    const Loiter l = optimistic.makeLoiter(c->centreX, c->centreY, LoiterDirection::kClockwise);
+  if (const auto c = nearestValidLoiter(*ignoring, 200.0, 200.0, LoiterDirection::kClockwise)) {
+    const Loiter l = optimistic.makeLoiter(c->centreX, c->centreY, c->direction);
     PlanBudget budget;
     budget.seconds = 0.5;
     const PlanResult r = optimistic.plan(l, l, budget);

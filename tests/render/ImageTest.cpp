@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "io/PngWriter.hpp"
 #include "render/MapView.hpp"
+#include "render/PngWriter.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "support/TestData.hpp"
 

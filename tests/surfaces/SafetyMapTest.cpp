@@ -78,7 +78,7 @@ TEST(SafetyMap, PlaneSteeperThanTheBandAllowsHasNoValidLoiterCentre) {
           makeTerrain(test::localGeometry(80, 80, 10.0), InclinedPlane{1500.0, 40.0 * kPi / 180.0, 0.3});
       const SafetyMap steepMap(steep, p);
       EXPECT_EQ(steepMap.validLoiterCount(), 0u);
-      EXPECT_FALSE(steepMap.nearestValidLoiterCentre(steep.geometry().centreX(), steep.geometry().centreY()));
+      EXPECT_FALSE(steepMap.nearestValidLoiterCell(steep.geometry().centreX(), steep.geometry().centreY()));
       const ElevationGrid gentle =
           makeTerrain(test::localGeometry(80, 80, 10.0), InclinedPlane{1500.0, 10.0 * kPi / 180.0, 0.3});
       const SafetyMap gentleMap(gentle, p);
@@ -105,10 +105,10 @@ TEST(SafetyMap, LoiterAltitudeIsTheMidpointInsideTheBand) {
       const double x = map.geometry().cellCentreX(c);
       const double y = map.geometry().cellCentreY(r);
       EXPECT_EQ(map.loiterAltitude(x, y), z);
-      const auto circle = map.loiterCircleAt(x + 3.0, y - 2.0);
-      ASSERT_TRUE(circle);
-      EXPECT_EQ(circle->centreX, x);
-      EXPECT_EQ(circle->altitude, z);
+      const auto cell = map.validLoiterCellAt(x + 3.0, y - 2.0);
+      ASSERT_TRUE(cell);
+      EXPECT_EQ(cell->col, c);
+      EXPECT_EQ(cell->row, r);
     }
   }
 }
@@ -176,10 +176,12 @@ TEST(SafetyMap, NearestValidLoiterCentreMatchesAnExhaustiveSearch) {
             std::min(best, std::hypot(map.geometry().cellCentreX(c) - x, map.geometry().cellCentreY(r) - y));
       }
     }
-    const auto found = map.nearestValidLoiterCentre(x, y);
+    const auto found = map.nearestValidLoiterCell(x, y);
     ASSERT_TRUE(found);
-    EXPECT_NEAR(std::hypot(found->centreX - x, found->centreY - y), best, 1e-9);
-    EXPECT_TRUE(map.isValidLoiterCentre(found->centreX, found->centreY));
+    const double foundX = map.geometry().cellCentreX(found->col);
+    const double foundY = map.geometry().cellCentreY(found->row);
+    EXPECT_NEAR(std::hypot(foundX - x, foundY - y), best, 1e-9);
+    EXPECT_TRUE(map.isValidLoiterCentre(foundX, foundY));
   }
 }
 
@@ -200,8 +202,8 @@ TEST(SafetyMap, QueriesRaiseTypedErrorsOffMapAtUnknownCellsAndAtInvalidCentres) 
   EXPECT_THROW(map.loiterAltitude(x, y), InvalidArgumentError);
   EXPECT_FALSE(map.isValidLoiterCentre(x, y));
   EXPECT_FALSE(map.isValidLoiterCentre(g.bounds().maxX + 5.0, y));
-  EXPECT_FALSE(map.loiterCircleAt(x, y));
-  EXPECT_THROW(map.nearestValidLoiterCentre(std::nan(""), 0.0), InvalidArgumentError);
+  EXPECT_FALSE(map.validLoiterCellAt(x, y));
+  EXPECT_THROW(map.nearestValidLoiterCell(std::nan(""), 0.0), InvalidArgumentError);
   const double inside = map.minSurface(g.cellCentreX(8), g.cellCentreY(30));
   EXPECT_NEAR(inside, 950.0, 2e-3);
 }

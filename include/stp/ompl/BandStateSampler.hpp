@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
-#include "stp/planner/TerrainBand.hpp"
+#include "stp/safety/TerrainBand.hpp"
 
 namespace stp {
 

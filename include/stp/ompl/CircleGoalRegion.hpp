@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
-#include "stp/planner/Loiter.hpp"
+#include "stp/safety/Loiter.hpp"
 
 namespace stp {
 

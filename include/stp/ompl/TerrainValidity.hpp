@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
-#include "stp/planner/TerrainBand.hpp"
+#include "stp/safety/TerrainBand.hpp"
 
 namespace stp {
 

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "stp/path/FlightPath.hpp"
-#include "stp/planner/Loiter.hpp"
-#include "stp/planner/PathAudit.hpp"
+#include "stp/safety/Loiter.hpp"
+#include "stp/safety/PathAudit.hpp"
 
 namespace stp {
 

@@ -11,8 +11,9 @@
 
 #include "stp/Error.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
-#include "stp/planner/Loiter.hpp"
 #include "stp/planner/PlanResult.hpp"
+#include "stp/safety/Loiter.hpp"
+#include "stp/safety/LoiterPlacement.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 /// The one header autopilot and ground-station code includes to plan: no OMPL, no GDAL.
@@ -74,27 +75,6 @@ struct PlanCallbacks {
   std::optional<CancellationToken> cancellation;
 };
 
-/// Why makeLoiter refused a centre.
-enum class LoiterRefusal {
-  kOffMap,          ///< the centre is outside the map
-  kUnknownTerrain,  ///< the circle reaches the map edge or a nodata hole (MapEdge::kForbid)
-  kBandTooNarrow,   ///< the circle does not fit between the loiter floor H- and ceiling H+
-};
-
-/// A loiter centre without a safe circle: says why and where the nearest valid centre is.
-class LoiterPlacementError : public Error {
- public:
-  LoiterPlacementError(const std::string& message, LoiterRefusal reason, std::optional<Loiter> nearest)
-      : Error(ErrorCode::kUnsafeLoiter, message), reason_(reason), nearest_(nearest) {}
-  LoiterRefusal reason() const { return reason_; }
-  /// The nearest valid loiter (same direction), if the map has any.
-  const std::optional<Loiter>& nearestValid() const { return nearest_; }
-
- private:
-  LoiterRefusal reason_;
-  std::optional<Loiter> nearest_;
-};
-
 /// Plans safe paths over one SafetyMap (paper Sec. V): from a start loiter circle (or a state on
 /// a previously planned path) to a goal loiter circle, through the band between D- and D+, with
 /// the Dubins airplane limits. Every returned path begins on the start circle, ends on the goal
@@ -121,9 +101,9 @@ class SafePlanner {
   const DubinsAirplaneLimits& limits() const;
   const PlannerOptions& options() const;
 
-  /// The safe loiter about the cell centre containing (x, y) [m], at the automatic loiter
-  /// altitude (H+ + H-) / 2 (paper Eq. safe_goal_position_surface). Throws LoiterPlacementError
-  /// (off the map, unknown terrain nearby, band too narrow; with the nearest valid centre) and
+  /// stp::placeLoiter on this planner's map: the safe loiter about the cell centre containing
+  /// (x, y) [m], at the automatic loiter altitude (H+ + H-) / 2. Throws LoiterPlacementError (off
+  /// the map, unknown terrain nearby, band too narrow; with the nearest valid centre) and
   /// InvalidArgumentError for non-finite input.
   Loiter makeLoiter(double x, double y, LoiterDirection direction) const;
 

@@ -9,16 +9,6 @@
 
 namespace stp {
 
-/// A loiter circle about a cell centre: centre [m, the DEM's CRS], altitude [m, the DEM's
-/// vertical datum] and radius [m].
-struct LoiterCircle {
-  double centreX = 0.0;
-  double centreY = 0.0;
-  double altitude = 0.0;
-  double radius = 0.0;
-  CellIndex cell;
-};
-
 /// The terrain safety layers of one DEM (paper Sec. III-B and IV): the offset collision
 /// surfaces D- (min clearance) and D+ (max clearance), the horizontal offset surfaces H- (loiter
 /// floor) and H+ (loiter ceiling), the valid loiter mask (Eq. valid_position, H+ > H-) and the
@@ -31,7 +21,8 @@ struct LoiterCircle {
 /// returned by a query: queries answer with an optional or throw).
 ///
 /// A state (x, y, z) is inside the altitude band when minSurface(x, y) < z < maxSurface(x, y)
-/// (bilinear interpolation of D- / D+). Loiter circles are centred on cell centres.
+/// (bilinear interpolation of D- / D+). Loiter circles are centred on cell centres; the loiter
+/// itself (stp::Loiter, with its direction) is built by stp::placeLoiter (stp/safety/).
 class SafetyMap {
  public:
   /// Throws InvalidArgumentError when `parameters` are out of their domain (see
@@ -65,19 +56,19 @@ class SafetyMap {
   /// safe. False off the map and for non-finite input.
   bool isValidLoiterCentre(double x, double y) const;
 
-  /// The loiter circle about the centre of the cell containing (x, y) [m], or nullopt when that
-  /// cell is not a valid loiter centre (or (x, y) is off the map).
-  std::optional<LoiterCircle> loiterCircleAt(double x, double y) const;
+  /// The cell containing (x, y) [m] when it is a valid loiter centre, else nullopt (also off the
+  /// map and for non-finite input).
+  std::optional<CellIndex> validLoiterCellAt(double x, double y) const;
 
   /// Altitude [m] of the loiter circle about the cell containing (x, y). Throws OffMapError off
   /// the map (or for non-finite input) and InvalidArgumentError when that cell is not a valid
   /// loiter centre.
   double loiterAltitude(double x, double y) const;
 
-  /// The valid loiter centre nearest to (x, y) [m] (Euclidean distance between cell centres and
-  /// the point; any finite point, on or off the map), or nullopt when the map has none. Throws
-  /// InvalidArgumentError for non-finite input.
-  std::optional<LoiterCircle> nearestValidLoiterCentre(double x, double y) const;
+  /// The valid loiter cell whose centre is nearest to (x, y) [m] (Euclidean distance between cell
+  /// centres and the point; any finite point, on or off the map), or nullopt when the map has none.
+  /// Throws InvalidArgumentError for non-finite input.
+  std::optional<CellIndex> nearestValidLoiterCell(double x, double y) const;
 
   /// Bilinear D- / D+ at (x, y) [m] (sampleBilinear's convention); nullopt off the map or next to
   /// an unknown value.
@@ -90,7 +81,6 @@ class SafetyMap {
   double maxSurface(double x, double y) const;
 
  private:
-  LoiterCircle circleOf(CellIndex cell) const;
   double surfaceOrThrow(const FloatGrid& layer, double x, double y, const char* what) const;
 
   SurfaceParameters parameters_;

@@ -6,7 +6,7 @@
 
 #include "stp/Error.hpp"
 #include "stp/path/FlightPath.hpp"
-#include "stp/planner/Loiter.hpp"
+#include "stp/safety/Loiter.hpp"
 #include "stp/tracking/TrackingReference.hpp"
 
 namespace stp {
