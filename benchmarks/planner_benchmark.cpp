@@ -56,7 +56,7 @@ const stp::DubinsAirplaneLimits kLimits{66.67, 8.6 * kDeg, 8.6 * kDeg};
 struct Settings {
   int runs = 20;
   double budget = 5.0;
-  stp::PlannerOptions options;  // planner name and seed are set per experiment and run
+  stp::PlannerOptions options;  // planner and seed are set per experiment and run
   std::string csv = "planner_benchmark.csv";
   std::string log = "planner_benchmark.log";
 };
@@ -106,7 +106,7 @@ void report(benchmark::State& state, const std::vector<Run>& runs) {
 }
 
 /// The paper's method through the facade: circle start and goal.
-void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, const std::string& planner) {
+void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, stp::PlannerKind planner) {
   std::vector<Run> runs;
   int seed = 0;
   for (auto _ : state) {
@@ -119,7 +119,7 @@ void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, const std:
     budget.seconds = gSettings.budget;
     const stp::PlanResult result = safe.plan(scenario->start, scenario->goal, budget);
     state.SetIterationTime(result.planningTime);
-    Run run{scenario->name, "circle_" + planner, seed};
+    Run run{scenario->name, std::string("circle_") + stp::toString(planner), seed};
     run.solved = result.solved();
     run.time = result.planningTime;
     run.firstSolution = result.timeToFirstSolution.value_or(-1.0);
@@ -364,9 +364,9 @@ int main(int argc, char** argv) {
   for (const auto& path : dems) {
     gScenarios.push_back(std::make_unique<Scenario>(stp::bench::makePaperScenario(path)));
     const Scenario* s = gScenarios.back().get();
-    for (const std::string& planner : stp::SafePlanner::availablePlanners()) {
-      benchmark::RegisterBenchmark(("BM_CircleGoal/" + s->name + "/" + planner).c_str(), BM_CircleGoal, s,
-                                   planner)
+    for (const stp::PlannerKind planner : stp::kPlannerKinds) {
+      benchmark::RegisterBenchmark(("BM_CircleGoal/" + s->name + "/" + stp::toString(planner)).c_str(),
+                                   BM_CircleGoal, s, planner)
           ->Iterations(gSettings.runs)
           ->UseManualTime()
           ->Unit(benchmark::kSecond);

@@ -76,7 +76,7 @@ void BM_DeadlineOvershoot(benchmark::State& state, const std::shared_ptr<Scenari
   Tally tally;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    const stp::SafePlanner planner(s->map, kLimits, stp::PlannerOptions{"rrtstar", seed++});
+    const stp::SafePlanner planner(s->map, kLimits, stp::PlannerOptions{stp::PlannerKind::kRrtStar, seed++});
     stp::PlanBudget budget;
     budget.seconds = gSettings.budget;
     const auto began = Clock::now();
@@ -93,7 +93,7 @@ void BM_CancellationLatency(benchmark::State& state, const std::shared_ptr<Scena
   Tally tally;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    const stp::SafePlanner planner(s->map, kLimits, stp::PlannerOptions{"rrtstar", seed++});
+    const stp::SafePlanner planner(s->map, kLimits, stp::PlannerOptions{stp::PlannerKind::kRrtStar, seed++});
     stp::PlanBudget budget;
     budget.seconds = 600.0;
     stp::PlanCallbacks callbacks;

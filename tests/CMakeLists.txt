@@ -76,6 +76,8 @@ if(TARGET stp)
     --dem-vertical-crs EPSG:5773)
   stp_cli_test(plan_unknown_vertical_datum_is_a_usage_error 2 "--vertical-datum expects dem, egm96 or ellipsoid"
     plan ${_plan_query} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_bad --vertical-datum msl)
+  stp_cli_test(plan_unknown_planner_is_a_usage_error 2
+    "--planner expects one of rrtstar, rrtstar-unseeded, rrtconnect, rrt, got 'prm'" plan ${_plan_query} --planner prm)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
   stp_cli_test(render_draws_the_valid_loiter_map 0 "wrote .*demo_loiter.png.*valid loiter centres [0-9.]+ %"

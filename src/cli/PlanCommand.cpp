@@ -69,6 +69,14 @@ HeightReference heightReferenceFrom(const std::string& text) {
   throw UsageError("--vertical-datum expects dem, egm96 or ellipsoid, got '" + text + "'");
 }
 
+PlannerKind plannerFrom(const std::string& text) {
+  if (const auto kind = plannerKindFromName(text)) return *kind;
+  std::string names;
+  for (const std::string& name : SafePlanner::availablePlanners())
+    names += (names.empty() ? "" : ", ") + name;
+  throw UsageError("--planner expects one of " + names + ", got '" + text + "'");
+}
+
 /// Height above the terrain along the path, every metre and at the end [m].
 struct Clearance {
   double min = 0.0;
@@ -114,7 +122,7 @@ std::string jsonSummary(const RunFacts& f) {
   json.beginObject();
   json.key("status").value(toString(result.status));
   json.key("message").value(result.diagnostics.message);
-  json.key("planner").value(result.planner);
+  json.key("planner").value(toString(result.planner));
   json.key("dem").value(f.dem);
   writeLoiter(json, "start", *f.start);
   writeLoiter(json, "goal", result.goal);
@@ -179,7 +187,7 @@ int runPlan(const ParsedArgs& args) {
   limits.maxClimbAngle = args.number("climb-deg", 8.6) * kPi / 180.0;
   limits.maxDescentAngle = args.number("descent-deg", 8.6) * kPi / 180.0;
   PlannerOptions options;
-  options.planner = args.text("planner", options.planner);
+  if (const auto name = args.text("planner")) options.planner = plannerFrom(*name);
   options.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62));
   PlanBudget budget;
   budget.seconds = args.number("budget", 5.0);
@@ -281,7 +289,7 @@ int runPlan(const ParsedArgs& args) {
       out << "length:       " << result.length << " m\n";
       out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
           << " s; planned " << result.planningTime << " s, " << result.iterations << " iterations ("
-          << result.planner << ")\n";
+          << toString(result.planner) << ")\n";
       out << std::setprecision(1) << "margin:       >= " << result.audit.minLowerMargin
           << " m above D-, >= " << result.audit.minUpperMargin << " m below D+ (audited every 1 m)\n";
       out << "clearance:    " << facts.clearance->min << " - " << facts.clearance->max

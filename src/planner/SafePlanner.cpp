@@ -65,11 +65,9 @@ std::string metres(double v, int precision = 1) {
 }
 
 void validateOptions(const PlannerOptions& o) {
-  const auto names = SafePlanner::availablePlanners();
-  if (std::find(names.begin(), names.end(), o.planner) == names.end()) {
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw InvalidArgumentError("unknown planner '" + o.planner + "' (available: " + list + ")");
+  // Only a cast integer can be outside the enum; it must not fall through to some planner.
+  if (std::find(kPlannerKinds.begin(), kPlannerKinds.end(), o.planner) == kPlannerKinds.end()) {
+    throw InvalidArgumentError("unknown planner kind " + std::to_string(static_cast<int>(o.planner)));
   }
   if (!(o.goalBias >= 0.0 && o.goalBias <= 1.0)) throw InvalidArgumentError("goal bias must be in [0, 1]");
   if (!std::isfinite(o.range) || o.range <= 0.0)
@@ -319,13 +317,13 @@ class SafePlanner::Impl {
   }
 
   /// One query over a fresh space information. Planners (PlannerOptions::planner):
-  /// - "rrt": OMPL's RRT until its first safe path;
-  /// - "rrtconnect": the shortest safe direct path, or else the corridor walk's path
+  /// - kRrt: OMPL's RRT until its first safe path;
+  /// - kRrtConnect: the shortest safe direct path, or else the corridor walk's path
   ///   (CorridorWalk.hpp), or else OMPL's RRT-Connect's first path (samples partly about the
   ///   corridor); handed out as found, then again with its detours cut (shortcutVertices) and its
   ///   inner states shortened locally (smoothStates);
-  /// - "rrtstar-unseeded": OMPL's RRT* from scratch, refining until the budget ends (the paper's);
-  /// - "rrtstar" (default): the first path of "rrtconnect", then RRT* takes over that path (and
+  /// - kRrtStarUnseeded: OMPL's RRT* from scratch, refining until the budget ends (the paper's);
+  /// - kRrtStar (default): the first path of kRrtConnect, then RRT* takes over that path (and
   ///   RRT-Connect's start tree) and refines them until the budget ends (SeededRRTstar::adopt).
   ///   The first path comes as fast as those find it; the refinement is RRT*'s.
   PlanResult solve(const std::vector<DubinsState>& startStates, const Loiter* startLoiter,
@@ -413,7 +411,7 @@ class SafePlanner::Impl {
       return true;
     };
 
-    const std::string& name = options_.planner;
+    const PlannerKind kind = options_.planner;
     const std::uint64_t seed = detail::splitMix64(options_.seed ^ 0x5a5a5a5aULL);
     const double slope =
         std::sin(std::max(airplane_.limits().maxClimbAngle, airplane_.limits().maxDescentAngle));
@@ -427,7 +425,7 @@ class SafePlanner::Impl {
     // an iteration budget is exact and a seed reproduces the query.
     std::shared_ptr<detail::SeededRRTConnect> connect;
     bool found = false;
-    if (name == "rrtstar" || name == "rrtconnect") {
+    if (kind == PlannerKind::kRrtStar || kind == PlannerKind::kRrtConnect) {
       const auto goalStates = validGoalStates(*si, *goalRegion);
       std::vector<const ob::State*> goals;
       for (const auto& g : goalStates) goals.push_back(g.get());
@@ -453,9 +451,9 @@ class SafePlanner::Impl {
       }
       if (found) healthy = consider(*problem->getSolutionPath()->as<og::PathGeometric>());
     }
-    if (!found && name != "rrtstar-unseeded") {
+    if (!found && kind != PlannerKind::kRrtStarUnseeded) {
       ob::PlannerPtr planner;
-      if (name == "rrt") {
+      if (kind == PlannerKind::kRrt) {
         auto rrt = std::make_shared<detail::SeededPlanner<og::RRT>>(si, seed, slope);
         rrt->setRange(options_.range);
         rrt->setGoalBias(options_.goalBias);
@@ -482,8 +480,9 @@ class SafePlanner::Impl {
     // The first path goes out as soon as it exists; then its detours are cut (shortcutVertices)
     // and its inner states shortened locally (smoothStates), and the result goes out as an
     // improvement. A tree planner's first path zigzags through its random samples.
-    if (healthy && (name == "rrtstar" || name == "rrtconnect") && problem->hasExactSolution() &&
-        !(budget.stopAtFirstSolution && !result.path.empty()) && !outOfTime()) {
+    if (healthy && (kind == PlannerKind::kRrtStar || kind == PlannerKind::kRrtConnect) &&
+        problem->hasExactSolution() && !(budget.stopAtFirstSolution && !result.path.empty()) &&
+        !outOfTime()) {
       auto& first = *problem->getSolutionPath()->as<og::PathGeometric>();
       detail::shortcutVertices(first, *si, outOfTime);
       detail::smoothStates(first, *si, outOfTime);
@@ -491,19 +490,19 @@ class SafePlanner::Impl {
     }
 
     // Phase 2: RRT* refines (from phase 1's tree and path, if any) until the budget ends.
-    const bool refine = name == "rrtstar" || name == "rrtstar-unseeded";
+    const bool refine = kind == PlannerKind::kRrtStar || kind == PlannerKind::kRrtStarUnseeded;
     if (refine && healthy && !(budget.stopAtFirstSolution && !result.path.empty()) && !outOfTime() &&
         !iterationLimit(iterations)) {
       const ob::ProblemDefinitionPtr first = problem;
-      if (name == "rrtstar") problem = makeProblem();
+      if (kind == PlannerKind::kRrtStar) problem = makeProblem();
       auto star = std::make_shared<detail::SeededRRTstar>(si, detail::splitMix64(seed + 1), slope);
       star->setRange(options_.range);
       star->setGoalBias(options_.goalBias);
       // The default drops tree states that cannot lie on a path shorter than the best one (cost
       // to come + the goal region's distance): fewer states to search and rewire. On davosdorf's
-      // paper scenario the 5 s median length fell from 10.05 to 9.86 km. "rrtstar-unseeded" stays
+      // paper scenario the 5 s median length fell from 10.05 to 9.86 km. kRrtStarUnseeded stays
       // OMPL's plain RRT*, as in the paper.
-      if (name == "rrtstar") star->setTreePruning(true);
+      if (kind == PlannerKind::kRrtStar) star->setTreePruning(true);
       star->setProblemDefinition(problem);
       star->setup();
       if (first != problem && first->hasExactSolution()) {
@@ -529,7 +528,7 @@ class SafePlanner::Impl {
           // RRT*'s best path improved: hand out a copy with its detours cut (the tree keeps its own).
           treeBest = star->bestCost().value();
           og::PathGeometric solution(*problem->getSolutionPath()->as<og::PathGeometric>());
-          if (name == "rrtstar") {
+          if (kind == PlannerKind::kRrtStar) {
             detail::shortcutVertices(solution, *si, outOfTime);
             detail::smoothStates(solution, *si, outOfTime);
           }
@@ -600,7 +599,9 @@ PlanResult SafePlanner::plan(const DubinsState& start, const Loiter& goal, const
 }
 
 std::vector<std::string> SafePlanner::availablePlanners() {
-  return {"rrtstar", "rrtstar-unseeded", "rrtconnect", "rrt"};
+  std::vector<std::string> names;
+  for (const PlannerKind kind : kPlannerKinds) names.emplace_back(toString(kind));
+  return names;
 }
 
 }  // namespace stp

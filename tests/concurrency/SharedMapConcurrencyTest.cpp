@@ -86,7 +86,7 @@ TEST(SharedMapConcurrency, SeveralPlannersOverOneMapGiveTheirSequentialAnswers) 
   ASSERT_EQ(qs.size(), 2u * kThreads);
   std::vector<std::vector<double>> alone;
   for (const Query& q : qs)
-    alone.push_back(fingerprint(run(SafePlanner(map, kLimits, {"rrtstar", q.seed}), q)));
+    alone.push_back(fingerprint(run(SafePlanner(map, kLimits, {PlannerKind::kRrtStar, q.seed}), q)));
 
   std::vector<std::vector<double>> together(qs.size());
   std::vector<PlanStatus> statuses(qs.size());
@@ -97,7 +97,7 @@ TEST(SharedMapConcurrency, SeveralPlannersOverOneMapGiveTheirSequentialAnswers) 
       // Each thread builds its own planner over the shared map, then they all start at once.
       std::vector<SafePlanner> planners;
       for (std::size_t i = static_cast<std::size_t>(t); i < qs.size(); i += kThreads)
-        planners.emplace_back(map, kLimits, PlannerOptions{"rrtstar", qs[i].seed});
+        planners.emplace_back(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, qs[i].seed});
       ready.fetch_add(1);
       while (ready.load() < kThreads) std::this_thread::yield();
       std::size_t k = 0;
@@ -120,7 +120,7 @@ TEST(SharedMapConcurrency, SeveralPlannersOverOneMapGiveTheirSequentialAnswers) 
 
 TEST(SharedMapConcurrency, OnePlannerUsedFromSeveralThreadsGivesItsSequentialAnswers) {
   const auto map = sharedMap();
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", 77});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, 77});
   const auto qs = queries(*map, 2 * kThreads);
   std::vector<std::vector<double>> alone;
   for (const Query& q : qs) alone.push_back(fingerprint(run(planner, q)));
@@ -151,7 +151,7 @@ TEST(SharedMapConcurrency, PlannersConstructedAndCancelledConcurrentlyAreClean) 
   std::vector<CancellationToken> tokens(qs.size());
   for (std::size_t i = 0; i < qs.size(); ++i) {
     threads.emplace_back([&, i] {
-      const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", qs[i].seed});
+      const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, qs[i].seed});
       const Loiter start = planner.makeLoiter(qs[i].sx, qs[i].sy, LoiterDirection::kClockwise);
       const Loiter goal = planner.makeLoiter(qs[i].gx, qs[i].gy, LoiterDirection::kClockwise);
       (void)map->nearestValidLoiterCentre(qs[i].gx + 15.0, qs[i].gy - 15.0);

@@ -51,7 +51,7 @@ std::vector<Terrain> syntheticTerrains() {
 /// a finer audit than the planner's own.
 void checkRandomProblems(const Terrain& terrain, int count, std::uint64_t seed, int& solved, int& total) {
   const DubinsAirplaneLimits limits{66.67, 8.6 * kDeg, 8.6 * kDeg};
-  const SafePlanner planner(terrain.map, limits, PlannerOptions{"rrtstar", seed});
+  const SafePlanner planner(terrain.map, limits, PlannerOptions{PlannerKind::kRrtStar, seed});
   const MaskGrid& valid = terrain.map->validLoiterMask();
   std::vector<std::size_t> centres;
   for (std::size_t i = 0; i < valid.size(); ++i) {

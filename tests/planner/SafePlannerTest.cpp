@@ -84,14 +84,14 @@ TEST(SafePlanner, FlatGroundPathIsCloseToTheDirectDubinsBound) {
   EXPECT_LE(result.length, 1.1 * bound);
   EXPECT_TRUE(result.timeToFirstSolution.has_value());
   EXPECT_GT(result.iterations, 0u);
-  EXPECT_EQ(result.planner, "rrtstar");
+  EXPECT_EQ(result.planner, PlannerKind::kRrtStar);
 }
 
 TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
   // No direct path through the valley: the trees, and so the seed, decide the path (RRT* from
   // scratch: the default's first path follows the valley's corridor without random numbers).
   const auto map = lValleyMap();
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar-unseeded", 42});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtStarUnseeded, 42});
   const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kClockwise);
   const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kClockwise);
   const PlanResult a = planner.plan(start, goal, iterationBudget(2500));
@@ -110,7 +110,7 @@ TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
     EXPECT_EQ(x.curvature, y.curvature);
     EXPECT_EQ(x.flightPathAngle, y.flightPathAngle);
   }
-  const PlanResult c = SafePlanner(map, kLimits, PlannerOptions{"rrtstar-unseeded", 43})
+  const PlanResult c = SafePlanner(map, kLimits, PlannerOptions{PlannerKind::kRrtStarUnseeded, 43})
                            .plan(start, goal, iterationBudget(2500));
   ASSERT_EQ(c.status, PlanStatus::kSolved);
   EXPECT_NE(a.length, c.length);
@@ -264,13 +264,14 @@ TEST(SafePlanner, ReplansFromTheCurrentLoiterWhileCircling) {
 /// repeats itself bit for bit for the same seed and iteration budget.
 TEST(SafePlanner, EveryPlannerSolvesTheValleyAndRepeatsItself) {
   const auto map = lValleyMap();
-  for (const std::string& name : SafePlanner::availablePlanners()) {
-    const SafePlanner planner(map, kLimits, PlannerOptions{name, 5});
+  for (const PlannerKind kind : kPlannerKinds) {
+    const char* name = toString(kind);
+    const SafePlanner planner(map, kLimits, PlannerOptions{kind, 5});
     const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
     const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
     const PlanResult a = planner.plan(start, goal, iterationBudget(6000, 60.0));
     ASSERT_EQ(a.status, PlanStatus::kSolved) << name << ": " << a.diagnostics.message;
-    EXPECT_EQ(a.planner, name);
+    EXPECT_EQ(a.planner, kind);
     EXPECT_TRUE(auditFlightPath(a.path, start, a.goal, *map, kLimits, 0.5).passed) << name;
     EXPECT_GT(a.length, 5000.0) << name;
     const PlanResult b = planner.plan(start, goal, iterationBudget(6000, 60.0));
@@ -289,7 +290,7 @@ TEST(SafePlanner, EveryPlannerSolvesTheValleyAndRepeatsItself) {
 /// along it: no tree is grown, no random number is drawn, and the path stays in the valley.
 TEST(SafePlanner, FirstPathFollowsTheValleyCorridorWithoutATree) {
   const auto map = lValleyMap();
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtconnect", 3});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtConnect, 3});
   const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
   const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
   const PlanResult result = planner.plan(start, goal, iterationBudget(6000, 60.0));
@@ -299,15 +300,15 @@ TEST(SafePlanner, FirstPathFollowsTheValleyCorridorWithoutATree) {
   EXPECT_TRUE(auditFlightPath(result.path, start, result.goal, *map, kLimits, 0.5).passed);
   expectInTheLValley(result);
   // Another seed, the same corridor walk: the same path.
-  const SafePlanner other(map, kLimits, PlannerOptions{"rrtconnect", 4});
+  const SafePlanner other(map, kLimits, PlannerOptions{PlannerKind::kRrtConnect, 4});
   EXPECT_EQ(other.plan(start, goal, iterationBudget(6000, 60.0)).length, result.length);
 }
 
-/// The default planner's first paths are those of "rrtconnect" (same seed), and RRT* only shortens them.
+/// The default planner's first paths are those of kRrtConnect (same seed), and RRT* only shortens them.
 TEST(SafePlanner, DefaultPlannerRefinesTheRrtConnectPath) {
   const auto map = lValleyMap();
-  const SafePlanner connect(map, kLimits, PlannerOptions{"rrtconnect", 9});
-  const SafePlanner star(map, kLimits, PlannerOptions{"rrtstar", 9});
+  const SafePlanner connect(map, kLimits, PlannerOptions{PlannerKind::kRrtConnect, 9});
+  const SafePlanner star(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, 9});
   const Loiter start = connect.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
   const Loiter goal = connect.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
   // RRT-Connect's path and its locally shortened copy (smoothStates) are the first two handed out.
@@ -373,7 +374,8 @@ TEST(SafePlanner, LoiterCircleOutsideTheInterpolatedBandIsAnInvalidGoal) {
 
 TEST(SafePlanner, RejectsBadConfiguration) {
   EXPECT_THROW(SafePlanner(nullptr, kLimits), InvalidArgumentError);
-  EXPECT_THROW(SafePlanner(flatMap(), kLimits, PlannerOptions{"prmstar"}), InvalidArgumentError);
+  EXPECT_THROW(SafePlanner(flatMap(), kLimits, PlannerOptions{static_cast<PlannerKind>(4)}),
+               InvalidArgumentError);
   DubinsAirplaneLimits wide = kLimits;
   wide.turnRadius = 100.0;  // larger than the 66.67 m loiter circles
   EXPECT_THROW(SafePlanner(flatMap(), wide), InvalidArgumentError);
@@ -382,6 +384,21 @@ TEST(SafePlanner, RejectsBadConfiguration) {
   PlanBudget none;
   none.seconds = 0.0;
   EXPECT_THROW((void)planner.plan(start, start, none), InvalidArgumentError);
+}
+
+/// The names are what `stp plan --planner` and scripts pass: each kind has exactly one, and
+/// nothing near a name (case, spaces, a prefix) is taken for it.
+TEST(PlannerKind, EveryKindIsFoundByItsNameAndNoOtherTextIsAName) {
+  const std::vector<std::string> names = SafePlanner::availablePlanners();
+  EXPECT_EQ(names, (std::vector<std::string>{"rrtstar", "rrtstar-unseeded", "rrtconnect", "rrt"}));
+  ASSERT_EQ(names.size(), kPlannerKinds.size());
+  for (std::size_t i = 0; i < kPlannerKinds.size(); ++i) {
+    EXPECT_EQ(names[i], toString(kPlannerKinds[i]));
+    EXPECT_EQ(plannerKindFromName(names[i]), kPlannerKinds[i]) << names[i];
+  }
+  for (const char* text : {"", "prmstar", "RRTSTAR", "rrtstar ", " rrt", "rrt*", "rrtstar-", "rrtconnect2"})
+    EXPECT_FALSE(plannerKindFromName(text).has_value()) << "'" << text << "'";
+  EXPECT_EQ(PlannerOptions{}.planner, PlannerKind::kRrtStar);
 }
 
 }  // namespace

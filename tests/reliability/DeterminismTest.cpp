@@ -70,7 +70,8 @@ std::vector<std::uint64_t> planAll(int* solved = nullptr) {
   for (int k = 0; k < kProblems; ++k) {
     const auto i = static_cast<std::size_t>(k) * 13 % centres.size();
     const auto j = (i + centres.size() / 2 + static_cast<std::size_t>(k)) % centres.size();
-    const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", 1000u + static_cast<std::uint64_t>(k)});
+    const SafePlanner planner(map, kLimits,
+                              PlannerOptions{PlannerKind::kRrtStar, 1000u + static_cast<std::uint64_t>(k)});
     const Loiter start = planner.makeLoiter(centres[i].first, centres[i].second, LoiterDirection::kClockwise);
     const Loiter goal =
         planner.makeLoiter(centres[j].first, centres[j].second, LoiterDirection::kCounterClockwise);

@@ -122,12 +122,12 @@ TEST(HostileInput, NodataIslandInAValleyIsFlownAroundNeverOver) {
   // The safety layers know nothing over the island and for d_min around it.
   EXPECT_FALSE(map->tryMinSurface(2000.0, 800.0));
   EXPECT_FALSE(map->isValidLoiterCentre(2000.0, 800.0));
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", 11});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, 11});
   const Loiter start = planner.makeLoiter(405.0, 805.0, LoiterDirection::kCounterClockwise);
   const Loiter goal = planner.makeLoiter(3595.0, 795.0, LoiterDirection::kClockwise);
   int solved = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const SafePlanner seeded(map, kLimits, PlannerOptions{"rrtstar", seed});
+    const SafePlanner seeded(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, seed});
     PlanBudget budget;
     budget.seconds = 20.0;
     budget.maxIterations = 3000;
@@ -495,8 +495,10 @@ TEST(HostileInput, EveryBadPlannerOptionIsNamed) {
     const char* needle;
   };
   const Case cases[] = {
-      {"unknown planner", [](PlannerOptions& o) { o.planner = "prmstar"; }, "unknown planner 'prmstar'"},
-      {"empty planner", [](PlannerOptions& o) { o.planner = ""; }, "unknown planner"},
+      {"planner kind outside the enum", [](PlannerOptions& o) { o.planner = static_cast<PlannerKind>(17); },
+       "unknown planner kind 17"},
+      {"negative planner kind", [](PlannerOptions& o) { o.planner = static_cast<PlannerKind>(-1); },
+       "unknown planner kind -1"},
       {"goal bias negative", [](PlannerOptions& o) { o.goalBias = -0.1; }, "goal bias"},
       {"goal bias above 1", [](PlannerOptions& o) { o.goalBias = 1.5; }, "goal bias"},
       {"goal bias NaN", [](PlannerOptions& o) { o.goalBias = kNan; }, "goal bias"},

@@ -54,7 +54,7 @@ TEST(LongRun, ThousandsOfPlanClearCyclesNeitherLeakNorGrow) {
   const auto map = std::make_shared<const SafetyMap>(
       makeTerrain(GridGeometry(2600000.0, 1200000.0, 10.0, 60, 60), AlpineTerrain{2, 1500.0, 150.0}),
       SurfaceParameters{});
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar", 3});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, 3});
   std::vector<Loiter> centres;
   const GridGeometry& g = map->geometry();
   for (std::ptrdiff_t r = 0; r < g.rows(); r += 3) {

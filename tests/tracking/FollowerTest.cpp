@@ -262,7 +262,8 @@ TEST(Follower, StaysWithinAFewMetresOfAPlannedMissionOnTheDemoDem) {
   const auto map = std::make_shared<const SafetyMap>(readElevationGrid(STP_TEST_DATA_DIR "/demo_alpine.tif"),
                                                      SurfaceParameters{});
   for (int k = 0; k < missionsPerTerrain(); ++k) {
-    const SafePlanner planner(map, kPlanned, PlannerOptions{"rrtstar", static_cast<std::uint64_t>(1 + k)});
+    const SafePlanner planner(map, kPlanned,
+                              PlannerOptions{PlannerKind::kRrtStar, static_cast<std::uint64_t>(1 + k)});
     const Loiter start = loiterNear(planner, 2600855.0, 1198315.0, LoiterDirection::kCounterClockwise);
     const Loiter goal = loiterNear(planner, 2603335.0, 1195145.0, LoiterDirection::kCounterClockwise);
     expectFollowed("demo_alpine seed " + std::to_string(1 + k), planMission(planner, start, goal, 1500),
@@ -275,7 +276,8 @@ TEST(Follower, StaysWithinAFewMetresOfAPlannedMissionOnSyntheticAlpineTerrain) {
   const auto map = std::make_shared<const SafetyMap>(makeTerrain(g, AlpineTerrain{5}), SurfaceParameters{});
   int flown = 0;
   for (int k = 0; k < missionsPerTerrain(); ++k) {
-    const SafePlanner planner(map, kPlanned, PlannerOptions{"rrtstar", static_cast<std::uint64_t>(3 + k)});
+    const SafePlanner planner(map, kPlanned,
+                              PlannerOptions{PlannerKind::kRrtStar, static_cast<std::uint64_t>(3 + k)});
     flown += followIfSolved("alpine5 mission " + std::to_string(k),
                             missionAcross(planner, 1800.0, static_cast<std::uint64_t>(17 + k), 3000), *map);
   }
@@ -290,7 +292,8 @@ TEST(Follower, StaysWithinAFewMetresOfPlannedMissionsOnTheSharedDems) {
     const double minDistance = std::min(2500.0, 0.4 * std::hypot(b.width(), b.height()));
     int flown = 0;
     for (int k = 0; k < missionsPerTerrain(); ++k) {
-      const SafePlanner planner(map, kPlanned, PlannerOptions{"rrtstar", static_cast<std::uint64_t>(1 + k)});
+      const SafePlanner planner(map, kPlanned,
+                                PlannerOptions{PlannerKind::kRrtStar, static_cast<std::uint64_t>(1 + k)});
       flown +=
           followIfSolved(file.stem().string() + " mission " + std::to_string(k),
                          missionAcross(planner, minDistance, static_cast<std::uint64_t>(23 + k), 4000), *map);

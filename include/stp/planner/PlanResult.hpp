@@ -7,6 +7,7 @@
 #include "stp/path/FlightPath.hpp"
 #include "stp/planner/Loiter.hpp"
 #include "stp/planner/PathAudit.hpp"
+#include "stp/planner/PlannerKind.hpp"
 
 namespace stp {
 
@@ -59,12 +60,12 @@ struct PlanResult {
   Loiter start;         ///< the start loiter (for a start state: a zero-radius placeholder)
   Loiter goal;          ///< the goal loiter, in the direction the path joins it
   double length = 0.0;  ///< path.length() [m]
-  std::optional<double> timeToFirstSolution;  ///< [s] from the start of plan()
-  double planningTime = 0.0;                  ///< [s] spent in plan()
-  std::size_t iterations = 0;                 ///< planner iterations (RRT*-family), 0 when unknown
-  std::size_t improvements = 0;               ///< times a shorter safe path was found
-  std::string planner;                        ///< name of the planner that ran
-  AuditReport audit;                          ///< the independent audit of `path` (solved runs)
+  std::optional<double> timeToFirstSolution;    ///< [s] from the start of plan()
+  double planningTime = 0.0;                    ///< [s] spent in plan()
+  std::size_t iterations = 0;                   ///< planner iterations (RRT*-family), 0 when unknown
+  std::size_t improvements = 0;                 ///< times a shorter safe path was found
+  PlannerKind planner = PlannerKind::kRrtStar;  ///< the planner that ran
+  AuditReport audit;                            ///< the independent audit of `path` (solved runs)
   PlanDiagnostics diagnostics;
 
   bool solved() const { return status == PlanStatus::kSolved; }

@@ -13,6 +13,7 @@
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/planner/Loiter.hpp"
 #include "stp/planner/PlanResult.hpp"
+#include "stp/planner/PlannerKind.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 /// The one header autopilot and ground-station code includes to plan: no OMPL, no GDAL.
@@ -20,20 +21,7 @@ namespace stp {
 
 /// Tuning of the sampling-based planner. Lengths in metres.
 struct PlannerOptions {
-  /// Which planner (SafePlanner::availablePlanners()):
-  /// - "rrtstar" (default): the first safe path is the shortest safe direct Dubins airplane path
-  ///   between the circles' states if there is one, else a walk of certified hops along a coarse
-  ///   corridor through the band if it gets through, else RRT-Connect's (a quarter of its samples
-  ///   about that corridor); RRT* then refines it (from that path and RRT-Connect's start tree)
-  ///   until the budget ends. Every path handed out has its detours cut (later states joined
-  ///   directly wherever a certified motion is shorter) and its inner states' headings and
-  ///   positions shortened locally, each change a pair of certified motions; RRT* prunes tree
-  ///   states that cannot lie on a shorter path;
-  /// - "rrtstar-unseeded": RRT* from scratch, as in the paper (much slower to a first path);
-  /// - "rrtconnect": the first safe path of "rrtstar", then its copy with detours cut and inner
-  ///   states shortened locally;
-  /// - "rrt": OMPL's RRT, returning its first safe path.
-  std::string planner = "rrtstar";
+  PlannerKind planner = PlannerKind::kRrtStar;  ///< which planner (see PlannerKind)
   std::uint64_t seed = 1;  ///< same seed, same map, same query and an iteration budget: same path
   double goalBias = 0.05;  ///< probability of steering to a goal-circle state, in [0, 1]
   double range = 600.0;    ///< longest tree edge [m] (RRT's maximum distance), > 0
@@ -136,7 +124,7 @@ class SafePlanner {
   [[nodiscard]] PlanResult plan(const DubinsState& start, const Loiter& goal, const PlanBudget& budget = {},
                                 const PlanCallbacks& callbacks = {}) const;
 
-  /// Names accepted by PlannerOptions::planner.
+  /// The planners' names (toString of each of kPlannerKinds), as `stp plan --planner` takes them.
   static std::vector<std::string> availablePlanners();
 
  private:
