@@ -57,6 +57,10 @@ add_library(safe_terrain_planner
   src/planner/PathAudit.cpp
   src/planner/SafePlanner.cpp
   src/planner/BandCorridor.cpp
+  src/planner/PlanningProblem.cpp
+  src/planner/SolutionKeeper.cpp
+  src/planner/PlanningPhases.cpp
+  src/planner/PlanOutcome.cpp
   src/ompl/TerrainValidity.cpp
   src/ompl/BandStateSampler.cpp
   src/ompl/CircleGoalRegion.cpp

@@ -103,8 +103,9 @@ stp_add_test_module(planner
   planner/PlannerPropertyTest.cpp
   planner/PathShortcutTest.cpp
   planner/BandCorridorTest.cpp
+  planner/SolutionKeeperTest.cpp
 )
-# PathShortcutTest and BandCorridorTest reach private headers of src/planner.
+# PathShortcutTest, BandCorridorTest and SolutionKeeperTest reach private headers of src/planner.
 target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 stp_add_test_module(path path/FlightPathTest.cpp)
