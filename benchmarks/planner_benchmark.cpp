@@ -68,10 +68,10 @@ struct Run {
   std::string experiment;
   int seed = 0;
   bool solved = false;
-  double time = 0.0;            // [s] spent
-  double firstSolution = -1.0;  // [s], -1 when none
-  double length = 0.0;          // [m] at the end of the budget
-  std::size_t iterations = 0;
+  double time = 0.0;                                     // [s] spent
+  double firstSolution = -1.0;                           // [s], -1 when none
+  double length = 0.0;                                   // [m] at the end of the budget
+  std::optional<std::size_t> iterations = std::nullopt;  // none when the query was refused before planning
   std::size_t treeStates = 0;
   bool audited = false;
 };
@@ -104,6 +104,9 @@ void report(benchmark::State& state, const std::vector<Run>& runs) {
   state.counters["length_m_median"] = median(lengths);
   state.counters["length_m_min"] = lengths.empty() ? 0.0 : *std::min_element(lengths.begin(), lengths.end());
 }
+
+/// A count as a CSV or OMPL log field: empty when there is none.
+std::string field(const std::optional<std::size_t>& count) { return count ? std::to_string(*count) : ""; }
 
 /// The paper's method through the facade: circle start and goal.
 void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, stp::PlannerKind planner) {
@@ -268,7 +271,7 @@ void writeCsv() {
   out << "dem,experiment,seed,solved,time_s,first_solution_s,length_m,iterations,tree_states,audit_passed\n";
   for (const Run& r : gRuns) {
     out << r.dem << ',' << r.experiment << ',' << r.seed << ',' << r.solved << ',' << r.time << ','
-        << r.firstSolution << ',' << r.length << ',' << r.iterations << ',' << r.treeStates << ','
+        << r.firstSolution << ',' << r.length << ',' << field(r.iterations) << ',' << r.treeStates << ','
         << r.audited << '\n';
   }
 }
@@ -316,7 +319,7 @@ void writeOmplLog() {
         } else {
           out << "; ; ";
         }
-        out << r.iterations << "; ";
+        out << field(r.iterations) << "; ";
         if (r.solved) out << (r.audited || r.experiment.rfind("pose", 0) == 0 ? 1 : 0);
         out << "; \n";
       }

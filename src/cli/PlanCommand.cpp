@@ -129,7 +129,12 @@ std::string jsonSummary(const RunFacts& f) {
   json.key("length_m").value(result.length);
   json.key("time_to_first_solution_s").value(result.timeToFirstSolution.value_or(std::nan("")));
   json.key("planning_time_s").value(result.planningTime);
-  json.key("iterations").value(result.iterations);
+  json.key("iterations");
+  if (result.iterations) {
+    json.value(*result.iterations);
+  } else {
+    json.value(std::nan(""));  // null: the query was refused before planning
+  }
   if (result.solved()) {
     json.key("min_margin_to_min_surface_m").value(result.audit.minLowerMargin);
     json.key("min_margin_to_max_surface_m").value(result.audit.minUpperMargin);
@@ -288,7 +293,7 @@ int runPlan(const ParsedArgs& args) {
     if (result.solved()) {
       out << "length:       " << result.length << " m\n";
       out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
-          << " s; planned " << result.planningTime << " s, " << result.iterations << " iterations ("
+          << " s; planned " << result.planningTime << " s, " << *result.iterations << " iterations ("
           << toString(result.planner) << ")\n";
       out << std::setprecision(1) << "margin:       >= " << result.audit.minLowerMargin
           << " m above D-, >= " << result.audit.minUpperMargin << " m below D+ (audited every 1 m)\n";

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <string>
 
+#include "stp/detail/Check.hpp"
+
 namespace stp::detail {
 namespace {
 
@@ -41,11 +43,12 @@ void settleOutcome(PlanResult& result, bool auditRefused, bool cancelled,
     d.message = "safe path of " + fixed(result.length, 1) + " m";
     return;
   }
+  STP_CHECK(result.iterations.has_value());
   result.status = cancelled ? PlanStatus::kCancelled : PlanStatus::kNoSolutionWithinBudget;
   d.closestApproach = closestApproach;
   std::ostringstream message;
   message << (cancelled ? "cancelled" : "no safe path within the budget") << " after "
-          << fixed(result.planningTime, 2) << " s (" << result.iterations << " iterations, " << d.treeStates
+          << fixed(result.planningTime, 2) << " s (" << *result.iterations << " iterations, " << d.treeStates
           << " tree states)";
   if (d.closestApproach) {
     message << "; the closest tree state is " << fixed(*d.closestApproach, 1) << " m from the goal circle";

@@ -18,8 +18,9 @@ void describeQueryGeometry(PlanDiagnostics& d, double x, double y, double z, con
 /// Sets the status and message of a finished query from what it produced: kRejectedByAudit when
 /// the audit refused a path (`auditRefused`, with result.audit the refused path's audit), kSolved
 /// with result.length when result.path is not empty, else kCancelled or kNoSolutionWithinBudget
-/// with why: the time, iterations and tree states spent, how close the tree came to the goal
-/// (`closestApproach` [m], kept in the diagnostics) and whether the goal is steeper than the limits.
+/// with why: the time, iterations (result.iterations, which must be set) and tree states spent,
+/// how close the tree came to the goal (`closestApproach` [m], kept in the diagnostics) and
+/// whether the goal is steeper than the limits.
 void settleOutcome(PlanResult& result, bool auditRefused, bool cancelled,
                    std::optional<double> closestApproach);
 

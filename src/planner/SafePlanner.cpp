@@ -179,14 +179,14 @@ class SafePlanner::Impl {
       result.diagnostics.message = "the goal loiter is not safe: " + *problem;
       return result;
     }
-    return solve(start.discretize(options_.circleStates), &start, nullptr, goal, budget, callbacks, result);
+    return solve(start.discretize(options_.circleStates), goal, budget, callbacks, result);
   }
 
   PlanResult planFromState(const DubinsState& start, const Loiter& goal, const PlanBudget& budget,
                            const PlanCallbacks& callbacks) const {
     validateBudget(budget);
     PlanResult result;
-    result.start = Loiter{start.x, start.y, start.z, 0.0, LoiterDirection::kCounterClockwise};
+    result.start = start;
     result.goal = goal;
     result.planner = options_.planner;
     detail::describeQueryGeometry(result.diagnostics, start.x, start.y, start.z, goal, airplane_.limits());
@@ -200,7 +200,7 @@ class SafePlanner::Impl {
       result.diagnostics.message = "the goal loiter is not safe: " + *problem;
       return result;
     }
-    return solve({start}, nullptr, &start, goal, budget, callbacks, result);
+    return solve({start}, goal, budget, callbacks, result);
   }
 
   DubinsAirplane airplane_;
@@ -244,17 +244,17 @@ class SafePlanner::Impl {
   /// - kRrtStar (default): the first path of kRrtConnect, then RRT* takes over that path (and
   ///   RRT-Connect's start tree) and refines them until the budget ends (refine).
   /// Every path goes out through the keeper, audited; a refused one ends the query.
-  PlanResult solve(std::vector<DubinsState> startStates, const Loiter* startLoiter,
-                   const DubinsState* startState, const Loiter& goal, const PlanBudget& budget,
+  /// `result` holds the query's start and geometry; `startStates` are the states it may leave from.
+  PlanResult solve(std::vector<DubinsState> startStates, const Loiter& goal, const PlanBudget& budget,
                    const PlanCallbacks& callbacks, PlanResult& result) const {
     const detail::QueryLimits limits(budget, callbacks.cancellation);
     const detail::PlanningProblem problem =
         detail::setUpProblem(problemSetup(), std::move(startStates), goal);
-    detail::SolutionKeeper keeper(problem, startLoiter, startState, map(), airplane_.limits(),
+    detail::SolutionKeeper keeper(problem, result.start, map(), airplane_.limits(),
                                   callbacks.onImprovedSolution, limits);
     detail::PhaseOutcome outcome;
     outcome.definition = problem.makeDefinition([&keeper] { keeper.noteSolution(); });
-    if (outcome.definition->getStartStateCount() == 0) {
+    if (outcome.definition->getStartStateCount() == 0) {  // refused before planning: no iterations
       result.status = PlanStatus::kInvalidStart;
       result.diagnostics.message = "no state of the start circle is inside the band";
       return result;

@@ -2,6 +2,7 @@
 
 #include <string>
 #include <utility>
+#include <variant>
 
 #include "PathShortcut.hpp"
 #include "stp/planner/PathAudit.hpp"
@@ -25,14 +26,12 @@ FlightPath flightPathOf(const og::PathGeometric& solution, const DubinsAirplaneS
 
 }  // namespace
 
-SolutionKeeper::SolutionKeeper(const PlanningProblem& problem, const Loiter* startLoiter,
-                               const DubinsState* startState, const SafetyMap& map,
+SolutionKeeper::SolutionKeeper(const PlanningProblem& problem, PlanStart start, const SafetyMap& map,
                                const DubinsAirplaneLimits& airplane,
                                std::function<void(const FlightPath&, double)> onImprovedSolution,
                                const QueryLimits& limits)
     : problem_(problem),
-      startLoiter_(startLoiter),
-      startState_(startState),
+      start_(std::move(start)),
       map_(map),
       airplane_(airplane),
       onImprovedSolution_(std::move(onImprovedSolution)),
@@ -48,8 +47,8 @@ bool SolutionKeeper::offer(const og::PathGeometric& solution) {
   FlightPath path = flightPathOf(solution, *problem_.space);
   if (!(path.length() < bestLength_ - 1e-9)) return true;
   const Loiter joined = problem_.goal->loiterFor(path.endState());
-  AuditReport audit = startLoiter_ != nullptr ? auditFlightPath(path, *startLoiter_, joined, map_, airplane_)
-                                              : auditFlightPath(path, *startState_, joined, map_, airplane_);
+  AuditReport audit = std::visit(
+      [&](const auto& start) { return auditFlightPath(path, start, joined, map_, airplane_); }, start_);
   if (!audit.passed) {
     refused_ = true;
     audit_ = std::move(audit);

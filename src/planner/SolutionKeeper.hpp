@@ -23,11 +23,10 @@ namespace stp::detail {
 /// stop.
 class SolutionKeeper {
  public:
-  /// Paths are audited from `startLoiter`, or from `startState` when that is null, to the goal
-  /// circle they join, against `map` and `airplane`. The referenced objects must outlive the
-  /// keeper.
-  SolutionKeeper(const PlanningProblem& problem, const Loiter* startLoiter, const DubinsState* startState,
-                 const SafetyMap& map, const DubinsAirplaneLimits& airplane,
+  /// Paths are audited from `start` to the goal circle they join, against `map` and `airplane`.
+  /// The referenced objects must outlive the keeper.
+  SolutionKeeper(const PlanningProblem& problem, PlanStart start, const SafetyMap& map,
+                 const DubinsAirplaneLimits& airplane,
                  std::function<void(const FlightPath&, double)> onImprovedSolution,
                  const QueryLimits& limits);
 
@@ -53,8 +52,7 @@ class SolutionKeeper {
 
  private:
   const PlanningProblem& problem_;
-  const Loiter* startLoiter_;
-  const DubinsState* startState_;
+  PlanStart start_;
   const SafetyMap& map_;
   const DubinsAirplaneLimits& airplane_;
   std::function<void(const FlightPath&, double)> onImprovedSolution_;

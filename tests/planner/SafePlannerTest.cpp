@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "stp/grid/SyntheticTerrain.hpp"
@@ -83,7 +84,8 @@ TEST(SafePlanner, FlatGroundPathIsCloseToTheDirectDubinsBound) {
   EXPECT_GE(result.length, bound * (1.0 - 1e-9) - 2.0 * kTwoPi * 66.67 / 16.0);
   EXPECT_LE(result.length, 1.1 * bound);
   EXPECT_TRUE(result.timeToFirstSolution.has_value());
-  EXPECT_GT(result.iterations, 0u);
+  ASSERT_TRUE(result.iterations.has_value());
+  EXPECT_GT(*result.iterations, 0u);
   EXPECT_EQ(result.planner, PlannerKind::kRrtStar);
 }
 
@@ -161,7 +163,12 @@ TEST(SafePlanner, UnsafeStartAndGoalAreStatusesNotExceptions) {
   const PlanResult r = planner.plan(start, wrongRadius);
   EXPECT_EQ(r.status, PlanStatus::kInvalidGoal);
   EXPECT_NE(r.diagnostics.message.find("radius"), std::string::npos);
-  EXPECT_EQ(planner.plan(DubinsState{600.0, 600.0, 900.0, 0.0}, goal).status, PlanStatus::kInvalidStart);
+  EXPECT_FALSE(r.iterations.has_value());  // refused before planning
+  const PlanResult below = planner.plan(DubinsState{600.0, 600.0, 900.0, 0.0}, goal);
+  EXPECT_EQ(below.status, PlanStatus::kInvalidStart);
+  EXPECT_FALSE(below.iterations.has_value());
+  ASSERT_TRUE(std::holds_alternative<DubinsState>(below.start));
+  EXPECT_EQ(std::get<DubinsState>(below.start).z, 900.0);
 }
 
 TEST(SafePlanner, MakeLoiterSaysWhyAndWhereTheNearestValidCentreIs) {
@@ -236,12 +243,21 @@ TEST(SafePlanner, ReplansFromAStatePartWayAlongAPath) {
   const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
   const PlanResult first = planner.plan(start, goal, iterationBudget(600));
   ASSERT_EQ(first.status, PlanStatus::kSolved);
+  ASSERT_TRUE(std::holds_alternative<Loiter>(first.start));
+  EXPECT_EQ(std::get<Loiter>(first.start).centreX, start.centreX);
+  EXPECT_EQ(std::get<Loiter>(first.start).direction, start.direction);
   const DubinsState midway = first.path.stateAt(first.length / 3.0);
   const Loiter newGoal = planner.makeLoiter(600.0, 2400.0, LoiterDirection::kCounterClockwise);
   const PlanResult second = planner.plan(midway, newGoal, iterationBudget(600));
   ASSERT_EQ(second.status, PlanStatus::kSolved) << second.diagnostics.message;
   EXPECT_NEAR(second.path.startState().x, midway.x, 1e-9);
   EXPECT_NEAR(second.path.startState().y, midway.y, 1e-9);
+  ASSERT_TRUE(std::holds_alternative<DubinsState>(second.start));
+  const DubinsState& from = std::get<DubinsState>(second.start);
+  EXPECT_EQ(from.x, midway.x);
+  EXPECT_EQ(from.y, midway.y);
+  EXPECT_EQ(from.z, midway.z);
+  EXPECT_EQ(from.heading, midway.heading);
   EXPECT_TRUE(auditFlightPath(second.path, midway, second.goal, planner.map(), kLimits, 0.5).passed);
 }
 
@@ -295,7 +311,7 @@ TEST(SafePlanner, FirstPathFollowsTheValleyCorridorWithoutATree) {
   const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
   const PlanResult result = planner.plan(start, goal, iterationBudget(6000, 60.0));
   ASSERT_EQ(result.status, PlanStatus::kSolved) << result.diagnostics.message;
-  EXPECT_EQ(result.iterations, 0u);
+  EXPECT_EQ(result.iterations, std::optional<std::size_t>(0));  // counted: no tree was needed
   EXPECT_EQ(result.diagnostics.treeStates, 0u);
   EXPECT_TRUE(auditFlightPath(result.path, start, result.goal, *map, kLimits, 0.5).passed);
   expectInTheLValley(result);
@@ -325,12 +341,12 @@ TEST(SafePlanner, DefaultPlannerRefinesTheRrtConnectPath) {
   PlanCallbacks callbacks;
   callbacks.onImprovedSolution = [&](const FlightPath&, double length) { lengths.push_back(length); };
   const PlanResult refined =
-      star.plan(start, goal, iterationBudget(first.iterations + 3000, 60.0), callbacks);
+      star.plan(start, goal, iterationBudget(first.iterations.value() + 3000, 60.0), callbacks);
   ASSERT_EQ(refined.status, PlanStatus::kSolved) << refined.diagnostics.message;
   ASSERT_GE(lengths.size(), firstLengths.size());
   for (std::size_t i = 0; i < firstLengths.size(); ++i) EXPECT_EQ(lengths[i], firstLengths[i]) << i;
   EXPECT_LE(refined.length, first.length);
-  EXPECT_EQ(refined.iterations, first.iterations + 3000);
+  EXPECT_EQ(refined.iterations, *first.iterations + 3000);
   EXPECT_TRUE(auditFlightPath(refined.path, start, refined.goal, *map, kLimits, 0.5).passed);
 }
 

@@ -82,7 +82,7 @@ struct HandedOut {
 TEST(SolutionKeeper, HandsOutEachShorterAuditedPathOnce) {
   const FlatQuery q;
   HandedOut out;
-  detail::SolutionKeeper keeper(q.problem, &q.start, nullptr, *q.map, kLimits, out.callback(), q.limits);
+  detail::SolutionKeeper keeper(q.problem, q.start, *q.map, kLimits, out.callback(), q.limits);
   ASSERT_TRUE(keeper.offer(q.direct()));
   ASSERT_EQ(out.lengths.size(), 1u);
   EXPECT_NEAR(out.lengths[0], q.directLength(), 1e-9);
@@ -110,7 +110,7 @@ TEST(SolutionKeeper, HandsOutEachShorterAuditedPathOnce) {
 TEST(SolutionKeeper, ShortenedHandOutCutsADetourWhereTheDirectMotionIsCertified) {
   const FlatQuery q;
   HandedOut out;
-  detail::SolutionKeeper keeper(q.problem, &q.start, nullptr, *q.map, kLimits, out.callback(), q.limits);
+  detail::SolutionKeeper keeper(q.problem, q.start, *q.map, kLimits, out.callback(), q.limits);
   og::PathGeometric detour =
       q.through({q.startState(), {2800.0, 400.0, q.start.altitude, 0.0}, q.goalState()});
   ASSERT_TRUE(keeper.offerShortened(detour));
@@ -124,7 +124,7 @@ TEST(SolutionKeeper, ShortenedHandOutCutsADetourWhereTheDirectMotionIsCertified)
 TEST(SolutionKeeper, APathTheAuditRefusesEndsTheQueryWithNoPath) {
   const FlatQuery q;
   HandedOut out;
-  detail::SolutionKeeper keeper(q.problem, &q.start, nullptr, *q.map, kLimits, out.callback(), q.limits);
+  detail::SolutionKeeper keeper(q.problem, q.start, *q.map, kLimits, out.callback(), q.limits);
   ASSERT_TRUE(keeper.offer(q.direct()));
   // Half way to the goal circle: shorter, so audited, and it does not end on the circle.
   ompl::base::ScopedState<DubinsAirplaneStateSpace> a(q.problem.space), z(q.problem.space);

@@ -45,7 +45,7 @@ std::uint64_t hashResult(const PlanResult& r, std::uint64_t h) {
   };
   mix(static_cast<double>(r.status));
   mix(r.length);
-  mix(static_cast<double>(r.iterations));
+  mix(r.iterations ? static_cast<double>(*r.iterations) : -1.0);
   mix(static_cast<double>(r.improvements));
   for (const DubinsSegment& s : r.path.segments()) {
     for (const double v :

@@ -3,7 +3,9 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <variant>
 
+#include "stp/dubins/DubinsState.hpp"
 #include "stp/path/FlightPath.hpp"
 #include "stp/planner/Loiter.hpp"
 #include "stp/planner/PathAudit.hpp"
@@ -51,18 +53,25 @@ struct PlanDiagnostics {
   bool directClimbWithinLimit = true;
 };
 
+/// Where a query starts: the start loiter of SafePlanner::plan(Loiter, ...), or the state of
+/// plan(DubinsState, ...).
+using PlanStart = std::variant<Loiter, DubinsState>;
+
 /// The outcome of SafePlanner::plan.
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoSolutionWithinBudget;
   /// From the point where the aircraft leaves the start circle to where it joins the goal circle;
   /// empty unless solved. The aircraft then keeps circling `goal`.
   FlightPath path;
-  Loiter start;         ///< the start loiter (for a start state: a zero-radius placeholder)
-  Loiter goal;          ///< the goal loiter, in the direction the path joins it
-  double length = 0.0;  ///< path.length() [m]
-  std::optional<double> timeToFirstSolution;    ///< [s] from the start of plan()
-  double planningTime = 0.0;                    ///< [s] spent in plan()
-  std::size_t iterations = 0;                   ///< planner iterations (RRT*-family), 0 when unknown
+  PlanStart start;                            ///< the query's start loiter or state
+  Loiter goal;                                ///< the goal loiter, in the direction the path joins it
+  double length = 0.0;                        ///< path.length() [m]
+  std::optional<double> timeToFirstSolution;  ///< [s] from the start of plan()
+  double planningTime = 0.0;                  ///< [s] spent in plan()
+  /// Planner iterations spent: the loops of the tree planner that found the first path, then
+  /// RRT*'s; 0 when the first path needed no tree (a direct or corridor path). nullopt when the
+  /// query was refused before planning (kInvalidStart, kInvalidGoal).
+  std::optional<std::size_t> iterations;
   std::size_t improvements = 0;                 ///< times a shorter safe path was found
   PlannerKind planner = PlannerKind::kRrtStar;  ///< the planner that ran
   AuditReport audit;                            ///< the independent audit of `path` (solved runs)
