@@ -98,6 +98,10 @@ target_link_libraries(stp_ompl PUBLIC stp_core ompl::ompl)
 
 stp_add_component(planner
   src/planner/SafePlanner.cpp
+  src/planner/PlanningProblem.cpp
+  src/planner/SolutionKeeper.cpp
+  src/planner/PlanningPhases.cpp
+  src/planner/PlanOutcome.cpp
   src/planner/BandCorridor.cpp
 )
 target_link_libraries(stp_planner PUBLIC stp_core PRIVATE stp_ompl)

@@ -56,7 +56,7 @@ const stp::DubinsAirplaneLimits kLimits{66.67, 8.6 * kDeg, 8.6 * kDeg};
 struct Settings {
   int runs = 20;
   double budget = 5.0;
-  stp::PlannerOptions options;  // planner name and seed are set per experiment and run
+  stp::PlannerOptions options;  // planner and seed are set per experiment and run
   std::string csv = "planner_benchmark.csv";
   std::string log = "planner_benchmark.log";
 };
@@ -68,10 +68,10 @@ struct Run {
   std::string experiment;
   int seed = 0;
   bool solved = false;
-  double time = 0.0;            // [s] spent
-  double firstSolution = -1.0;  // [s], -1 when none
-  double length = 0.0;          // [m] at the end of the budget
-  std::size_t iterations = 0;
+  double time = 0.0;                                     // [s] spent
+  double firstSolution = -1.0;                           // [s], -1 when none
+  double length = 0.0;                                   // [m] at the end of the budget
+  std::optional<std::size_t> iterations = std::nullopt;  // none when the query was refused before planning
   std::size_t treeStates = 0;
   bool audited = false;
 };
@@ -105,8 +105,11 @@ void report(benchmark::State& state, const std::vector<Run>& runs) {
   state.counters["length_m_min"] = lengths.empty() ? 0.0 : *std::min_element(lengths.begin(), lengths.end());
 }
 
+/// A count as a CSV or OMPL log field: empty when there is none.
+std::string field(const std::optional<std::size_t>& count) { return count ? std::to_string(*count) : ""; }
+
 /// The paper's method through the facade: circle start and goal.
-void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, const std::string& planner) {
+void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, stp::PlannerKind planner) {
   std::vector<Run> runs;
   int seed = 0;
   for (auto _ : state) {
@@ -119,7 +122,7 @@ void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, const std:
     budget.seconds = gSettings.budget;
     const stp::PlanResult result = safe.plan(scenario->start, scenario->goal, budget);
     state.SetIterationTime(result.planningTime);
-    Run run{scenario->name, "circle_" + planner, seed};
+    Run run{scenario->name, std::string("circle_") + stp::toString(planner), seed};
     run.solved = result.solved();
     run.time = result.planningTime;
     run.firstSolution = result.timeToFirstSolution.value_or(-1.0);
@@ -268,7 +271,7 @@ void writeCsv() {
   out << "dem,experiment,seed,solved,time_s,first_solution_s,length_m,iterations,tree_states,audit_passed\n";
   for (const Run& r : gRuns) {
     out << r.dem << ',' << r.experiment << ',' << r.seed << ',' << r.solved << ',' << r.time << ','
-        << r.firstSolution << ',' << r.length << ',' << r.iterations << ',' << r.treeStates << ','
+        << r.firstSolution << ',' << r.length << ',' << field(r.iterations) << ',' << r.treeStates << ','
         << r.audited << '\n';
   }
 }
@@ -316,7 +319,7 @@ void writeOmplLog() {
         } else {
           out << "; ; ";
         }
-        out << r.iterations << "; ";
+        out << field(r.iterations) << "; ";
         if (r.solved) out << (r.audited || r.experiment.rfind("pose", 0) == 0 ? 1 : 0);
         out << "; \n";
       }
@@ -364,9 +367,9 @@ int main(int argc, char** argv) {
   for (const auto& path : dems) {
     gScenarios.push_back(std::make_unique<Scenario>(stp::bench::makePaperScenario(path)));
     const Scenario* s = gScenarios.back().get();
-    for (const std::string& planner : stp::SafePlanner::availablePlanners()) {
-      benchmark::RegisterBenchmark(("BM_CircleGoal/" + s->name + "/" + planner).c_str(), BM_CircleGoal, s,
-                                   planner)
+    for (const stp::PlannerKind planner : stp::kPlannerKinds) {
+      benchmark::RegisterBenchmark(("BM_CircleGoal/" + s->name + "/" + stp::toString(planner)).c_str(),
+                                   BM_CircleGoal, s, planner)
           ->Iterations(gSettings.runs)
           ->UseManualTime()
           ->Unit(benchmark::kSecond);

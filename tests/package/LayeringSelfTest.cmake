@@ -28,7 +28,7 @@ expect_check(core_includes_planner fails ${grid}
 expect_check(core_includes_gdal fails ${grid} "src/grid/Reader.cpp" "#include <gdal_priv.h>")
 expect_check(core_includes_ompl fails ${grid} "include/stp/dubins/Space.hpp" "#include <ompl/base/StateSpace.h>")
 expect_check(io_includes_its_peer_ompl fails ${grid} "src/io/Export.cpp" "#include \"stp/ompl/Goal.hpp\"")
-expect_check(ompl_includes_the_planner fails ${grid} "include/stp/ompl/Goal.hpp" "#include \"stp/planner/Loiter.hpp\"")
+expect_check(ompl_includes_the_planner fails ${grid} "include/stp/ompl/Goal.hpp" "#include \"stp/safety/Loiter.hpp\"")
 expect_check(relative_path_into_another_folder fails ${grid} "src/io/Export.cpp" "#include \"../cli/Json.hpp\"")
 expect_check(private_header_of_a_higher_module fails ${grid} "src/io/Export.cpp" "#include \"planner/Corridor.hpp\"")
 expect_check(unknown_module fails ${grid} "include/stp/gui/Window.hpp" "#include <vector>")

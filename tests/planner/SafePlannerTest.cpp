@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "stp/grid/SyntheticTerrain.hpp"
@@ -83,15 +84,16 @@ TEST(SafePlanner, FlatGroundPathIsCloseToTheDirectDubinsBound) {
   EXPECT_GE(result.length, bound * (1.0 - 1e-9) - 2.0 * kTwoPi * 66.67 / 16.0);
   EXPECT_LE(result.length, 1.1 * bound);
   EXPECT_TRUE(result.timeToFirstSolution.has_value());
-  EXPECT_GT(result.iterations, 0u);
-  EXPECT_EQ(result.planner, "rrtstar");
+  ASSERT_TRUE(result.iterations.has_value());
+  EXPECT_GT(*result.iterations, 0u);
+  EXPECT_EQ(result.planner, PlannerKind::kRrtStar);
 }
 
 TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
   // No direct path through the valley: the trees, and so the seed, decide the path (RRT* from
   // scratch: the default's first path follows the valley's corridor without random numbers).
   const auto map = lValleyMap();
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtstar-unseeded", 42});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtStarUnseeded, 42});
   const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kClockwise);
   const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kClockwise);
   const PlanResult a = planner.plan(start, goal, iterationBudget(2500));
@@ -110,7 +112,7 @@ TEST(SafePlanner, SameSeedAndIterationBudgetGiveTheIdenticalPath) {
     EXPECT_EQ(x.curvature, y.curvature);
     EXPECT_EQ(x.flightPathAngle, y.flightPathAngle);
   }
-  const PlanResult c = SafePlanner(map, kLimits, PlannerOptions{"rrtstar-unseeded", 43})
+  const PlanResult c = SafePlanner(map, kLimits, PlannerOptions{PlannerKind::kRrtStarUnseeded, 43})
                            .plan(start, goal, iterationBudget(2500));
   ASSERT_EQ(c.status, PlanStatus::kSolved);
   EXPECT_NE(a.length, c.length);
@@ -161,7 +163,12 @@ TEST(SafePlanner, UnsafeStartAndGoalAreStatusesNotExceptions) {
   const PlanResult r = planner.plan(start, wrongRadius);
   EXPECT_EQ(r.status, PlanStatus::kInvalidGoal);
   EXPECT_NE(r.diagnostics.message.find("radius"), std::string::npos);
-  EXPECT_EQ(planner.plan(DubinsState{600.0, 600.0, 900.0, 0.0}, goal).status, PlanStatus::kInvalidStart);
+  EXPECT_FALSE(r.iterations.has_value());  // refused before planning
+  const PlanResult below = planner.plan(DubinsState{600.0, 600.0, 900.0, 0.0}, goal);
+  EXPECT_EQ(below.status, PlanStatus::kInvalidStart);
+  EXPECT_FALSE(below.iterations.has_value());
+  ASSERT_TRUE(std::holds_alternative<DubinsState>(below.start));
+  EXPECT_EQ(std::get<DubinsState>(below.start).z, 900.0);
 }
 
 TEST(SafePlanner, MakeLoiterSaysWhyAndWhereTheNearestValidCentreIs) {
@@ -236,12 +243,21 @@ TEST(SafePlanner, ReplansFromAStatePartWayAlongAPath) {
   const Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
   const PlanResult first = planner.plan(start, goal, iterationBudget(600));
   ASSERT_EQ(first.status, PlanStatus::kSolved);
+  ASSERT_TRUE(std::holds_alternative<Loiter>(first.start));
+  EXPECT_EQ(std::get<Loiter>(first.start).centreX, start.centreX);
+  EXPECT_EQ(std::get<Loiter>(first.start).direction, start.direction);
   const DubinsState midway = first.path.stateAt(first.length / 3.0);
   const Loiter newGoal = planner.makeLoiter(600.0, 2400.0, LoiterDirection::kCounterClockwise);
   const PlanResult second = planner.plan(midway, newGoal, iterationBudget(600));
   ASSERT_EQ(second.status, PlanStatus::kSolved) << second.diagnostics.message;
   EXPECT_NEAR(second.path.startState().x, midway.x, 1e-9);
   EXPECT_NEAR(second.path.startState().y, midway.y, 1e-9);
+  ASSERT_TRUE(std::holds_alternative<DubinsState>(second.start));
+  const DubinsState& from = std::get<DubinsState>(second.start);
+  EXPECT_EQ(from.x, midway.x);
+  EXPECT_EQ(from.y, midway.y);
+  EXPECT_EQ(from.z, midway.z);
+  EXPECT_EQ(from.heading, midway.heading);
   EXPECT_TRUE(auditFlightPath(second.path, midway, second.goal, planner.map(), kLimits, 0.5).passed);
 }
 
@@ -264,13 +280,14 @@ TEST(SafePlanner, ReplansFromTheCurrentLoiterWhileCircling) {
 /// repeats itself bit for bit for the same seed and iteration budget.
 TEST(SafePlanner, EveryPlannerSolvesTheValleyAndRepeatsItself) {
   const auto map = lValleyMap();
-  for (const std::string& name : SafePlanner::availablePlanners()) {
-    const SafePlanner planner(map, kLimits, PlannerOptions{name, 5});
+  for (const PlannerKind kind : kPlannerKinds) {
+    const char* name = toString(kind);
+    const SafePlanner planner(map, kLimits, PlannerOptions{kind, 5});
     const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
     const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
     const PlanResult a = planner.plan(start, goal, iterationBudget(6000, 60.0));
     ASSERT_EQ(a.status, PlanStatus::kSolved) << name << ": " << a.diagnostics.message;
-    EXPECT_EQ(a.planner, name);
+    EXPECT_EQ(a.planner, kind);
     EXPECT_TRUE(auditFlightPath(a.path, start, a.goal, *map, kLimits, 0.5).passed) << name;
     EXPECT_GT(a.length, 5000.0) << name;
     const PlanResult b = planner.plan(start, goal, iterationBudget(6000, 60.0));
@@ -289,25 +306,25 @@ TEST(SafePlanner, EveryPlannerSolvesTheValleyAndRepeatsItself) {
 /// along it: no tree is grown, no random number is drawn, and the path stays in the valley.
 TEST(SafePlanner, FirstPathFollowsTheValleyCorridorWithoutATree) {
   const auto map = lValleyMap();
-  const SafePlanner planner(map, kLimits, PlannerOptions{"rrtconnect", 3});
+  const SafePlanner planner(map, kLimits, PlannerOptions{PlannerKind::kRrtConnect, 3});
   const Loiter start = planner.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
   const Loiter goal = planner.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
   const PlanResult result = planner.plan(start, goal, iterationBudget(6000, 60.0));
   ASSERT_EQ(result.status, PlanStatus::kSolved) << result.diagnostics.message;
-  EXPECT_EQ(result.iterations, 0u);
+  EXPECT_EQ(result.iterations, std::optional<std::size_t>(0));  // counted: no tree was needed
   EXPECT_EQ(result.diagnostics.treeStates, 0u);
   EXPECT_TRUE(auditFlightPath(result.path, start, result.goal, *map, kLimits, 0.5).passed);
   expectInTheLValley(result);
   // Another seed, the same corridor walk: the same path.
-  const SafePlanner other(map, kLimits, PlannerOptions{"rrtconnect", 4});
+  const SafePlanner other(map, kLimits, PlannerOptions{PlannerKind::kRrtConnect, 4});
   EXPECT_EQ(other.plan(start, goal, iterationBudget(6000, 60.0)).length, result.length);
 }
 
-/// The default planner's first paths are those of "rrtconnect" (same seed), and RRT* only shortens them.
+/// The default planner's first paths are those of kRrtConnect (same seed), and RRT* only shortens them.
 TEST(SafePlanner, DefaultPlannerRefinesTheRrtConnectPath) {
   const auto map = lValleyMap();
-  const SafePlanner connect(map, kLimits, PlannerOptions{"rrtconnect", 9});
-  const SafePlanner star(map, kLimits, PlannerOptions{"rrtstar", 9});
+  const SafePlanner connect(map, kLimits, PlannerOptions{PlannerKind::kRrtConnect, 9});
+  const SafePlanner star(map, kLimits, PlannerOptions{PlannerKind::kRrtStar, 9});
   const Loiter start = connect.makeLoiter(500.0, 3400.0, LoiterDirection::kCounterClockwise);
   const Loiter goal = connect.makeLoiter(3400.0, 500.0, LoiterDirection::kCounterClockwise);
   // RRT-Connect's path and its locally shortened copy (smoothStates) are the first two handed out.
@@ -324,12 +341,12 @@ TEST(SafePlanner, DefaultPlannerRefinesTheRrtConnectPath) {
   PlanCallbacks callbacks;
   callbacks.onImprovedSolution = [&](const FlightPath&, double length) { lengths.push_back(length); };
   const PlanResult refined =
-      star.plan(start, goal, iterationBudget(first.iterations + 3000, 60.0), callbacks);
+      star.plan(start, goal, iterationBudget(first.iterations.value() + 3000, 60.0), callbacks);
   ASSERT_EQ(refined.status, PlanStatus::kSolved) << refined.diagnostics.message;
   ASSERT_GE(lengths.size(), firstLengths.size());
   for (std::size_t i = 0; i < firstLengths.size(); ++i) EXPECT_EQ(lengths[i], firstLengths[i]) << i;
   EXPECT_LE(refined.length, first.length);
-  EXPECT_EQ(refined.iterations, first.iterations + 3000);
+  EXPECT_EQ(refined.iterations, *first.iterations + 3000);
   EXPECT_TRUE(auditFlightPath(refined.path, start, refined.goal, *map, kLimits, 0.5).passed);
 }
 
@@ -373,7 +390,8 @@ TEST(SafePlanner, LoiterCircleOutsideTheInterpolatedBandIsAnInvalidGoal) {
 
 TEST(SafePlanner, RejectsBadConfiguration) {
   EXPECT_THROW(SafePlanner(nullptr, kLimits), InvalidArgumentError);
-  EXPECT_THROW(SafePlanner(flatMap(), kLimits, PlannerOptions{"prmstar"}), InvalidArgumentError);
+  EXPECT_THROW(SafePlanner(flatMap(), kLimits, PlannerOptions{static_cast<PlannerKind>(4)}),
+               InvalidArgumentError);
   DubinsAirplaneLimits wide = kLimits;
   wide.turnRadius = 100.0;  // larger than the 66.67 m loiter circles
   EXPECT_THROW(SafePlanner(flatMap(), wide), InvalidArgumentError);
@@ -382,6 +400,21 @@ TEST(SafePlanner, RejectsBadConfiguration) {
   PlanBudget none;
   none.seconds = 0.0;
   EXPECT_THROW((void)planner.plan(start, start, none), InvalidArgumentError);
+}
+
+/// The names are what `stp plan --planner` and scripts pass: each kind has exactly one, and
+/// nothing near a name (case, spaces, a prefix) is taken for it.
+TEST(PlannerKind, EveryKindIsFoundByItsNameAndNoOtherTextIsAName) {
+  const std::vector<std::string> names = SafePlanner::availablePlanners();
+  EXPECT_EQ(names, (std::vector<std::string>{"rrtstar", "rrtstar-unseeded", "rrtconnect", "rrt"}));
+  ASSERT_EQ(names.size(), kPlannerKinds.size());
+  for (std::size_t i = 0; i < kPlannerKinds.size(); ++i) {
+    EXPECT_EQ(names[i], toString(kPlannerKinds[i]));
+    EXPECT_EQ(plannerKindFromName(names[i]), kPlannerKinds[i]) << names[i];
+  }
+  for (const char* text : {"", "prmstar", "RRTSTAR", "rrtstar ", " rrt", "rrt*", "rrtstar-", "rrtconnect2"})
+    EXPECT_FALSE(plannerKindFromName(text).has_value()) << "'" << text << "'";
+  EXPECT_EQ(PlannerOptions{}.planner, PlannerKind::kRrtStar);
 }
 
 }  // namespace
