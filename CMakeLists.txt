@@ -25,6 +25,8 @@ include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL REQUIRED)
+# Header-only, used inside src/ only: the installed package does not need it.
+find_package(nlohmann_json 3 REQUIRED)
 include(StpOmpl)
 
 if(STP_BUILD_FUZZERS)
@@ -82,7 +84,7 @@ target_include_directories(safe_terrain_planner PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(safe_terrain_planner
   PUBLIC Eigen3::Eigen ompl::ompl
-  PRIVATE GDAL::GDAL $<BUILD_INTERFACE:stp_warnings>)
+  PRIVATE GDAL::GDAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:stp_warnings>)
 
 if(STP_BUILD_CLI)
   add_executable(stp
@@ -93,7 +95,7 @@ if(STP_BUILD_CLI)
     src/cli/PlanCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
-  target_link_libraries(stp PRIVATE safe_terrain_planner stp_warnings)
+  target_link_libraries(stp PRIVATE safe_terrain_planner nlohmann_json::nlohmann_json stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

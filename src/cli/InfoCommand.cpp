@@ -2,7 +2,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "../util/JsonWriter.hpp"
+#include "../util/Json.hpp"
 #include "Commands.hpp"
 #include "stp/io/GeoTiff.hpp"
 
@@ -19,27 +19,21 @@ int runInfo(const ParsedArgs& args) {
   const CrsDescription crs = describeCrs(g.crsWkt());
 
   if (args.has("json")) {
-    util::JsonWriter json;
-    json.beginObject();
-    json.key("file").value(path);
-    json.key("cols").value(static_cast<long long>(g.cols()));
-    json.key("rows").value(static_cast<long long>(g.rows()));
-    json.key("cell_size_m").value(g.cellSize());
-    json.key("crs").value(crs.name);
-    json.key("crs_authority").value(crs.authority);
-    json.key("extent").beginObject();
-    json.key("min_x").value(b.minX).key("min_y").value(b.minY).key("max_x").value(b.maxX).key("max_y").value(
-        b.maxY);
-    json.endObject();
-    json.key("valid_cells").value(s.validCells);
-    json.key("nodata_cells").value(s.nodataCells);
-    json.key("nodata_share").value(s.nodataShare());
+    util::Json json{{"file", path},
+                    {"cols", g.cols()},
+                    {"rows", g.rows()},
+                    {"cell_size_m", g.cellSize()},
+                    {"crs", crs.name},
+                    {"crs_authority", crs.authority},
+                    {"extent", {{"min_x", b.minX}, {"min_y", b.minY}, {"max_x", b.maxX}, {"max_y", b.maxY}}},
+                    {"valid_cells", s.validCells},
+                    {"nodata_cells", s.nodataCells},
+                    {"nodata_share", s.nodataShare()}};
     if (s.validCells > 0) {
-      json.key("min_height_m").value(s.minHeight);
-      json.key("max_height_m").value(s.maxHeight);
+      json["min_height_m"] = s.minHeight;
+      json["max_height_m"] = s.maxHeight;
     }
-    json.endObject();
-    std::cout << json.str() << "\n";
+    std::cout << util::jsonText(json);
     return kExitOk;
   }
 

@@ -9,7 +9,7 @@
 
 #include "../io/PngWriter.hpp"
 #include "../render/MissionPictures.hpp"
-#include "../util/JsonWriter.hpp"
+#include "../util/Json.hpp"
 #include "Commands.hpp"
 #include "ProgressBar.hpp"
 #include "stp/Heading.hpp"
@@ -87,12 +87,12 @@ Clearance clearanceAlong(const FlightPath& path, const ElevationGrid& dem) {
   return c;
 }
 
-void writeLoiter(util::JsonWriter& json, const char* name, const Loiter& loiter) {
-  json.key(name).beginObject();
-  json.key("x").value(loiter.centreX).key("y").value(loiter.centreY);
-  json.key("altitude").value(loiter.altitude).key("radius").value(loiter.radius);
-  json.key("direction").value(toString(loiter.direction));
-  json.endObject();
+util::Json loiterJson(const Loiter& loiter) {
+  return {{"x", loiter.centreX},
+          {"y", loiter.centreY},
+          {"altitude", loiter.altitude},
+          {"radius", loiter.radius},
+          {"direction", toString(loiter.direction)}};
 }
 
 /// Everything one run knows, for the JSON summary (stdout with --json, summary.json with --out).
@@ -110,56 +110,52 @@ struct RunFacts {
 
 std::string jsonSummary(const RunFacts& f) {
   const PlanResult& result = *f.result;
-  util::JsonWriter json;
-  json.beginObject();
-  json.key("status").value(toString(result.status));
-  json.key("message").value(result.diagnostics.message);
-  json.key("planner").value(result.planner);
-  json.key("dem").value(f.dem);
-  writeLoiter(json, "start", *f.start);
-  writeLoiter(json, "goal", result.goal);
-  json.key("length_m").value(result.length);
-  json.key("time_to_first_solution_s").value(result.timeToFirstSolution.value_or(std::nan("")));
-  json.key("planning_time_s").value(result.planningTime);
-  json.key("iterations").value(result.iterations);
+  util::Json json{{"status", toString(result.status)}, {"message", result.diagnostics.message},
+                  {"planner", result.planner},         {"dem", f.dem},
+                  {"start", loiterJson(*f.start)},     {"goal", loiterJson(result.goal)},
+                  {"length_m", result.length}};
+  json["time_to_first_solution_s"] =
+      result.timeToFirstSolution ? util::Json(*result.timeToFirstSolution) : util::Json(nullptr);
+  json["planning_time_s"] = result.planningTime;
+  json["iterations"] = result.iterations;
   if (result.solved()) {
-    json.key("min_margin_to_min_surface_m").value(result.audit.minLowerMargin);
-    json.key("min_margin_to_max_surface_m").value(result.audit.minUpperMargin);
+    json["min_margin_to_min_surface_m"] = result.audit.minLowerMargin;
+    json["min_margin_to_max_surface_m"] = result.audit.minUpperMargin;
   }
   if (f.clearance) {
-    json.key("min_height_above_terrain_m").value(f.clearance->min);
-    json.key("max_height_above_terrain_m").value(f.clearance->max);
+    json["min_height_above_terrain_m"] = f.clearance->min;
+    json["max_height_above_terrain_m"] = f.clearance->max;
   }
   if (f.transform != nullptr) {
-    json.key("horizontal_crs").value(f.transform->demCrsName());
-    json.key("dem_vertical_datum")
-        .value(f.transform->demVerticalDatum().empty() ? "not declared" : f.transform->demVerticalDatum());
-    json.key("export_height_reference").value(toString(f.transform->target()));
-    json.key("export_height_datum").value(f.transform->heightLabel());
+    json["horizontal_crs"] = f.transform->demCrsName();
+    json["dem_vertical_datum"] =
+        f.transform->demVerticalDatum().empty() ? "not declared" : f.transform->demVerticalDatum();
+    json["export_height_reference"] = toString(f.transform->target());
+    json["export_height_datum"] = f.transform->heightLabel();
     const GeodeticPoint p = f.transform->toWgs84(f.start->centreX, f.start->centreY, f.start->altitude);
     if (const auto n = GeodeticTransform::egm96Undulation(p.longitude, p.latitude))
-      json.key("egm96_undulation_at_start_m").value(*n);
+      json["egm96_undulation_at_start_m"] = *n;
   }
   if (!f.outDir.empty()) {
-    json.key("out").value(f.outDir);
-    json.key("csv_step_m").value(f.step);
-    json.key("waypoint_tolerance_m").value(f.tolerance);
+    json["out"] = f.outDir;
+    json["csv_step_m"] = f.step;
+    json["waypoint_tolerance_m"] = f.tolerance;
     if (f.waypoints) {
-      json.key("mission_items").value(f.waypoints->waypoints.size() + 1);  // + the goal loiter
-      json.key("mission_max_deviation_m").value(f.waypoints->maxDeviation);
-      json.key("mission_min_margin_to_min_surface_m").value(f.waypoints->minLowerMargin);
-      json.key("mission_min_margin_to_max_surface_m").value(f.waypoints->minUpperMargin);
+      json["mission_items"] = f.waypoints->waypoints.size() + 1;  // + the goal loiter
+      json["mission_max_deviation_m"] = f.waypoints->maxDeviation;
+      json["mission_min_margin_to_min_surface_m"] = f.waypoints->minLowerMargin;
+      json["mission_min_margin_to_max_surface_m"] = f.waypoints->minUpperMargin;
     }
-    json.key("files").beginArray();
+    util::Json files = util::Json::array();
     if (result.solved()) {
       for (const char* name : {"path.csv", "path.geojson", "path.kml", "mission.plan", "mission.waypoints",
                                "map.png", "profile.png"})
-        json.value(name);
+        files.push_back(name);
     }
-    json.value("summary.json").endArray();
+    files.push_back("summary.json");
+    json["files"] = std::move(files);
   }
-  json.endObject();
-  return json.str() + "\n";
+  return util::jsonText(json);
 }
 
 int runPlan(const ParsedArgs& args) {

@@ -1,6 +1,9 @@
 // QGroundControl plan and MAVLink waypoint list writers (MissionExport.hpp).
 
-#include "../util/JsonWriter.hpp"
+#include <array>
+#include <cmath>
+
+#include "../util/Json.hpp"
 #include "ExportDetail.hpp"
 #include "stp/Error.hpp"
 #include "stp/export/MissionExport.hpp"
@@ -40,66 +43,55 @@ std::vector<MissionItem> missionItems(const MissionDescription& mission, const G
 }  // namespace
 
 std::string qgcPlan(const MissionDescription& mission, const GeodeticTransform& transform) {
+  using util::Json;
+  using util::significantDigits;
   const std::vector<MissionItem> items = missionItems(mission, transform);
   const GeodeticPoint home =
       transform.toWgs84(mission.start.centreX, mission.start.centreY, mission.homeHeight);
-  util::JsonWriter json;
-  json.beginObject();
-  json.key("fileType").value("Plan");
-  json.key("version").value(1);
-  json.key("groundStation").value("QGroundControl");
-  json.key("geoFence").beginObject();
-  json.key("circles").beginArray().endArray();
-  json.key("polygons").beginArray().endArray();
-  json.key("version").value(2);
-  json.endObject();
-  json.key("rallyPoints")
-      .beginObject()
-      .key("points")
-      .beginArray()
-      .endArray()
-      .key("version")
-      .value(2)
-      .endObject();
-  json.key("mission").beginObject();
-  json.key("version").value(2);
-  json.key("firmwareType").value(kMavAutopilotPx4);
-  json.key("vehicleType").value(kMavTypeFixedWing);
-  json.key("cruiseSpeed").value(mission.cruiseSpeed);
-  json.key("hoverSpeed").value(5.0);
-  json.key("globalPlanAltitudeMode").value(kQgcAltitudeModeAbsolute);
-  json.key("plannedHomePosition").beginArray().value(home.latitude, 12).value(home.longitude, 13);
-  json.value(std::round(home.height * 1e3) / 1e3, 10).endArray();
-  json.key("items").beginArray();
+  // QGC's order: [latitude, longitude, altitude]; 1e-9 deg is 0.1 mm, altitudes to the millimetre.
+  const auto position = [](const GeodeticPoint& p, double altitude) {
+    return std::array<double, 3>{significantDigits(p.latitude, 12), significantDigits(p.longitude, 13),
+                                 significantDigits(altitude, 10)};
+  };
+  Json missionItems = Json::array();
   int jumpId = 1;
   for (const MissionItem& item : items) {
     const double altitude = std::round(item.position.height * 1e3) / 1e3;
-    json.beginObject();
-    json.key("type").value("SimpleItem");
-    json.key("command").value(item.command);
-    json.key("frame").value(kMavFrameGlobal);
-    json.key("params").beginArray().value(item.param1).value(item.param2).value(item.param3);
-    json.value(std::nan(""));  // yaw: unchanged (null)
-    json.value(item.position.latitude, 12).value(item.position.longitude, 13).value(altitude, 10).endArray();
-    json.key("Altitude").value(altitude, 10);
-    json.key("AltitudeMode").value(kQgcAltitudeModeAbsolute);
-    json.key("AMSLAltAboveTerrain").value(std::nan(""));
-    json.key("autoContinue").value(true);
-    json.key("doJumpId").value(jumpId++);
-    json.endObject();
+    const auto [latitude, longitude, height] = position(item.position, altitude);
+    missionItems.push_back(
+        Json{{"type", "SimpleItem"},
+             {"command", item.command},
+             {"frame", kMavFrameGlobal},
+             // yaw (the fourth) null: unchanged
+             {"params", {item.param1, item.param2, item.param3, nullptr, latitude, longitude, height}},
+             {"Altitude", height},
+             {"AltitudeMode", kQgcAltitudeModeAbsolute},
+             {"AMSLAltAboveTerrain", nullptr},
+             {"autoContinue", true},
+             {"doJumpId", jumpId++}});
   }
-  json.endArray();
-  json.endObject();
-  // Not part of QGC's schema (QGC ignores unknown keys): what the altitudes are.
-  json.key("stp").beginObject();
-  json.key("height_reference").value(toString(transform.target()));
-  json.key("height_datum").value(transform.heightLabel());
-  json.key("horizontal_source_crs").value(transform.demCrsName());
-  json.key("waypoint_tolerance_m").value(mission.waypointTolerance);
-  json.key("source").value(mission.source);
-  json.endObject();
-  json.endObject();
-  return json.str() + "\n";
+  const Json plan{{"fileType", "Plan"},
+                  {"version", 1},
+                  {"groundStation", "QGroundControl"},
+                  {"geoFence", {{"circles", Json::array()}, {"polygons", Json::array()}, {"version", 2}}},
+                  {"rallyPoints", {{"points", Json::array()}, {"version", 2}}},
+                  {"mission",
+                   {{"version", 2},
+                    {"firmwareType", kMavAutopilotPx4},
+                    {"vehicleType", kMavTypeFixedWing},
+                    {"cruiseSpeed", mission.cruiseSpeed},
+                    {"hoverSpeed", 5.0},
+                    {"globalPlanAltitudeMode", kQgcAltitudeModeAbsolute},
+                    {"plannedHomePosition", position(home, std::round(home.height * 1e3) / 1e3)},
+                    {"items", std::move(missionItems)}}},
+                  // Not part of QGC's schema (QGC ignores unknown keys): what the altitudes are.
+                  {"stp",
+                   {{"height_reference", toString(transform.target())},
+                    {"height_datum", transform.heightLabel()},
+                    {"horizontal_source_crs", transform.demCrsName()},
+                    {"waypoint_tolerance_m", mission.waypointTolerance},
+                    {"source", mission.source}}}};
+  return util::jsonText(plan);
 }
 
 std::string mavlinkWaypointList(const MissionDescription& mission, const GeodeticTransform& transform) {

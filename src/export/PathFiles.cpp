@@ -4,7 +4,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "../util/JsonWriter.hpp"
+#include "../util/Json.hpp"
 #include "ExportDetail.hpp"
 #include "stp/Error.hpp"
 #include "stp/export/MissionExport.hpp"
@@ -15,22 +15,32 @@ namespace {
 using detail::degrees;
 using detail::format;
 
-void writeLonLatHeight(util::JsonWriter& json, const GeodeticPoint& p) {
-  // 1e-9 deg is 0.1 mm; heights to 0.1 mm.
-  json.beginArray().value(p.longitude, 13).value(p.latitude, 12).value(std::round(p.height * 1e4) / 1e4, 10);
-  json.endArray();
+using util::Json;
+using util::significantDigits;
+
+/// [longitude, latitude, height] (RFC 7946's order): 1e-9 deg is 0.1 mm; heights to 0.1 mm.
+Json lonLatHeight(const GeodeticPoint& p) {
+  return Json::array({significantDigits(p.longitude, 13), significantDigits(p.latitude, 12),
+                      significantDigits(std::round(p.height * 1e4) / 1e4, 10)});
 }
 
-void writeCommonProperties(util::JsonWriter& json, const MissionDescription& mission,
-                           const GeodeticTransform& transform) {
-  json.key("horizontal_source_crs").value(transform.demCrsName());
-  json.key("height_reference").value(toString(transform.target()));
-  json.key("height_datum").value(transform.heightLabel());
-  json.key("dem_vertical_datum")
-      .value(transform.demVerticalDatum().empty() ? "not declared" : transform.demVerticalDatum());
-  json.key("min_clearance_m").value(mission.minClearance, 12);
-  json.key("max_clearance_m").value(mission.maxClearance, 12);
-  json.key("source").value(mission.source);
+/// The labels every feature carries, added to `properties`.
+void addCommonProperties(Json& properties, const MissionDescription& mission,
+                         const GeodeticTransform& transform) {
+  properties["horizontal_source_crs"] = transform.demCrsName();
+  properties["height_reference"] = toString(transform.target());
+  properties["height_datum"] = transform.heightLabel();
+  properties["dem_vertical_datum"] =
+      transform.demVerticalDatum().empty() ? "not declared" : transform.demVerticalDatum();
+  properties["min_clearance_m"] = significantDigits(mission.minClearance, 12);
+  properties["max_clearance_m"] = significantDigits(mission.maxClearance, 12);
+  properties["source"] = mission.source;
+}
+
+Json lineString(const std::vector<DubinsState>& states, const GeodeticTransform& transform) {
+  Json coordinates = Json::array();
+  for (const DubinsState& s : states) coordinates.push_back(lonLatHeight(transform.toWgs84(s.x, s.y, s.z)));
+  return Json{{"type", "LineString"}, {"coordinates", std::move(coordinates)}};
 }
 
 std::string kmlEscape(const std::string& text) {
@@ -85,45 +95,35 @@ std::string pathCsv(const FlightPath& path, double step) {
 
 std::string pathGeoJson(const MissionDescription& mission, const GeodeticTransform& transform, double step) {
   const std::vector<PathSample> samples = samplePath(mission.path, step);
-  util::JsonWriter json;
-  json.beginObject();
-  json.key("type").value("FeatureCollection");
-  json.key("features").beginArray();
+  Json features = Json::array();
 
-  json.beginObject().key("type").value("Feature");
-  json.key("properties").beginObject();
-  json.key("name").value("path");
-  json.key("length_m").value(mission.path.length(), 12);
-  json.key("sample_step_m").value(step, 12);
-  json.key("turn_radius_m").value(mission.limits.turnRadius, 12);
-  json.key("max_climb_deg").value(degrees(mission.limits.maxClimbAngle), 12);
-  json.key("max_descent_deg").value(degrees(mission.limits.maxDescentAngle), 12);
-  writeCommonProperties(json, mission, transform);
-  json.endObject();
-  json.key("geometry").beginObject().key("type").value("LineString").key("coordinates").beginArray();
-  for (const PathSample& s : samples) writeLonLatHeight(json, transform.toWgs84(s.x, s.y, s.z));
-  json.endArray().endObject().endObject();
+  Json path{{"name", "path"},
+            {"length_m", significantDigits(mission.path.length(), 12)},
+            {"sample_step_m", significantDigits(step, 12)},
+            {"turn_radius_m", significantDigits(mission.limits.turnRadius, 12)},
+            {"max_climb_deg", significantDigits(degrees(mission.limits.maxClimbAngle), 12)},
+            {"max_descent_deg", significantDigits(degrees(mission.limits.maxDescentAngle), 12)}};
+  addCommonProperties(path, mission, transform);
+  features.push_back(Json{{"type", "Feature"},
+                          {"properties", std::move(path)},
+                          {"geometry", lineString(statesOf(samples), transform)}});
 
   for (int which = 0; which < 2; ++which) {
     const Loiter& loiter = which == 0 ? mission.start : mission.goal;
-    json.beginObject().key("type").value("Feature");
-    json.key("properties").beginObject();
-    json.key("name").value(which == 0 ? "start loiter" : "goal loiter");
-    json.key("radius_m").value(loiter.radius, 12);
-    json.key("altitude_m")
-        .value(transform.toWgs84(loiter.centreX, loiter.centreY, loiter.altitude).height, 10);
-    json.key("direction").value(toString(loiter.direction));
-    json.key("centre_x").value(loiter.centreX, 12);
-    json.key("centre_y").value(loiter.centreY, 12);
-    writeCommonProperties(json, mission, transform);
-    json.endObject();
-    json.key("geometry").beginObject().key("type").value("LineString").key("coordinates").beginArray();
-    for (const DubinsState& s : detail::circlePoints(loiter))
-      writeLonLatHeight(json, transform.toWgs84(s.x, s.y, s.z));
-    json.endArray().endObject().endObject();
+    Json circle{
+        {"name", which == 0 ? "start loiter" : "goal loiter"},
+        {"radius_m", significantDigits(loiter.radius, 12)},
+        {"altitude_m",
+         significantDigits(transform.toWgs84(loiter.centreX, loiter.centreY, loiter.altitude).height, 10)},
+        {"direction", toString(loiter.direction)},
+        {"centre_x", significantDigits(loiter.centreX, 12)},
+        {"centre_y", significantDigits(loiter.centreY, 12)}};
+    addCommonProperties(circle, mission, transform);
+    features.push_back(Json{{"type", "Feature"},
+                            {"properties", std::move(circle)},
+                            {"geometry", lineString(detail::circlePoints(loiter), transform)}});
   }
-  json.endArray().endObject();
-  return json.str() + "\n";
+  return util::jsonText({{"type", "FeatureCollection"}, {"features", std::move(features)}});
 }
 
 std::string pathKml(const MissionDescription& mission, const GeodeticTransform& transform, double step) {
