@@ -27,6 +27,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GDAL REQUIRED)
 # Header-only, used inside src/ only: the installed package does not need it.
 find_package(nlohmann_json 3 REQUIRED)
+if(STP_BUILD_CLI OR STP_BUILD_FUZZERS)
+  # The tool's option parsing (header-only; the library does not use it).
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 include(StpOmpl)
 
 if(STP_BUILD_FUZZERS)
@@ -95,7 +99,7 @@ if(STP_BUILD_CLI)
     src/cli/PlanCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
-  target_link_libraries(stp PRIVATE safe_terrain_planner nlohmann_json::nlohmann_json stp_warnings)
+  target_link_libraries(stp PRIVATE safe_terrain_planner CLI11::CLI11 nlohmann_json::nlohmann_json stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

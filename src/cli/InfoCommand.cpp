@@ -1,5 +1,7 @@
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "../util/Json.hpp"
@@ -9,16 +11,20 @@
 namespace stp::cli {
 namespace {
 
-int runInfo(const ParsedArgs& args) {
-  if (args.positional().size() != 1) throw UsageError("expected exactly one DEM file");
-  const std::string& path = args.positional().front();
+struct InfoArgs {
+  std::string dem;
+  bool json = false;
+};
+
+int runInfo(const InfoArgs& args) {
+  const std::string& path = args.dem;
   const ElevationGrid dem = readElevationGrid(path);
   const GridGeometry& g = dem.geometry();
   const Bounds b = g.bounds();
   const ElevationStats& s = dem.stats();
   const CrsDescription crs = describeCrs(g.crsWkt());
 
-  if (args.has("json")) {
+  if (args.json) {
     util::Json json{{"file", path},
                     {"cols", g.cols()},
                     {"rows", g.rows()},
@@ -57,14 +63,21 @@ int runInfo(const ParsedArgs& args) {
   return kExitOk;
 }
 
+std::function<int()> declareInfo(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  addPositional(app, "DEM", args->dem, "elevation raster (GeoTIFF or any GDAL raster)");
+  addFlag(app, "json", args->json, "print a machine-readable JSON summary");
+  return [&app, args] {
+    requirePositional(app, "DEM", "expected exactly one DEM file");
+    return runInfo(*args);
+  };
+}
+
 }  // namespace
 
 Command infoCommand() {
-  return {"info",
-          "summarise an elevation raster: size, cell size, CRS, extent, heights, nodata",
-          "stp info DEM [--json]",
-          {{"json", "", "print a machine-readable JSON summary"}},
-          &runInfo};
+  return {"info", "summarise an elevation raster: size, cell size, CRS, extent, heights, nodata",
+          "stp info DEM [--json]", &declareInfo};
 }
 
 }  // namespace stp::cli

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -37,8 +38,8 @@ CentreArg parseCentre(const std::string& text, const std::string& what) {
   while (std::getline(in, part, ',')) parts.push_back(part);
   if (parts.size() < 2 || parts.size() > 3)
     throw UsageError(what + " expects X,Y or X,Y,cw|ccw, got '" + text + "'");
-  centre.x = ParsedArgs::parseNumber(parts[0], what + " X");
-  centre.y = ParsedArgs::parseNumber(parts[1], what + " Y");
+  centre.x = parseNumber(parts[0], what + " X");
+  centre.y = parseNumber(parts[1], what + " Y");
   if (parts.size() == 3) {
     if (parts[2] == "cw") {
       centre.direction = LoiterDirection::kClockwise;
@@ -60,13 +61,6 @@ Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool sn
     if (snap && e.nearestValid()) return *e.nearestValid();
     throw;
   }
-}
-
-HeightReference heightReferenceFrom(const std::string& text) {
-  if (text == "dem") return HeightReference::kDem;
-  if (text == "egm96") return HeightReference::kEgm96;
-  if (text == "ellipsoid") return HeightReference::kEllipsoid;
-  throw UsageError("--vertical-datum expects dem, egm96 or ellipsoid, got '" + text + "'");
 }
 
 /// Height above the terrain along the path, every metre and at the end [m].
@@ -158,43 +152,56 @@ std::string jsonSummary(const RunFacts& f) {
   return util::jsonText(json);
 }
 
-int runPlan(const ParsedArgs& args) {
-  if (args.positional().size() != 1) throw UsageError("expected exactly one DEM file");
-  const auto startText = args.text("start");
-  const auto goalText = args.text("goal");
-  if (!startText || !goalText) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
-  const CentreArg startArg = parseCentre(*startText, "--start");
-  const CentreArg goalArg = parseCentre(*goalText, "--goal");
-
+/// The command line of `stp plan`, in the units the options are given in.
+struct PlanArgs {
+  std::string dem;
+  std::optional<std::string> start;
+  std::optional<std::string> goal;
+  bool relative = false;
+  bool snap = false;
   SurfaceParameters surfaces;
-  surfaces.minClearance = args.number("min-clearance", surfaces.minClearance);
-  surfaces.maxClearance = args.number("max-clearance", surfaces.maxClearance);
-  surfaces.loiterRadius = args.number("loiter-radius", surfaces.loiterRadius);
-  DubinsAirplaneLimits limits;
-  limits.turnRadius = args.number("turn-radius", surfaces.loiterRadius);
-  limits.maxClimbAngle = args.number("climb-deg", 8.6) * kPi / 180.0;
-  limits.maxDescentAngle = args.number("descent-deg", 8.6) * kPi / 180.0;
+  std::optional<double> turnRadius;
+  double climbDeg = 8.6;
+  double descentDeg = 8.6;
   PlannerOptions options;
-  options.planner = args.text("planner", options.planner);
-  options.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62));
   PlanBudget budget;
-  budget.seconds = args.number("budget", 5.0);
-  budget.maxIterations = static_cast<std::size_t>(args.integer("iterations", 0, 0, 1LL << 40));
-  const std::string outDir = args.text("out", "");
-  const double step = args.number("step", 10.0);
-  const double tolerance = args.number("waypoint-tolerance", 2.0);
-  const double cruiseSpeed = args.number("cruise-speed", 15.0);
+  std::string outDir;
+  double step = 10.0;
+  double tolerance = 2.0;
+  HeightReference heights = HeightReference::kDem;
+  std::string demVerticalCrs;
+  double cruiseSpeed = 15.0;
+  bool progress = false;
+  bool json = false;
+};
+
+int runPlan(const PlanArgs& args) {
+  if (!args.start || !args.goal) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
+  const CentreArg startArg = parseCentre(*args.start, "--start");
+  const CentreArg goalArg = parseCentre(*args.goal, "--goal");
+
+  const SurfaceParameters& surfaces = args.surfaces;
+  DubinsAirplaneLimits limits;
+  limits.turnRadius = args.turnRadius.value_or(surfaces.loiterRadius);
+  limits.maxClimbAngle = args.climbDeg * kPi / 180.0;
+  limits.maxDescentAngle = args.descentDeg * kPi / 180.0;
+  const PlannerOptions& options = args.options;
+  const PlanBudget& budget = args.budget;
+  const std::string& outDir = args.outDir;
+  const double step = args.step;
+  const double tolerance = args.tolerance;
+  const double cruiseSpeed = args.cruiseSpeed;
   if (!(step > 0.0)) throw UsageError("--step must be positive");
   if (!(tolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
   if (!(cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
-  const HeightReference heights = heightReferenceFrom(args.text("vertical-datum", "dem"));
-  const bool progress = ProgressBar::wanted(args.has("progress"));
+  const HeightReference heights = args.heights;
+  const bool progress = ProgressBar::wanted(args.progress);
 
-  const std::string demPath = args.positional().front();
+  const std::string& demPath = args.dem;
   const ElevationGrid dem = readElevationGrid(demPath);
   // Refuse a height conversion PROJ cannot do before spending the planning budget.
   std::optional<GeodeticTransform> transform;
-  if (!outDir.empty()) transform.emplace(dem.geometry(), heights, args.text("dem-vertical-crs", ""));
+  if (!outDir.empty()) transform.emplace(dem.geometry(), heights, args.demVerticalCrs);
 
   std::shared_ptr<const SafetyMap> map;
   {
@@ -202,8 +209,8 @@ int runPlan(const ParsedArgs& args) {
     map = std::make_shared<const SafetyMap>(dem, surfaces);
   }
   const SafePlanner planner(map, limits, options);
-  const bool relative = args.has("relative");
-  const bool snap = args.has("snap");
+  const bool relative = args.relative;
+  const bool snap = args.snap;
   const Loiter start = loiterFor(planner, startArg, relative, snap);
   const Loiter goal = loiterFor(planner, goalArg, relative, snap);
   PlanResult result;
@@ -263,7 +270,7 @@ int runPlan(const ParsedArgs& args) {
     writeTextFile(file("summary.json"), jsonSummary(facts));
   }
 
-  if (args.has("json")) {
+  if (args.json) {
     std::cout << jsonSummary(facts);
   } else {
     std::ostringstream out;
@@ -303,38 +310,53 @@ int runPlan(const ParsedArgs& args) {
   return result.solved() ? kExitOk : kExitNoSolution;
 }
 
+std::function<int()> declarePlan(CLI::App& app) {
+  auto a = std::make_shared<PlanArgs>();
+  addPositional(app, "DEM", a->dem, "elevation raster");
+  addText(app, "start", a->start, "X,Y[,DIR]",
+          "start loiter centre [m, DEM CRS] and direction (ccw default)");
+  addText(app, "goal", a->goal, "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined");
+  addFlag(app, "relative", a->relative, "--start/--goal are offsets from the map centre [m]");
+  addFlag(app, "snap", a->snap, "use the nearest valid loiter centre when a centre is not valid");
+  addNumber(app, "budget", a->budget.seconds, "SECONDS", "planning time");
+  addInteger(app, "seed", a->options.seed, 0, 1LL << 62, "random seed");
+  addInteger(app, "iterations", a->budget.maxIterations, 0, 1LL << 40,
+             "stop after N planner iterations (0: no limit); with --seed, repeatable");
+  addText(app, "planner", a->options.planner, "NAME",
+          "rrtstar (default), rrtstar-unseeded, rrtconnect or rrt");
+  addNumber(app, "min-clearance", a->surfaces.minClearance, "M", "minimum distance to terrain");
+  addNumber(app, "max-clearance", a->surfaces.maxClearance, "M", "maximum distance to terrain");
+  addNumber(app, "loiter-radius", a->surfaces.loiterRadius, "M", "loiter circle radius");
+  addNumber(app, "turn-radius", a->turnRadius, "M", "minimum turn radius (default: the loiter radius)");
+  addNumber(app, "climb-deg", a->climbDeg, "DEG", "steepest climb");
+  addNumber(app, "descent-deg", a->descentDeg, "DEG", "steepest descent");
+  addText(app, "out", a->outDir, "DIR",
+          "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png profile.png "
+          "summary.json into DIR (created)");
+  addNumber(app, "step", a->step, "M", "CSV / GeoJSON / KML sample spacing along the path");
+  addNumber(app, "waypoint-tolerance", a->tolerance, "M",
+            "largest distance of the true path to the mission's chords");
+  addChoice(app, "vertical-datum", a->heights, "REF",
+            "heights in the files: dem (the DEM's own), egm96 or ellipsoid",
+            {{"dem", HeightReference::kDem},
+             {"egm96", HeightReference::kEgm96},
+             {"ellipsoid", HeightReference::kEllipsoid}});
+  addText(app, "dem-vertical-crs", a->demVerticalCrs, "DEF",
+          "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
+  addNumber(app, "cruise-speed", a->cruiseSpeed, "M/S", "cruise speed written into mission.plan");
+  addFlag(app, "progress", a->progress, "show progress on stderr even when it is not a terminal");
+  addFlag(app, "json", a->json, "print a machine-readable JSON summary");
+  return [&app, a] {
+    requirePositional(app, "DEM", "expected exactly one DEM file");
+    return runPlan(*a);
+  };
+}
+
 }  // namespace
 
 Command planCommand() {
-  return {
-      "plan",
-      "plan a safe path between two loiter circles",
-      "stp plan DEM --start X,Y[,cw|ccw] --goal X,Y [--out DIR] [options]",
-      {{"start", "X,Y[,DIR]", "start loiter centre [m, DEM CRS] and direction (ccw default)"},
-       {"goal", "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined"},
-       {"relative", "", "--start/--goal are offsets from the map centre [m]"},
-       {"snap", "", "use the nearest valid loiter centre when a centre is not valid"},
-       {"budget", "SECONDS", "planning time (default 5)"},
-       {"seed", "N", "random seed (default 1)"},
-       {"iterations", "N", "stop after N planner iterations (default 0: none); with --seed, repeatable"},
-       {"planner", "NAME", "rrtstar (default), rrtstar-unseeded, rrtconnect or rrt"},
-       {"min-clearance", "M", "minimum distance to terrain (default 50)"},
-       {"max-clearance", "M", "maximum distance to terrain (default 120)"},
-       {"loiter-radius", "M", "loiter circle radius (default 66.67)"},
-       {"turn-radius", "M", "minimum turn radius (default: the loiter radius)"},
-       {"climb-deg", "DEG", "steepest climb (default 8.6)"},
-       {"descent-deg", "DEG", "steepest descent (default 8.6)"},
-       {"out", "DIR",
-        "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png "
-        "profile.png summary.json into DIR (created)"},
-       {"step", "M", "CSV / GeoJSON / KML sample spacing along the path (default 10)"},
-       {"waypoint-tolerance", "M", "largest distance of the true path to the mission's chords (default 2)"},
-       {"vertical-datum", "REF", "heights in the files: dem (default, the DEM's own), egm96 or ellipsoid"},
-       {"dem-vertical-crs", "DEF", "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)"},
-       {"cruise-speed", "M/S", "cruise speed written into mission.plan (default 15)"},
-       {"progress", "", "show progress on stderr even when it is not a terminal"},
-       {"json", "", "print a machine-readable JSON summary"}},
-      &runPlan};
+  return {"plan", "plan a safe path between two loiter circles",
+          "stp plan DEM --start X,Y[,cw|ccw] --goal X,Y [--out DIR] [options]", &declarePlan};
 }
 
 }  // namespace stp::cli

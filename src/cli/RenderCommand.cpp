@@ -1,6 +1,8 @@
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "../io/PngWriter.hpp"
 #include "../render/MissionPictures.hpp"
@@ -12,27 +14,29 @@
 namespace stp::cli {
 namespace {
 
-int runRender(const ParsedArgs& args) {
-  if (args.positional().size() != 1) throw UsageError("expected exactly one DEM file");
-  const auto out = args.text("out");
-  if (!out) throw UsageError("--out FILE.png is required");
-  const ElevationGrid dem = readElevationGrid(args.positional().front());
-  const auto maxPixels = static_cast<int>(args.integer("max-pixels", 1400, 64, 8000));
+struct RenderArgs {
+  std::string dem;
+  std::optional<std::string> out;
+  int maxPixels = 1400;
+  bool hillshadeOnly = false;
+  SurfaceParameters surfaces;
+  bool progress = false;
+};
+
+int runRender(const RenderArgs& args) {
+  if (!args.out) throw UsageError("--out FILE.png is required");
+  const ElevationGrid dem = readElevationGrid(args.dem);
   render::MapContent content;
   content.dem = &dem;
   std::unique_ptr<SafetyMap> map;
-  if (!args.has("hillshade-only")) {
-    SurfaceParameters surfaces;
-    surfaces.minClearance = args.number("min-clearance", surfaces.minClearance);
-    surfaces.maxClearance = args.number("max-clearance", surfaces.maxClearance);
-    surfaces.loiterRadius = args.number("loiter-radius", surfaces.loiterRadius);
-    ProgressBar bar("terrain surfaces", 0.0, ProgressBar::wanted(args.has("progress")));
-    map = std::make_unique<SafetyMap>(dem, surfaces);
+  if (!args.hillshadeOnly) {
+    ProgressBar bar("terrain surfaces", 0.0, ProgressBar::wanted(args.progress));
+    map = std::make_unique<SafetyMap>(dem, args.surfaces);
     content.map = map.get();
   }
-  const render::Image image = render::renderMissionMap(content, maxPixels);
-  io::writePng(image, *out);
-  std::cout << "wrote " << *out << " (" << image.width() << " x " << image.height() << " px)";
+  const render::Image image = render::renderMissionMap(content, args.maxPixels);
+  io::writePng(image, *args.out);
+  std::cout << "wrote " << *args.out << " (" << image.width() << " x " << image.height() << " px)";
   if (map)
     std::cout << std::fixed << std::setprecision(1) << "; valid loiter centres "
               << 100.0 * map->validLoiterShare() << " %";
@@ -40,20 +44,27 @@ int runRender(const ParsedArgs& args) {
   return kExitOk;
 }
 
+std::function<int()> declareRender(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  addPositional(app, "DEM", a->dem, "elevation raster");
+  addText(app, "out", a->out, "FILE", "PNG to write (required)");
+  addInteger(app, "max-pixels", a->maxPixels, 64, 8000, "longer side of the picture in pixels");
+  addFlag(app, "hillshade-only", a->hillshadeOnly, "draw the hillshade only (no terrain surfaces computed)");
+  addNumber(app, "min-clearance", a->surfaces.minClearance, "M", "minimum distance to terrain");
+  addNumber(app, "max-clearance", a->surfaces.maxClearance, "M", "maximum distance to terrain");
+  addNumber(app, "loiter-radius", a->surfaces.loiterRadius, "M", "loiter circle radius");
+  addFlag(app, "progress", a->progress, "show progress on stderr even when it is not a terminal");
+  return [&app, a] {
+    requirePositional(app, "DEM", "expected exactly one DEM file");
+    return runRender(*a);
+  };
+}
+
 }  // namespace
 
 Command renderCommand() {
-  return {"render",
-          "draw the terrain (hillshade) and its valid loiter centres (paper Fig. 7) as PNG",
-          "stp render DEM --out FILE.png [--max-pixels N] [--hillshade-only]",
-          {{"out", "FILE", "PNG to write (required)"},
-           {"max-pixels", "N", "longer side of the picture in pixels (default 1400)"},
-           {"hillshade-only", "", "draw the hillshade only (no terrain surfaces computed)"},
-           {"min-clearance", "M", "minimum distance to terrain (default 50)"},
-           {"max-clearance", "M", "maximum distance to terrain (default 120)"},
-           {"loiter-radius", "M", "loiter circle radius (default 66.67)"},
-           {"progress", "", "show progress on stderr even when it is not a terminal"}},
-          &runRender};
+  return {"render", "draw the terrain (hillshade) and its valid loiter centres (paper Fig. 7) as PNG",
+          "stp render DEM --out FILE.png [--max-pixels N] [--hillshade-only]", &declareRender};
 }
 
 }  // namespace stp::cli

@@ -1,7 +1,10 @@
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "Commands.hpp"
 #include "ProgressBar.hpp"
@@ -11,47 +14,27 @@
 namespace stp::cli {
 namespace {
 
-MapEdge mapEdgeFrom(const std::string& text) {
-  if (text == "forbid") return MapEdge::kForbid;
-  if (text == "ignore") return MapEdge::kIgnore;
-  throw UsageError("--map-edge expects forbid or ignore, got '" + text + "'");
-}
-
-TerrainModel terrainFrom(const std::string& text) {
-  if (text == "samples") return TerrainModel::kSamples;
-  if (text == "bilinear") return TerrainModel::kBilinear;
-  throw UsageError("--terrain expects samples or bilinear, got '" + text + "'");
-}
-
-LoiterTest loiterTestFrom(const std::string& text) {
-  if (text == "disk") return LoiterTest::kDisk;
-  if (text == "ring") return LoiterTest::kRing;
-  throw UsageError("--loiter-test expects disk or ring, got '" + text + "'");
-}
-
-int runSurfaces(const ParsedArgs& args) {
-  if (args.positional().size() != 1) throw UsageError("expected one DEM file");
-  const auto out = args.text("out");
-  if (!out) throw UsageError("--out DIR is required");
+struct SurfacesArgs {
+  std::string dem;
+  std::optional<std::string> out;
   SurfaceParameters parameters;
-  parameters.minClearance = args.number("min-clearance", parameters.minClearance);
-  parameters.maxClearance = args.number("max-clearance", parameters.maxClearance);
-  parameters.loiterRadius = args.number("loiter-radius", parameters.loiterRadius);
-  parameters.mapEdge = mapEdgeFrom(args.text("map-edge", toString(parameters.mapEdge)));
-  parameters.terrain = terrainFrom(args.text("terrain", toString(parameters.terrain)));
-  parameters.loiterTest = loiterTestFrom(args.text("loiter-test", toString(parameters.loiterTest)));
-  parameters.threads = static_cast<int>(args.integer("threads", 1, 1, 256));
+  bool progress = false;
+};
+
+int runSurfaces(const SurfacesArgs& args) {
+  if (!args.out) throw UsageError("--out DIR is required");
+  const SurfaceParameters& parameters = args.parameters;
   parameters.validate();
 
-  const ElevationGrid dem = readElevationGrid(args.positional().front());
+  const ElevationGrid dem = readElevationGrid(args.dem);
   const auto start = std::chrono::steady_clock::now();
   const SafetyMap map = [&] {
-    ProgressBar bar("terrain surfaces", 0.0, ProgressBar::wanted(args.has("progress")));
+    ProgressBar bar("terrain surfaces", 0.0, ProgressBar::wanted(args.progress));
     return SafetyMap(dem, parameters);
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::filesystem::path dir(*out);
+  const std::filesystem::path dir(*args.out);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw IoError("cannot create output folder " + dir.string() + ": " + error.message());
@@ -62,7 +45,7 @@ int runSurfaces(const ParsedArgs& args) {
   writeGeoTiff(map.loiterAltitudeLayer(), (dir / "loiter_altitude.tif").string());
   writeGeoTiff(map.validLoiterMask(), (dir / "valid_loiter.tif").string());
 
-  std::cout << std::fixed << std::setprecision(2) << "surfaces of " << args.positional().front() << " ("
+  std::cout << std::fixed << std::setprecision(2) << "surfaces of " << args.dem << " ("
             << dem.geometry().cols() << " x " << dem.geometry().rows() << " cells of "
             << dem.geometry().cellSize() << " m): clearance " << parameters.minClearance << " .. "
             << parameters.maxClearance << " m, loiter radius " << parameters.loiterRadius << " m, map edge "
@@ -75,25 +58,39 @@ int runSurfaces(const ParsedArgs& args) {
   return kExitOk;
 }
 
+std::function<int()> declareSurfaces(CLI::App& app) {
+  auto a = std::make_shared<SurfacesArgs>();
+  SurfaceParameters& p = a->parameters;
+  addPositional(app, "DEM", a->dem, "elevation raster");
+  addText(app, "out", a->out, "DIR",
+          "folder for min_surface.tif max_surface.tif loiter_floor.tif loiter_ceiling.tif "
+          "loiter_altitude.tif valid_loiter.tif (required)");
+  addNumber(app, "min-clearance", p.minClearance, "M", "minimum distance to terrain in metres");
+  addNumber(app, "max-clearance", p.maxClearance, "M", "maximum distance to terrain in metres");
+  addNumber(app, "loiter-radius", p.loiterRadius, "M", "loiter circle radius in metres");
+  addChoice(app, "map-edge", p.mapEdge, "POLICY",
+            "forbid (off-map and nodata are unsafe) or ignore (the paper's)",
+            {{"forbid", MapEdge::kForbid}, {"ignore", MapEdge::kIgnore}});
+  addChoice(app, "terrain", p.terrain, "MODEL",
+            "bilinear (clearance from the interpolated ground) or samples (the paper's)",
+            {{"samples", TerrainModel::kSamples}, {"bilinear", TerrainModel::kBilinear}});
+  addChoice(app, "loiter-test", p.loiterTest, "TEST",
+            "ring (the cells the circle passes over) or disk (the paper's)",
+            {{"disk", LoiterTest::kDisk}, {"ring", LoiterTest::kRing}});
+  addInteger(app, "threads", p.threads, 1, 256, "worker threads");
+  addFlag(app, "progress", a->progress, "show progress on stderr even when it is not a terminal");
+  return [&app, a] {
+    requirePositional(app, "DEM", "expected one DEM file");
+    return runSurfaces(*a);
+  };
+}
+
 }  // namespace
 
 Command surfacesCommand() {
   return {"surfaces",
           "compute the terrain safety layers (offset surfaces, loiter floor/ceiling, valid loiter map)",
-          "stp surfaces DEM --out DIR [options]",
-          {{"out", "DIR",
-            "folder for min_surface.tif max_surface.tif loiter_floor.tif loiter_ceiling.tif "
-            "loiter_altitude.tif valid_loiter.tif (required)"},
-           {"min-clearance", "M", "minimum distance to terrain in metres (default 50)"},
-           {"max-clearance", "M", "maximum distance to terrain in metres (default 120)"},
-           {"loiter-radius", "M", "loiter circle radius in metres (default 66.67)"},
-           {"map-edge", "POLICY", "forbid (default: off-map and nodata are unsafe) or ignore (the paper's)"},
-           {"terrain", "MODEL",
-            "bilinear (default: clearance from the interpolated ground) or samples (the paper's)"},
-           {"loiter-test", "TEST", "ring (default: the cells the circle passes over) or disk (the paper's)"},
-           {"threads", "N", "worker threads (default 1)"},
-           {"progress", "", "show progress on stderr even when it is not a terminal"}},
-          &runSurfaces};
+          "stp surfaces DEM --out DIR [options]", &declareSurfaces};
 }
 
 }  // namespace stp::cli

@@ -1,6 +1,7 @@
 // The stp command-line tool: one binary, one subcommand per capability.
 
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -11,19 +12,6 @@
 #include "stp/version.hpp"
 
 namespace stp::cli {
-
-std::string commandHelp(const Command& command) {
-  std::ostringstream out;
-  out << "usage: " << command.usage << "\n\n" << command.summary << "\n";
-  if (!command.options.empty()) out << "\noptions:\n";
-  for (const auto& option : command.options) {
-    std::string left = "  --" + option.name + (option.valueName.empty() ? "" : " " + option.valueName);
-    if (left.size() < 26) left.resize(26, ' ');
-    out << left << " " << option.description << "\n";
-  }
-  out << "  --help                   this text\n";
-  return out.str();
-}
 
 namespace {
 
@@ -69,15 +57,16 @@ int main(int argc, char** argv) {
     std::cerr << "stp: unknown command '" << name << "'\n\n" << toolHelp(commands);
     return kExitUsage;
   }
+  CLI::App app(command->summary, "stp " + name);
   try {
-    const ParsedArgs args(std::vector<std::string>(argv + 2, argv + argc), command->options);
-    if (args.help()) {
-      std::cout << commandHelp(*command);
+    const std::function<int()> run = command->declare(app);
+    if (parseCommandLine(app, std::vector<std::string>(argv + 2, argv + argc)) == Parsed::kHelp) {
+      std::cout << commandHelp(app, command->usage);
       return kExitOk;
     }
-    return command->run(args);
+    return run();
   } catch (const UsageError& e) {
-    std::cerr << "stp " << name << ": " << e.what() << "\n\n" << commandHelp(*command);
+    std::cerr << "stp " << name << ": " << e.what() << "\n\n" << commandHelp(app, command->usage);
     return kExitUsage;
   } catch (const stp::Error& e) {
     std::cerr << "stp " << name << ": " << e.what() << "\n";

@@ -10,3 +10,5 @@ endfunction()
 
 stp_add_fuzzer(geotiff_fuzzer GeoTiffFuzzer.cpp)
 stp_add_fuzzer(command_line_fuzzer CommandLineFuzzer.cpp)
+# The tool's parsing is on CLI11.
+target_link_libraries(command_line_fuzzer PRIVATE CLI11::CLI11)
