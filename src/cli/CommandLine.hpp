@@ -72,9 +72,8 @@ inline std::string withDefault(const std::string& description, const std::string
   return description + " (default " + value + ")";
 }
 
-namespace detail {
-
-/// An option that takes one value, given at most once, handed to `store` as text.
+/// `--name VALUE`: an option that takes one value, given at most once, handed to `store` as
+/// text; `store` parses it and throws UsageError when it does not parse.
 template <typename Store>
 CLI::Option* addValue(CLI::App& app, const std::string& name, const std::string& valueName,
                       const std::string& description, Store store) {
@@ -85,28 +84,24 @@ CLI::Option* addValue(CLI::App& app, const std::string& name, const std::string&
       ->type_name(valueName);
 }
 
-}  // namespace detail
-
 /// `--name VALUE`: a finite number into `target`; the help shows `target`'s value as the default.
 inline CLI::Option* addNumber(CLI::App& app, const std::string& name, double& target,
                               const std::string& valueName, const std::string& description) {
-  return detail::addValue(
-      app, name, valueName, withDefault(description, formatNumber(target)),
-      [&target, name](const std::string& text) { target = parseNumber(text, "--" + name); });
+  return addValue(app, name, valueName, withDefault(description, formatNumber(target)),
+                  [&target, name](const std::string& text) { target = parseNumber(text, "--" + name); });
 }
 
 /// `--name VALUE`: a finite number, left empty when not given; `description` says what then.
 inline CLI::Option* addNumber(CLI::App& app, const std::string& name, std::optional<double>& target,
                               const std::string& valueName, const std::string& description) {
-  return detail::addValue(app, name, valueName, description, [&target, name](const std::string& text) {
-    target = parseNumber(text, "--" + name);
-  });
+  return addValue(app, name, valueName, description,
+                  [&target, name](const std::string& text) { target = parseNumber(text, "--" + name); });
 }
 
 /// `--name DEG`: an angle given in degrees into `radians` [rad]; the help shows the default in degrees.
 inline CLI::Option* addDegrees(CLI::App& app, const std::string& name, double& radians,
                                const std::string& description) {
-  return detail::addValue(
+  return addValue(
       app, name, "DEG", withDefault(description, formatNumber(radians * 180.0 / kPi)),
       [&radians, name](const std::string& text) { radians = parseNumber(text, "--" + name) * kPi / 180.0; });
 }
@@ -114,7 +109,7 @@ inline CLI::Option* addDegrees(CLI::App& app, const std::string& name, double& r
 /// `--name DEG` in degrees, left empty when not given [rad].
 inline CLI::Option* addDegrees(CLI::App& app, const std::string& name, std::optional<double>& radians,
                                const std::string& description) {
-  return detail::addValue(app, name, "DEG", description, [&radians, name](const std::string& text) {
+  return addValue(app, name, "DEG", description, [&radians, name](const std::string& text) {
     radians = parseNumber(text, "--" + name) * kPi / 180.0;
   });
 }
@@ -123,24 +118,22 @@ inline CLI::Option* addDegrees(CLI::App& app, const std::string& name, std::opti
 template <typename Integer>
 CLI::Option* addInteger(CLI::App& app, const std::string& name, Integer& target, long long minimum,
                         long long maximum, const std::string& description) {
-  return detail::addValue(app, name, "N", withDefault(description, std::to_string(target)),
-                          [&target, name, minimum, maximum](const std::string& text) {
-                            target = static_cast<Integer>(parseInteger(text, "--" + name, minimum, maximum));
-                          });
+  return addValue(app, name, "N", withDefault(description, std::to_string(target)),
+                  [&target, name, minimum, maximum](const std::string& text) {
+                    target = static_cast<Integer>(parseInteger(text, "--" + name, minimum, maximum));
+                  });
 }
 
 /// `--name VALUE`: any text; `description` says what the default is.
 inline CLI::Option* addText(CLI::App& app, const std::string& name, std::string& target,
                             const std::string& valueName, const std::string& description) {
-  return detail::addValue(app, name, valueName, description,
-                          [&target](const std::string& text) { target = text; });
+  return addValue(app, name, valueName, description, [&target](const std::string& text) { target = text; });
 }
 
 /// `--name VALUE`: text, left empty when not given.
 inline CLI::Option* addText(CLI::App& app, const std::string& name, std::optional<std::string>& target,
                             const std::string& valueName, const std::string& description) {
-  return detail::addValue(app, name, valueName, description,
-                          [&target](const std::string& text) { target = text; });
+  return addValue(app, name, valueName, description, [&target](const std::string& text) { target = text; });
 }
 
 /// `--name VALUE`: one of `choices` (its name and value) into `target`; the help shows the name of
@@ -154,16 +147,16 @@ CLI::Option* addChoice(CLI::App& app, const std::string& name, Value& target, co
     names += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
     if (choices[i].second == target) current = choices[i].first;
   }
-  return detail::addValue(app, name, valueName, withDefault(description, current),
-                          [&target, name, names, choices](const std::string& text) {
-                            for (const auto& [choiceName, value] : choices) {
-                              if (choiceName == text) {
-                                target = value;
-                                return;
-                              }
-                            }
-                            throw UsageError("--" + name + " expects " + names + ", got '" + text + "'");
-                          });
+  return addValue(app, name, valueName, withDefault(description, current),
+                  [&target, name, names, choices](const std::string& text) {
+                    for (const auto& [choiceName, value] : choices) {
+                      if (choiceName == text) {
+                        target = value;
+                        return;
+                      }
+                    }
+                    throw UsageError("--" + name + " expects " + names + ", got '" + text + "'");
+                  });
 }
 
 /// `--name`: a flag without a value, given at most once.

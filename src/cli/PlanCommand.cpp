@@ -1,3 +1,6 @@
+// stp plan: the request from the command line, the planning run and what it measured, the files
+// it writes, and the report.
+
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -7,6 +10,9 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "../io/PngWriter.hpp"
 #include "../render/MissionPictures.hpp"
@@ -23,6 +29,9 @@
 namespace stp::cli {
 namespace {
 
+// --- The request ----------------------------------------------------------------------------
+
+/// A loiter centre as given [m] and its direction.
 struct CentreArg {
   double x = 0.0;
   double y = 0.0;
@@ -50,18 +59,94 @@ CentreArg parseCentre(const std::string& text, const std::string& what) {
   return centre;
 }
 
-Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool snap) {
-  if (relative) {
-    c.x += planner.map().geometry().centreX();
-    c.y += planner.map().geometry().centreY();
-  }
-  try {
-    return planner.makeLoiter(c.x, c.y, c.direction);
-  } catch (const LoiterPlacementError& e) {
-    if (snap && e.nearestValid()) return *e.nearestValid();
-    throw;
-  }
+/// What the files of `--out DIR` are made with.
+struct OutputRequest {
+  std::string dir;                 ///< empty: no files
+  double step = 10.0;              ///< CSV / GeoJSON / KML sample spacing [m]
+  double waypointTolerance = 2.0;  ///< largest distance of the path to the mission's chords [m]
+  HeightReference heights = HeightReference::kDem;
+  std::string demVerticalCrs;  ///< the DEM's vertical datum when the file does not say
+  double cruiseSpeed = 15.0;   ///< [m/s], written into mission.plan
+};
+
+/// What one `stp plan` run is asked to do, in the library's types and units.
+struct PlanRequest {
+  std::string dem;
+  CentreArg start;
+  CentreArg goal;
+  bool relative = false;  ///< the centres are offsets from the map centre
+  bool snap = false;      ///< an invalid centre is replaced by the nearest valid one
+  SurfaceParameters surfaces;
+  DubinsAirplaneLimits limits{66.67, 8.6 * kPi / 180.0, 8.6 * kPi / 180.0};
+  PlannerOptions options;
+  PlanBudget budget;
+  OutputRequest output;
+  bool progress = false;
+  bool json = false;
+};
+
+/// The command line of `stp plan`: the request's fields the options fill one to one, and the
+/// values the request is derived from.
+struct PlanArgs {
+  PlanRequest request;
+  std::optional<CentreArg> start;
+  std::optional<CentreArg> goal;
+  std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
+};
+
+void declarePlanArgs(CLI::App& app, PlanArgs& a) {
+  PlanRequest& r = a.request;
+  addPositional(app, "DEM", r.dem, "elevation raster");
+  addValue(app, "start", "X,Y[,DIR]", "start loiter centre [m, DEM CRS] and direction (ccw default)",
+           [&a](const std::string& text) { a.start = parseCentre(text, "--start"); });
+  addValue(app, "goal", "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined",
+           [&a](const std::string& text) { a.goal = parseCentre(text, "--goal"); });
+  addFlag(app, "relative", r.relative, "--start/--goal are offsets from the map centre [m]");
+  addFlag(app, "snap", r.snap, "use the nearest valid loiter centre when a centre is not valid");
+  addNumber(app, "budget", r.budget.seconds, "SECONDS", "planning time");
+  addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
+  addInteger(app, "iterations", r.budget.maxIterations, 0, 1LL << 40,
+             "stop after N planner iterations (0: no limit); with --seed, repeatable");
+  addText(app, "planner", r.options.planner, "NAME",
+          "rrtstar (default), rrtstar-unseeded, rrtconnect or rrt");
+  addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
+  addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
+  addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
+  addNumber(app, "turn-radius", a.turnRadius, "M", "minimum turn radius (default: the loiter radius)");
+  addDegrees(app, "climb-deg", r.limits.maxClimbAngle, "steepest climb");
+  addDegrees(app, "descent-deg", r.limits.maxDescentAngle, "steepest descent");
+  addText(app, "out", r.output.dir, "DIR",
+          "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png profile.png "
+          "summary.json into DIR (created)");
+  addNumber(app, "step", r.output.step, "M", "CSV / GeoJSON / KML sample spacing along the path");
+  addNumber(app, "waypoint-tolerance", r.output.waypointTolerance, "M",
+            "largest distance of the true path to the mission's chords");
+  addChoice(app, "vertical-datum", r.output.heights, "REF",
+            "heights in the files: dem (the DEM's own), egm96 or ellipsoid",
+            {{"dem", HeightReference::kDem},
+             {"egm96", HeightReference::kEgm96},
+             {"ellipsoid", HeightReference::kEllipsoid}});
+  addText(app, "dem-vertical-crs", r.output.demVerticalCrs, "DEF",
+          "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
+  addNumber(app, "cruise-speed", r.output.cruiseSpeed, "M/S", "cruise speed written into mission.plan");
+  addFlag(app, "progress", r.progress, "show progress on stderr even when it is not a terminal");
+  addFlag(app, "json", r.json, "print a machine-readable JSON summary");
 }
+
+/// The request from a parsed command line; UsageError when it is incomplete or out of range.
+PlanRequest planRequest(const PlanArgs& a) {
+  PlanRequest r = a.request;
+  if (!a.start || !a.goal) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
+  r.start = *a.start;
+  r.goal = *a.goal;
+  r.limits.turnRadius = a.turnRadius.value_or(r.surfaces.loiterRadius);
+  if (!(r.output.step > 0.0)) throw UsageError("--step must be positive");
+  if (!(r.output.waypointTolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
+  if (!(r.output.cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
+  return r;
+}
+
+// --- The planning run and its measurements --------------------------------------------------
 
 /// Height above the terrain along the path, every metre and at the end [m].
 struct Clearance {
@@ -81,6 +166,83 @@ Clearance clearanceAlong(const FlightPath& path, const ElevationGrid& dem) {
   return c;
 }
 
+Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool snap) {
+  if (relative) {
+    c.x += planner.map().geometry().centreX();
+    c.y += planner.map().geometry().centreY();
+  }
+  try {
+    return planner.makeLoiter(c.x, c.y, c.direction);
+  } catch (const LoiterPlacementError& e) {
+    if (snap && e.nearestValid()) return *e.nearestValid();
+    throw;
+  }
+}
+
+/// Everything one run made and measured.
+struct PlanRun {
+  explicit PlanRun(ElevationGrid grid) : dem(std::move(grid)) {}
+
+  ElevationGrid dem;
+  std::optional<GeodeticTransform> transform;  ///< with --out: to WGS 84 in the requested heights
+  std::shared_ptr<const SafetyMap> map;
+  Loiter start;
+  PlanResult result;
+  std::optional<Clearance> clearance;  ///< solved runs
+  /// Solved runs with --out: the mission the files describe, and its certified waypoints.
+  std::optional<MissionDescription> mission;
+  std::optional<MissionWaypoints> waypoints;
+};
+
+PlanRun planRun(const PlanRequest& request) {
+  PlanRun run(readElevationGrid(request.dem));
+  const bool wantsFiles = !request.output.dir.empty();
+  // Refuse a height conversion PROJ cannot do before spending the planning budget.
+  if (wantsFiles)
+    run.transform.emplace(run.dem.geometry(), request.output.heights, request.output.demVerticalCrs);
+
+  const bool progress = ProgressBar::wanted(request.progress);
+  {
+    ProgressBar bar("terrain surfaces", 0.0, progress);
+    run.map = std::make_shared<const SafetyMap>(run.dem, request.surfaces);
+  }
+  const SafePlanner planner(run.map, request.limits, request.options);
+  run.start = loiterFor(planner, request.start, request.relative, request.snap);
+  const Loiter goal = loiterFor(planner, request.goal, request.relative, request.snap);
+  {
+    ProgressBar bar("planning", request.budget.seconds, progress);
+    PlanCallbacks callbacks;
+    callbacks.onImprovedSolution = [&bar](const FlightPath&, double length) {
+      std::ostringstream detail;
+      detail << std::fixed << std::setprecision(1) << "best path " << length << " m";
+      bar.setDetail(detail.str());
+    };
+    run.result = planner.plan(run.start, goal, request.budget, callbacks);
+  }
+  if (!run.result.solved()) return run;
+
+  run.clearance = clearanceAlong(run.result.path, run.dem);
+  if (wantsFiles) {
+    MissionDescription mission;
+    mission.path = run.result.path;
+    mission.start = run.start;
+    mission.goal = run.result.goal;
+    mission.limits = request.limits;
+    mission.minClearance = request.surfaces.minClearance;
+    mission.maxClearance = request.surfaces.maxClearance;
+    mission.homeHeight = run.dem.height(run.start.centreX, run.start.centreY);
+    mission.cruiseSpeed = request.output.cruiseSpeed;
+    mission.source = std::filesystem::path(request.dem).filename().string();
+    run.waypoints = bandSafeWaypoints(mission.path, *run.map, request.output.waypointTolerance);
+    mission.waypoints = run.waypoints->waypoints;
+    mission.waypointTolerance = request.output.waypointTolerance;
+    run.mission = std::move(mission);
+  }
+  return run;
+}
+
+// --- The report -----------------------------------------------------------------------------
+
 util::Json loiterJson(const Loiter& loiter) {
   return {{"x", loiter.centreX},
           {"y", loiter.centreY},
@@ -89,24 +251,13 @@ util::Json loiterJson(const Loiter& loiter) {
           {"direction", toString(loiter.direction)}};
 }
 
-/// Everything one run knows, for the JSON summary (stdout with --json, summary.json with --out).
-struct RunFacts {
-  const PlanResult* result = nullptr;
-  const Loiter* start = nullptr;
-  std::optional<Clearance> clearance;
-  const GeodeticTransform* transform = nullptr;
-  std::string dem;
-  std::string outDir;
-  double step = 10.0;
-  double tolerance = 2.0;
-  std::optional<MissionWaypoints> waypoints;
-};
-
-std::string jsonSummary(const RunFacts& f) {
-  const PlanResult& result = *f.result;
+/// The run as JSON (stdout with --json, summary.json with --out); `files` are the files written.
+std::string summaryJson(const PlanRequest& request, const PlanRun& run,
+                        const std::vector<std::string>& files) {
+  const PlanResult& result = run.result;
   util::Json json{{"status", toString(result.status)}, {"message", result.diagnostics.message},
-                  {"planner", result.planner},         {"dem", f.dem},
-                  {"start", loiterJson(*f.start)},     {"goal", loiterJson(result.goal)},
+                  {"planner", result.planner},         {"dem", request.dem},
+                  {"start", loiterJson(run.start)},    {"goal", loiterJson(result.goal)},
                   {"length_m", result.length}};
   json["time_to_first_solution_s"] =
       result.timeToFirstSolution ? util::Json(*result.timeToFirstSolution) : util::Json(nullptr);
@@ -116,239 +267,153 @@ std::string jsonSummary(const RunFacts& f) {
     json["min_margin_to_min_surface_m"] = result.audit.minLowerMargin;
     json["min_margin_to_max_surface_m"] = result.audit.minUpperMargin;
   }
-  if (f.clearance) {
-    json["min_height_above_terrain_m"] = f.clearance->min;
-    json["max_height_above_terrain_m"] = f.clearance->max;
+  if (run.clearance) {
+    json["min_height_above_terrain_m"] = run.clearance->min;
+    json["max_height_above_terrain_m"] = run.clearance->max;
   }
-  if (f.transform != nullptr) {
-    json["horizontal_crs"] = f.transform->demCrsName();
-    json["dem_vertical_datum"] =
-        f.transform->demVerticalDatum().empty() ? "not declared" : f.transform->demVerticalDatum();
-    json["export_height_reference"] = toString(f.transform->target());
-    json["export_height_datum"] = f.transform->heightLabel();
-    const GeodeticPoint p = f.transform->toWgs84(f.start->centreX, f.start->centreY, f.start->altitude);
+  if (run.transform) {
+    const GeodeticTransform& t = *run.transform;
+    json["horizontal_crs"] = t.demCrsName();
+    json["dem_vertical_datum"] = t.demVerticalDatum().empty() ? "not declared" : t.demVerticalDatum();
+    json["export_height_reference"] = toString(t.target());
+    json["export_height_datum"] = t.heightLabel();
+    const GeodeticPoint p = t.toWgs84(run.start.centreX, run.start.centreY, run.start.altitude);
     if (const auto n = GeodeticTransform::egm96Undulation(p.longitude, p.latitude))
       json["egm96_undulation_at_start_m"] = *n;
   }
-  if (!f.outDir.empty()) {
-    json["out"] = f.outDir;
-    json["csv_step_m"] = f.step;
-    json["waypoint_tolerance_m"] = f.tolerance;
-    if (f.waypoints) {
-      json["mission_items"] = f.waypoints->waypoints.size() + 1;  // + the goal loiter
-      json["mission_max_deviation_m"] = f.waypoints->maxDeviation;
-      json["mission_min_margin_to_min_surface_m"] = f.waypoints->minLowerMargin;
-      json["mission_min_margin_to_max_surface_m"] = f.waypoints->minUpperMargin;
+  if (!request.output.dir.empty()) {
+    json["out"] = request.output.dir;
+    json["csv_step_m"] = request.output.step;
+    json["waypoint_tolerance_m"] = request.output.waypointTolerance;
+    if (run.waypoints) {
+      json["mission_items"] = run.waypoints->waypoints.size() + 1;  // + the goal loiter
+      json["mission_max_deviation_m"] = run.waypoints->maxDeviation;
+      json["mission_min_margin_to_min_surface_m"] = run.waypoints->minLowerMargin;
+      json["mission_min_margin_to_max_surface_m"] = run.waypoints->minUpperMargin;
     }
-    util::Json files = util::Json::array();
-    if (result.solved()) {
-      for (const char* name : {"path.csv", "path.geojson", "path.kml", "mission.plan", "mission.waypoints",
-                               "map.png", "profile.png"})
-        files.push_back(name);
-    }
-    files.push_back("summary.json");
-    json["files"] = std::move(files);
+    json["files"] = files;
   }
   return util::jsonText(json);
 }
 
-/// The command line of `stp plan`, in the units the options are given in.
-struct PlanArgs {
-  std::string dem;
-  std::optional<std::string> start;
-  std::optional<std::string> goal;
-  bool relative = false;
-  bool snap = false;
-  SurfaceParameters surfaces;
-  std::optional<double> turnRadius;
-  double climbDeg = 8.6;
-  double descentDeg = 8.6;
-  PlannerOptions options;
-  PlanBudget budget;
-  std::string outDir;
-  double step = 10.0;
-  double tolerance = 2.0;
-  HeightReference heights = HeightReference::kDem;
-  std::string demVerticalCrs;
-  double cruiseSpeed = 15.0;
-  bool progress = false;
-  bool json = false;
+/// The run as text, for a person.
+std::string reportText(const PlanRequest& request, const PlanRun& run,
+                       const std::vector<std::string>& files) {
+  const PlanResult& result = run.result;
+  const Loiter& start = run.start;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  out << "start loiter: (" << start.centreX << ", " << start.centreY << ") at " << start.altitude << " m, "
+      << toString(start.direction) << "\n";
+  out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "
+      << result.goal.altitude << " m, " << toString(result.goal.direction) << "\n";
+  out << "status:       " << toString(result.status) << " (" << result.diagnostics.message << ")\n";
+  if (result.solved()) {
+    out << "length:       " << result.length << " m\n";
+    out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
+        << " s; planned " << result.planningTime << " s, " << result.iterations << " iterations ("
+        << result.planner << ")\n";
+    out << std::setprecision(1) << "margin:       >= " << result.audit.minLowerMargin
+        << " m above D-, >= " << result.audit.minUpperMargin << " m below D+ (audited every 1 m)\n";
+    out << "clearance:    " << run.clearance->min << " - " << run.clearance->max
+        << " m above the terrain along the path\n";
+  }
+  if (run.waypoints) {
+    out << std::setprecision(2) << "mission:      " << run.waypoints->waypoints.size() + 1
+        << " items, chords within " << run.waypoints->maxDeviation
+        << " m of the path, >= " << run.waypoints->minLowerMargin
+        << " m above D-, >= " << run.waypoints->minUpperMargin << " m below D+ (certified)\n";
+  }
+  if (!request.output.dir.empty()) {
+    out << "heights:      " << run.transform->heightLabel() << "\n";
+    std::string names;
+    for (const std::string& name : files) names += (names.empty() ? "" : ", ") + name;
+    out << "wrote:        " << request.output.dir << "/" << (files.size() == 1 ? names : "{" + names + "}")
+        << "\n";
+  }
+  return out.str();
+}
+
+// --- The files ------------------------------------------------------------------------------
+
+/// One file of `--out DIR` and what writes it to a path.
+struct OutputFile {
+  std::string name;
+  std::function<void(const std::string& path)> write;
 };
 
-int runPlan(const PlanArgs& args) {
-  if (!args.start || !args.goal) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
-  const CentreArg startArg = parseCentre(*args.start, "--start");
-  const CentreArg goalArg = parseCentre(*args.goal, "--goal");
+constexpr const char* kSummaryFile = "summary.json";
 
-  const SurfaceParameters& surfaces = args.surfaces;
-  DubinsAirplaneLimits limits;
-  limits.turnRadius = args.turnRadius.value_or(surfaces.loiterRadius);
-  limits.maxClimbAngle = args.climbDeg * kPi / 180.0;
-  limits.maxDescentAngle = args.descentDeg * kPi / 180.0;
-  const PlannerOptions& options = args.options;
-  const PlanBudget& budget = args.budget;
-  const std::string& outDir = args.outDir;
-  const double step = args.step;
-  const double tolerance = args.tolerance;
-  const double cruiseSpeed = args.cruiseSpeed;
-  if (!(step > 0.0)) throw UsageError("--step must be positive");
-  if (!(tolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
-  if (!(cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
-  const HeightReference heights = args.heights;
-  const bool progress = ProgressBar::wanted(args.progress);
+/// The mission's files, in the order they are written and listed: none unless the run made a
+/// mission (a safe path and --out). summary.json follows them (writeOutputs).
+std::vector<OutputFile> missionFiles(const PlanRequest& request, const PlanRun& run) {
+  if (!run.mission) return {};
+  const double step = request.output.step;
+  // The writers run after this returns: they take `run` by reference, the rest by value.
+  return {
+      {"path.csv",
+       [&run, step](const std::string& path) { writeTextFile(path, pathCsv(run.result.path, step)); }},
+      {"path.geojson",
+       [&run, step](const std::string& path) {
+         writeTextFile(path, pathGeoJson(*run.mission, *run.transform, step));
+       }},
+      {"path.kml",
+       [&run, step](const std::string& path) {
+         writeTextFile(path, pathKml(*run.mission, *run.transform, step));
+       }},
+      {"mission.plan",
+       [&run](const std::string& path) { writeTextFile(path, qgcPlan(*run.mission, *run.transform)); }},
+      {"mission.waypoints",
+       [&run](const std::string& path) {
+         writeTextFile(path, mavlinkWaypointList(*run.mission, *run.transform));
+       }},
+      {"map.png",
+       [&run](const std::string& path) {
+         render::MapContent content;
+         content.dem = &run.dem;
+         content.map = run.map.get();
+         content.path = &run.result.path;
+         content.start = run.start;
+         content.goal = run.result.goal;
+         io::writePng(render::renderMissionMap(content), path);
+       }},
+      {"profile.png",
+       [&run](const std::string& path) {
+         io::writePng(render::renderAltitudeProfile(run.dem, *run.map, run.result.path), path);
+       }},
+  };
+}
 
-  const std::string& demPath = args.dem;
-  const ElevationGrid dem = readElevationGrid(demPath);
-  // Refuse a height conversion PROJ cannot do before spending the planning budget.
-  std::optional<GeodeticTransform> transform;
-  if (!outDir.empty()) transform.emplace(dem.geometry(), heights, args.demVerticalCrs);
+/// Writes every file of the run into the output folder and returns their names, summary.json last.
+std::vector<std::string> writeOutputs(const PlanRequest& request, const PlanRun& run) {
+  const std::vector<OutputFile> files = missionFiles(request, run);
+  std::vector<std::string> names;
+  for (const OutputFile& file : files) names.push_back(file.name);
+  names.push_back(kSummaryFile);
 
-  std::shared_ptr<const SafetyMap> map;
-  {
-    ProgressBar bar("terrain surfaces", 0.0, progress);
-    map = std::make_shared<const SafetyMap>(dem, surfaces);
-  }
-  const SafePlanner planner(map, limits, options);
-  const bool relative = args.relative;
-  const bool snap = args.snap;
-  const Loiter start = loiterFor(planner, startArg, relative, snap);
-  const Loiter goal = loiterFor(planner, goalArg, relative, snap);
-  PlanResult result;
-  {
-    ProgressBar bar("planning", budget.seconds, progress);
-    PlanCallbacks callbacks;
-    callbacks.onImprovedSolution = [&bar](const FlightPath&, double length) {
-      std::ostringstream detail;
-      detail << std::fixed << std::setprecision(1) << "best path " << length << " m";
-      bar.setDetail(detail.str());
-    };
-    result = planner.plan(start, goal, budget, callbacks);
-  }
+  const std::filesystem::path dir(request.output.dir);
+  std::filesystem::create_directories(dir);
+  for (const OutputFile& file : files) file.write((dir / file.name).string());
+  writeTextFile((dir / kSummaryFile).string(), summaryJson(request, run, names));
+  return names;
+}
 
-  RunFacts facts;
-  facts.result = &result;
-  facts.start = &start;
-  facts.dem = demPath;
-  facts.step = step;
-  facts.tolerance = tolerance;
-  if (result.solved()) facts.clearance = clearanceAlong(result.path, dem);
-  if (transform) facts.transform = &*transform;
+// --- The command ----------------------------------------------------------------------------
 
-  if (!outDir.empty()) {
-    std::filesystem::create_directories(outDir);
-    const auto file = [&outDir](const char* name) { return (std::filesystem::path(outDir) / name).string(); };
-    facts.outDir = outDir;
-    if (result.solved()) {
-      MissionDescription mission;
-      mission.path = result.path;
-      mission.start = start;
-      mission.goal = result.goal;
-      mission.limits = limits;
-      mission.minClearance = surfaces.minClearance;
-      mission.maxClearance = surfaces.maxClearance;
-      mission.homeHeight = dem.height(start.centreX, start.centreY);
-      mission.cruiseSpeed = cruiseSpeed;
-      mission.source = std::filesystem::path(demPath).filename().string();
-      const MissionWaypoints waypoints = bandSafeWaypoints(mission.path, *map, tolerance);
-      mission.waypoints = waypoints.waypoints;
-      mission.waypointTolerance = tolerance;
-      facts.waypoints = waypoints;
-      writeTextFile(file("path.csv"), pathCsv(mission.path, step));
-      writeTextFile(file("path.geojson"), pathGeoJson(mission, *transform, step));
-      writeTextFile(file("path.kml"), pathKml(mission, *transform, step));
-      writeTextFile(file("mission.plan"), qgcPlan(mission, *transform));
-      writeTextFile(file("mission.waypoints"), mavlinkWaypointList(mission, *transform));
-      render::MapContent content;
-      content.dem = &dem;
-      content.map = map.get();
-      content.path = &result.path;
-      content.start = start;
-      content.goal = result.goal;
-      io::writePng(render::renderMissionMap(content), file("map.png"));
-      io::writePng(render::renderAltitudeProfile(dem, *map, result.path), file("profile.png"));
-    }
-    writeTextFile(file("summary.json"), jsonSummary(facts));
-  }
-
-  if (args.json) {
-    std::cout << jsonSummary(facts);
-  } else {
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(1);
-    out << "start loiter: (" << start.centreX << ", " << start.centreY << ") at " << start.altitude << " m, "
-        << toString(start.direction) << "\n";
-    out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "
-        << result.goal.altitude << " m, " << toString(result.goal.direction) << "\n";
-    out << "status:       " << toString(result.status) << " (" << result.diagnostics.message << ")\n";
-    if (result.solved()) {
-      out << "length:       " << result.length << " m\n";
-      out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
-          << " s; planned " << result.planningTime << " s, " << result.iterations << " iterations ("
-          << result.planner << ")\n";
-      out << std::setprecision(1) << "margin:       >= " << result.audit.minLowerMargin
-          << " m above D-, >= " << result.audit.minUpperMargin << " m below D+ (audited every 1 m)\n";
-      out << "clearance:    " << facts.clearance->min << " - " << facts.clearance->max
-          << " m above the terrain along the path\n";
-    }
-    if (facts.waypoints) {
-      out << std::setprecision(2) << "mission:      " << facts.waypoints->waypoints.size() + 1
-          << " items, chords within " << facts.waypoints->maxDeviation
-          << " m of the path, >= " << facts.waypoints->minLowerMargin
-          << " m above D-, >= " << facts.waypoints->minUpperMargin << " m below D+ (certified)\n";
-    }
-    if (!outDir.empty()) {
-      out << "heights:      " << transform->heightLabel() << "\n";
-      out << "wrote:        " << outDir << "/"
-          << (result.solved()
-                  ? "{path.csv, path.geojson, path.kml, mission.plan, mission.waypoints, map.png, "
-                    "profile.png, summary.json}"
-                  : "summary.json")
-          << "\n";
-    }
-    std::cout << out.str();
-  }
-  return result.solved() ? kExitOk : kExitNoSolution;
+int runPlan(const PlanRequest& request) {
+  const PlanRun run = planRun(request);
+  std::vector<std::string> files;
+  if (!request.output.dir.empty()) files = writeOutputs(request, run);
+  std::cout << (request.json ? summaryJson(request, run, files) : reportText(request, run, files));
+  return run.result.solved() ? kExitOk : kExitNoSolution;
 }
 
 std::function<int()> declarePlan(CLI::App& app) {
-  auto a = std::make_shared<PlanArgs>();
-  addPositional(app, "DEM", a->dem, "elevation raster");
-  addText(app, "start", a->start, "X,Y[,DIR]",
-          "start loiter centre [m, DEM CRS] and direction (ccw default)");
-  addText(app, "goal", a->goal, "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined");
-  addFlag(app, "relative", a->relative, "--start/--goal are offsets from the map centre [m]");
-  addFlag(app, "snap", a->snap, "use the nearest valid loiter centre when a centre is not valid");
-  addNumber(app, "budget", a->budget.seconds, "SECONDS", "planning time");
-  addInteger(app, "seed", a->options.seed, 0, 1LL << 62, "random seed");
-  addInteger(app, "iterations", a->budget.maxIterations, 0, 1LL << 40,
-             "stop after N planner iterations (0: no limit); with --seed, repeatable");
-  addText(app, "planner", a->options.planner, "NAME",
-          "rrtstar (default), rrtstar-unseeded, rrtconnect or rrt");
-  addNumber(app, "min-clearance", a->surfaces.minClearance, "M", "minimum distance to terrain");
-  addNumber(app, "max-clearance", a->surfaces.maxClearance, "M", "maximum distance to terrain");
-  addNumber(app, "loiter-radius", a->surfaces.loiterRadius, "M", "loiter circle radius");
-  addNumber(app, "turn-radius", a->turnRadius, "M", "minimum turn radius (default: the loiter radius)");
-  addNumber(app, "climb-deg", a->climbDeg, "DEG", "steepest climb");
-  addNumber(app, "descent-deg", a->descentDeg, "DEG", "steepest descent");
-  addText(app, "out", a->outDir, "DIR",
-          "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png profile.png "
-          "summary.json into DIR (created)");
-  addNumber(app, "step", a->step, "M", "CSV / GeoJSON / KML sample spacing along the path");
-  addNumber(app, "waypoint-tolerance", a->tolerance, "M",
-            "largest distance of the true path to the mission's chords");
-  addChoice(app, "vertical-datum", a->heights, "REF",
-            "heights in the files: dem (the DEM's own), egm96 or ellipsoid",
-            {{"dem", HeightReference::kDem},
-             {"egm96", HeightReference::kEgm96},
-             {"ellipsoid", HeightReference::kEllipsoid}});
-  addText(app, "dem-vertical-crs", a->demVerticalCrs, "DEF",
-          "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
-  addNumber(app, "cruise-speed", a->cruiseSpeed, "M/S", "cruise speed written into mission.plan");
-  addFlag(app, "progress", a->progress, "show progress on stderr even when it is not a terminal");
-  addFlag(app, "json", a->json, "print a machine-readable JSON summary");
-  return [&app, a] {
+  auto args = std::make_shared<PlanArgs>();
+  declarePlanArgs(app, *args);
+  return [&app, args] {
     requirePositional(app, "DEM", "expected exactly one DEM file");
-    return runPlan(*a);
+    return runPlan(planRequest(*args));
   };
 }
 
