@@ -78,6 +78,17 @@ if(TARGET stp)
     plan ${_plan_query} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_bad --vertical-datum msl)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
+  # An output path that cannot be written is refused before the DEM is even read (so before any
+  # planning budget is spent): the missing DEM would be the error otherwise.
+  stp_cli_test(plan_refuses_an_output_folder_it_cannot_create_before_loading 3
+    "cannot write the output folder '/dev/null/x': '/dev/null' is not a folder"
+    plan ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --start 1,2 --goal 3,4 --out /dev/null/x)
+  stp_cli_test(surfaces_refuses_an_output_folder_it_cannot_create_before_loading 3
+    "cannot write the output folder '/dev/null/x'" surfaces ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --out /dev/null/x)
+  stp_cli_test(render_refuses_a_file_in_a_folder_that_does_not_exist 3
+    "cannot write '/dev/null/x/map.png'" render ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --out /dev/null/x/map.png)
+  stp_cli_test(render_refuses_to_write_over_a_folder 3 "it is a folder"
+    render ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --out ${CMAKE_CURRENT_BINARY_DIR})
   stp_cli_test(render_draws_the_valid_loiter_map 0 "wrote .*demo_loiter.png.*valid loiter centres [0-9.]+ %"
     render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo_loiter.png)
 

@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,7 @@
 #include "../render/MissionPictures.hpp"
 #include "../util/Json.hpp"
 #include "Commands.hpp"
+#include "OutputPaths.hpp"
 #include "ProgressBar.hpp"
 #include "stp/Heading.hpp"
 #include "stp/export/GeodeticTransform.hpp"
@@ -392,7 +394,9 @@ std::vector<std::string> writeOutputs(const PlanRequest& request, const PlanRun&
   names.push_back(kSummaryFile);
 
   const std::filesystem::path dir(request.output.dir);
-  std::filesystem::create_directories(dir);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw IoError("cannot create the output folder '" + dir.string() + "': " + error.message());
   for (const OutputFile& file : files) file.write((dir / file.name).string());
   writeTextFile((dir / kSummaryFile).string(), summaryJson(request, run, names));
   return names;
@@ -401,6 +405,8 @@ std::vector<std::string> writeOutputs(const PlanRequest& request, const PlanRun&
 // --- The command ----------------------------------------------------------------------------
 
 int runPlan(const PlanRequest& request) {
+  // A folder we could not write would only be found after the whole planning budget.
+  if (!request.output.dir.empty()) checkOutputFolder(request.output.dir);
   const PlanRun run = planRun(request);
   std::vector<std::string> files;
   if (!request.output.dir.empty()) files = writeOutputs(request, run);

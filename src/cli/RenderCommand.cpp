@@ -7,6 +7,7 @@
 #include "../io/PngWriter.hpp"
 #include "../render/MissionPictures.hpp"
 #include "Commands.hpp"
+#include "OutputPaths.hpp"
 #include "ProgressBar.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
@@ -25,6 +26,7 @@ struct RenderArgs {
 
 int runRender(const RenderArgs& args) {
   if (!args.out) throw UsageError("--out FILE.png is required");
+  checkOutputFile(*args.out);
   const ElevationGrid dem = readElevationGrid(args.dem);
   render::MapContent content;
   content.dem = &dem;

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "Commands.hpp"
+#include "OutputPaths.hpp"
 #include "ProgressBar.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
@@ -25,6 +26,7 @@ int runSurfaces(const SurfacesArgs& args) {
   if (!args.out) throw UsageError("--out DIR is required");
   const SurfaceParameters& parameters = args.parameters;
   parameters.validate();
+  checkOutputFolder(*args.out);
 
   const ElevationGrid dem = readElevationGrid(args.dem);
   const auto start = std::chrono::steady_clock::now();
@@ -37,7 +39,7 @@ int runSurfaces(const SurfacesArgs& args) {
   const std::filesystem::path dir(*args.out);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) throw IoError("cannot create output folder " + dir.string() + ": " + error.message());
+  if (error) throw IoError("cannot create the output folder '" + dir.string() + "': " + error.message());
   writeGeoTiff(map.minSurfaceLayer(), (dir / "min_surface.tif").string());
   writeGeoTiff(map.maxSurfaceLayer(), (dir / "max_surface.tif").string());
   writeGeoTiff(map.loiterFloorLayer(), (dir / "loiter_floor.tif").string());

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "Commands.hpp"
+#include "OutputPaths.hpp"
 #include "stp/Heading.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
@@ -55,6 +56,7 @@ TerrainShape shapeFrom(const SynthArgs& a) {
 int runSynth(const SynthArgs& args) {
   if (!args.out) throw UsageError("--out FILE is required");
   const TerrainShape shape = shapeFrom(args);
+  checkOutputFile(*args.out);
   std::string crsWkt = crsWktFromDefinition(args.crs);
   if (!describeCrs(crsWkt).metric) {
     throw GeoreferenceError("--crs " + args.crs + " is geographic or not in metres; use a metric CRS");
