@@ -37,6 +37,10 @@ if(TARGET stp)
   stp_cli_test(info_summarises_the_demo_dem 0 "500 x 500 cells.*CH1903\\+ / LV95" info ${_demo})
   stp_cli_test(info_json_is_machine_readable 0 "\"cols\": 500" info ${_demo} --json)
   stp_cli_test(help_lists_the_commands 0 "info.*synth.*surfaces.*plan.*render" --help)
+  # The CLI's defaults are the library's (README "Defaults"): the help prints them.
+  stp_cli_test(plan_help_shows_the_library_defaults 0
+    "--budget SECONDS +planning time \\(default 5\\).*--seed N +random seed \\(default 1\\).*--climb-deg DEG +steepest climb \\(default 8.6\\).*--cruise-speed M/S .*\\(default 15\\)"
+    plan --help)
   stp_cli_test(render_writes_a_png 0 "wrote .*demo.png" render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
   stp_cli_test(missing_file_is_a_bad_input 3 "no such file" info ${CMAKE_CURRENT_BINARY_DIR}/missing.tif)
   stp_cli_test(unknown_command_is_a_usage_error 2 "unknown command" frobnicate)

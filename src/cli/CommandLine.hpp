@@ -124,6 +124,16 @@ CLI::Option* addInteger(CLI::App& app, const std::string& name, Integer& target,
                   });
 }
 
+/// `--name N`: a whole number in [minimum, maximum], left empty when not given; `description`
+/// says what then.
+template <typename Integer>
+CLI::Option* addInteger(CLI::App& app, const std::string& name, std::optional<Integer>& target,
+                        long long minimum, long long maximum, const std::string& description) {
+  return addValue(app, name, "N", description, [&target, name, minimum, maximum](const std::string& text) {
+    target = static_cast<Integer>(parseInteger(text, "--" + name, minimum, maximum));
+  });
+}
+
 /// `--name VALUE`: any text; `description` says what the default is.
 inline CLI::Option* addText(CLI::App& app, const std::string& name, std::string& target,
                             const std::string& valueName, const std::string& description) {

@@ -61,17 +61,19 @@ CentreArg parseCentre(const std::string& text, const std::string& what) {
   return centre;
 }
 
-/// What the files of `--out DIR` are made with.
+/// What the files of `--out DIR` are made with. The step and the tolerance are the CLI's own
+/// defaults (the library takes them as arguments); the rest are the library's.
 struct OutputRequest {
   std::string dir;                 ///< empty: no files
   double step = 10.0;              ///< CSV / GeoJSON / KML sample spacing [m]
   double waypointTolerance = 2.0;  ///< largest distance of the path to the mission's chords [m]
   HeightReference heights = HeightReference::kDem;
   std::string demVerticalCrs;  ///< the DEM's vertical datum when the file does not say
-  double cruiseSpeed = 15.0;   ///< [m/s], written into mission.plan
+  double cruiseSpeed = MissionDescription{}.cruiseSpeed;  ///< [m/s], written into mission.plan
 };
 
-/// What one `stp plan` run is asked to do, in the library's types and units.
+/// What one `stp plan` run is asked to do, in the library's types and units; the defaults are
+/// the library's.
 struct PlanRequest {
   std::string dem;
   CentreArg start;
@@ -79,7 +81,7 @@ struct PlanRequest {
   bool relative = false;  ///< the centres are offsets from the map centre
   bool snap = false;      ///< an invalid centre is replaced by the nearest valid one
   SurfaceParameters surfaces;
-  DubinsAirplaneLimits limits{66.67, 8.6 * kPi / 180.0, 8.6 * kPi / 180.0};
+  DubinsAirplaneLimits limits;  ///< turnRadius: the loiter radius unless --turn-radius
   PlannerOptions options;
   PlanBudget budget;
   OutputRequest output;
@@ -109,8 +111,10 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
   addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
   addInteger(app, "iterations", r.budget.maxIterations, 0, 1LL << 40,
              "stop after N planner iterations (0: no limit); with --seed, repeatable");
-  addText(app, "planner", r.options.planner, "NAME",
-          "rrtstar (default), rrtstar-unseeded, rrtconnect or rrt");
+  std::string planners;
+  for (const std::string& name : SafePlanner::availablePlanners())
+    planners += (planners.empty() ? "" : ", ") + name;
+  addText(app, "planner", r.options.planner, "NAME", withDefault("one of " + planners, r.options.planner));
   addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
   addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
   addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
@@ -257,10 +261,14 @@ util::Json loiterJson(const Loiter& loiter) {
 std::string summaryJson(const PlanRequest& request, const PlanRun& run,
                         const std::vector<std::string>& files) {
   const PlanResult& result = run.result;
-  util::Json json{{"status", toString(result.status)}, {"message", result.diagnostics.message},
-                  {"planner", result.planner},         {"dem", request.dem},
-                  {"start", loiterJson(run.start)},    {"goal", loiterJson(result.goal)},
-                  {"length_m", result.length}};
+  util::Json json;
+  json["status"] = toString(result.status);
+  json["message"] = result.diagnostics.message;
+  json["planner"] = result.planner;
+  json["dem"] = request.dem;
+  json["start"] = loiterJson(run.start);
+  json["goal"] = loiterJson(result.goal);
+  json["length_m"] = result.length;
   json["time_to_first_solution_s"] =
       result.timeToFirstSolution ? util::Json(*result.timeToFirstSolution) : util::Json(nullptr);
   json["planning_time_s"] = result.planningTime;

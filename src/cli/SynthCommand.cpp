@@ -15,6 +15,7 @@
 namespace stp::cli {
 namespace {
 
+/// The grid of the raster: the CLI's own defaults (a 4 x 4 km LV95 square near Bern).
 struct SynthArgs {
   std::string kind;
   std::optional<std::string> out;
@@ -24,32 +25,61 @@ struct SynthArgs {
   double originX = 2600000.0;
   double originY = 1200000.0;
   std::string crs = "EPSG:2056";
-  // The shape's parameters; each kind has its own defaults.
+  // The shape's parameters; not given, each kind takes its library default (SyntheticTerrain.hpp).
   std::optional<double> height;
   std::optional<double> slope;    // [rad]
   std::optional<double> heading;  // [rad]
   std::optional<double> peakHeight;
-  double stepHeight = 200.0;
-  double stepOffset = 0.0;
-  std::uint64_t seed = 1;
-  double relief = 1100.0;
+  std::optional<double> stepHeight;
+  std::optional<double> stepOffset;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> relief;
 };
-
-double radiansFromDegrees(double degrees) { return degrees * kPi / 180.0; }
 
 TerrainShape shapeFrom(const SynthArgs& a) {
   const std::string& kind = a.kind;
-  const double height = a.height.value_or(kind == "alpine" ? 1500.0 : 1000.0);
-  if (kind == "flat") return FlatTerrain{height};
-  if (kind == "plane")
-    return InclinedPlane{height, a.slope.value_or(radiansFromDegrees(20.0)), a.heading.value_or(0.0)};
-  if (kind == "cone")
-    return Cone{height, a.peakHeight.value_or(height + 400.0), a.slope.value_or(radiansFromDegrees(30.0))};
-  if (kind == "valley")
-    return VValley{height, a.slope.value_or(radiansFromDegrees(30.0)),
-                   a.heading.value_or(radiansFromDegrees(90.0))};
-  if (kind == "step") return VerticalStep{height, height + a.stepHeight, a.stepOffset};
-  if (kind == "alpine") return AlpineTerrain{a.seed, height, a.relief};
+  if (kind == "flat") {
+    FlatTerrain t;
+    t.height = a.height.value_or(t.height);
+    return t;
+  }
+  if (kind == "plane") {
+    InclinedPlane t;
+    t.heightAtCentre = a.height.value_or(t.heightAtCentre);
+    t.slope = a.slope.value_or(t.slope);
+    t.uphillHeading = a.heading.value_or(t.uphillHeading);
+    return t;
+  }
+  if (kind == "cone") {
+    Cone t;
+    const double base = a.height.value_or(t.baseHeight);
+    t.peakHeight = a.peakHeight.value_or(base + (t.peakHeight - t.baseHeight));
+    t.baseHeight = base;
+    t.slope = a.slope.value_or(t.slope);
+    return t;
+  }
+  if (kind == "valley") {
+    VValley t;
+    t.floorHeight = a.height.value_or(t.floorHeight);
+    t.sideSlope = a.slope.value_or(t.sideSlope);
+    t.axisHeading = a.heading.value_or(t.axisHeading);
+    return t;
+  }
+  if (kind == "step") {
+    VerticalStep t;
+    const double low = a.height.value_or(t.lowHeight);
+    t.highHeight = low + a.stepHeight.value_or(t.highHeight - t.lowHeight);
+    t.lowHeight = low;
+    t.stepOffset = a.stepOffset.value_or(t.stepOffset);
+    return t;
+  }
+  if (kind == "alpine") {
+    AlpineTerrain t;
+    t.seed = a.seed.value_or(t.seed);
+    t.valleyFloorHeight = a.height.value_or(t.valleyFloorHeight);
+    t.relief = a.relief.value_or(t.relief);
+    return t;
+  }
   throw UsageError("unknown terrain kind '" + kind + "' (flat, plane, cone, valley, step, alpine)");
 }
 
@@ -71,8 +101,15 @@ int runSynth(const SynthArgs& args) {
   return kExitOk;
 }
 
+std::string degreesText(double radians) { return formatNumber(radians * 180.0 / kPi); }
+
 std::function<int()> declareSynth(CLI::App& app) {
   auto a = std::make_shared<SynthArgs>();
+  const InclinedPlane plane;
+  const Cone cone;
+  const VValley valley;
+  const VerticalStep step;
+  const AlpineTerrain alpine;
   addPositional(app, "KIND", a->kind, "flat, plane, cone, valley, step or alpine");
   addText(app, "out", a->out, "FILE", "GeoTIFF to write (required)");
   addInteger(app, "cols", a->cols, 1, 100000, "columns");
@@ -80,17 +117,26 @@ std::function<int()> declareSynth(CLI::App& app) {
   addNumber(app, "cell-size", a->cellSize, "M", "cell size in metres");
   addNumber(app, "origin-x", a->originX, "M", "easting of the west edge");
   addNumber(app, "origin-y", a->originY, "M", "northing of the north edge");
-  addText(app, "crs", a->crs, "DEF", "metric CRS, e.g. EPSG:2056 (default)");
+  addText(app, "crs", a->crs, "DEF", withDefault("metric CRS, e.g. EPSG:2056", a->crs));
   addNumber(app, "height", a->height, "M",
-            "base / floor / centre height in metres (default 1000; alpine 1500)");
-  addDegrees(app, "slope-deg", a->slope, "plane, cone flank or valley side slope in degrees");
+            "base / floor / centre height in metres (default " + formatNumber(FlatTerrain{}.height) +
+                "; alpine " + formatNumber(alpine.valleyFloorHeight) + ")");
+  addDegrees(app, "slope-deg", a->slope,
+             "plane, cone flank or valley side slope in degrees (default plane " + degreesText(plane.slope) +
+                 ", cone " + degreesText(cone.slope) + ", valley " + degreesText(valley.sideSlope) + ")");
   addDegrees(app, "heading-deg", a->heading,
-             "plane uphill direction or valley axis, degrees from east counter-clockwise");
-  addNumber(app, "peak-height", a->peakHeight, "M", "cone peak height (default height + 400)");
-  addNumber(app, "step-height", a->stepHeight, "M", "step rise in metres");
-  addNumber(app, "step-offset", a->stepOffset, "M", "step easting relative to the centre");
-  addInteger(app, "seed", a->seed, 0, 1LL << 62, "alpine: random seed");
-  addNumber(app, "relief", a->relief, "M", "alpine: ridge height above the valley floors");
+             "plane uphill direction or valley axis, degrees from east counter-clockwise (default plane " +
+                 degreesText(plane.uphillHeading) + ", valley " + degreesText(valley.axisHeading) + ")");
+  addNumber(app, "peak-height", a->peakHeight, "M",
+            "cone peak height (default height + " + formatNumber(cone.peakHeight - cone.baseHeight) + ")");
+  addNumber(app, "step-height", a->stepHeight, "M",
+            withDefault("step rise in metres", formatNumber(step.highHeight - step.lowHeight)));
+  addNumber(app, "step-offset", a->stepOffset, "M",
+            withDefault("step easting relative to the centre", formatNumber(step.stepOffset)));
+  addInteger(app, "seed", a->seed, 0, 1LL << 62,
+             withDefault("alpine: random seed", std::to_string(alpine.seed)));
+  addNumber(app, "relief", a->relief, "M",
+            withDefault("alpine: ridge height above the valley floors", formatNumber(alpine.relief)));
   return [&app, a] {
     requirePositional(app, "KIND", "expected one terrain kind");
     return runSynth(*a);

@@ -5,6 +5,7 @@
 
 #include "stp/dubins/detail/AirplanePlan.hpp"
 
+#include "stp/Heading.hpp"
 #include "stp/dubins/DubinsPath.hpp"
 #include "stp/dubins/DubinsState.hpp"
 
@@ -14,12 +15,13 @@ struct PlanarProblem;
 }  // namespace detail
 
 /// Vehicle limits of the Dubins airplane (paper Sec. III-A: kappa in [-kappa_max, kappa_max],
-/// gamma in [gamma_min, gamma_max]).
+/// gamma in [gamma_min, gamma_max]). The defaults are the paper's benchmark vehicle: R = 66.67 m,
+/// |gamma| <= 8.6 deg (0.150098 rad).
 struct DubinsAirplaneLimits {
-  double turnRadius = 66.67;        ///< minimum horizontal turn radius R = 1 / kappa_max [m], > 0
-  double maxClimbAngle = 0.2618;    ///< gamma_max [rad], in (0, pi/2): steepest climb
-  double maxDescentAngle = 0.2618;  ///< |gamma_min| [rad], in (0, pi/2): steepest descent, given as
-                                    ///< a positive magnitude (gamma_min = -maxDescentAngle)
+  double turnRadius = 66.67;                   ///< minimum horizontal turn radius R = 1 / kappa_max [m], > 0
+  double maxClimbAngle = 8.6 * kPi / 180.0;    ///< gamma_max [rad], in (0, pi/2): steepest climb
+  double maxDescentAngle = 8.6 * kPi / 180.0;  ///< |gamma_min| [rad], in (0, pi/2): steepest descent,
+                                               ///< a positive magnitude (gamma_min = -maxDescentAngle)
 };
 
 /// Altitude case of Owen, Beard & McLain (2014), decided by the horizontal length

@@ -20,22 +20,22 @@ struct FlatTerrain {
 /// A plane of constant slope: h = heightAtCentre + tan(slope) * (offset along uphillHeading).
 struct InclinedPlane {
   double heightAtCentre = 1000.0;
-  double slope = 0.2;          ///< inclination [rad], in [0, pi/2)
-  double uphillHeading = 0.0;  ///< direction of steepest ascent [rad, from east, counter-clockwise]
+  double slope = 20.0 * kPi / 180.0;  ///< inclination [rad] (default 20 deg), in [0, pi/2)
+  double uphillHeading = 0.0;         ///< direction of steepest ascent [rad, from east, counter-clockwise]
 };
 
 /// A circular cone peak at the centre on a flat plain: h = max(baseHeight, peakHeight - tan(slope) r).
 struct Cone {
   double baseHeight = 1000.0;
   double peakHeight = 1400.0;
-  double slope = 0.5;  ///< flank inclination [rad], in (0, pi/2)
+  double slope = 30.0 * kPi / 180.0;  ///< flank inclination [rad] (default 30 deg), in (0, pi/2)
 };
 
 /// A straight V-shaped valley through the centre: h = floorHeight + tan(sideSlope) * (distance to axis).
 struct VValley {
   double floorHeight = 1000.0;
-  double sideSlope = 0.5;          ///< flank inclination [rad], in [0, pi/2)
-  double axisHeading = kPi / 2.0;  ///< direction of the valley axis [rad]; default runs north-south
+  double sideSlope = 30.0 * kPi / 180.0;  ///< flank inclination [rad] (default 30 deg), in [0, pi/2)
+  double axisHeading = kPi / 2.0;         ///< direction of the valley axis [rad]; default runs north-south
 };
 
 /// A vertical cliff along the north-south line dx = stepOffset: lowHeight west of it,
