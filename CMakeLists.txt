@@ -23,6 +23,12 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(GDAL REQUIRED)
+# Header-only, used inside src/ only: the installed package does not need it.
+find_package(nlohmann_json 3 REQUIRED)
+if(STP_BUILD_CLI OR STP_BUILD_FUZZERS)
+  # The tool's option parsing (header-only; the library does not use it).
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
 include(StpOmpl)
 
 if(STP_BUILD_FUZZERS)
@@ -85,7 +91,7 @@ stp_add_component(io
   src/io/PathFiles.cpp
   src/io/MavlinkMission.cpp
 )
-target_link_libraries(stp_io PUBLIC stp_core PRIVATE GDAL::GDAL)
+target_link_libraries(stp_io PUBLIC stp_core PRIVATE GDAL::GDAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 stp_add_component(ompl
   src/ompl/DubinsAirplaneStateSpace.cpp
@@ -129,7 +135,8 @@ if(STP_BUILD_CLI)
     src/cli/PlanCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
-  target_link_libraries(stp PRIVATE stp_render stp_io stp_planner stp_warnings)
+  target_include_directories(stp PRIVATE "${PROJECT_SOURCE_DIR}/src")  # io/Json.hpp
+  target_link_libraries(stp PRIVATE stp_render stp_io stp_planner CLI11::CLI11 nlohmann_json::nlohmann_json stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -35,6 +35,10 @@ if(TARGET stp)
   stp_cli_test(info_summarises_the_demo_dem 0 "500 x 500 cells.*CH1903\\+ / LV95" info ${_demo})
   stp_cli_test(info_json_is_machine_readable 0 "\"cols\": 500" info ${_demo} --json)
   stp_cli_test(help_lists_the_commands 0 "info.*synth.*surfaces.*plan.*render" --help)
+  # The CLI's defaults are the library's (README "Defaults"): the help prints them.
+  stp_cli_test(plan_help_shows_the_library_defaults 0
+    "--budget SECONDS +planning time \\(default 5\\).*--seed N +random seed \\(default 1\\).*--climb-deg DEG +steepest climb \\(default 8.6\\).*--cruise-speed M/S .*\\(default 15\\)"
+    plan --help)
   stp_cli_test(render_writes_a_png 0 "wrote .*demo.png" render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo.png)
   stp_cli_test(missing_file_is_a_bad_input 3 "no such file" info ${CMAKE_CURRENT_BINARY_DIR}/missing.tif)
   stp_cli_test(unknown_command_is_a_usage_error 2 "unknown command" frobnicate)
@@ -78,6 +82,17 @@ if(TARGET stp)
     "--planner expects one of rrtstar, rrtstar-unseeded, rrtconnect, rrt, got 'prm'" plan ${_plan_query} --planner prm)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
+  # An output path that cannot be written is refused before the DEM is even read (so before any
+  # planning budget is spent): the missing DEM would be the error otherwise.
+  stp_cli_test(plan_refuses_an_output_folder_it_cannot_create_before_loading 3
+    "cannot write the output folder '/dev/null/x': '/dev/null' is not a folder"
+    plan ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --start 1,2 --goal 3,4 --out /dev/null/x)
+  stp_cli_test(surfaces_refuses_an_output_folder_it_cannot_create_before_loading 3
+    "cannot write the output folder '/dev/null/x'" surfaces ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --out /dev/null/x)
+  stp_cli_test(render_refuses_a_file_in_a_folder_that_does_not_exist 3
+    "cannot write '/dev/null/x/map.png'" render ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --out /dev/null/x/map.png)
+  stp_cli_test(render_refuses_to_write_over_a_folder 3 "it is a folder"
+    render ${CMAKE_CURRENT_BINARY_DIR}/missing.tif --out ${CMAKE_CURRENT_BINARY_DIR})
   stp_cli_test(render_draws_the_valid_loiter_map 0 "wrote .*demo_loiter.png.*valid loiter centres [0-9.]+ %"
     render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo_loiter.png)
 
@@ -164,6 +179,13 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp "#include <stp/stp.hp
 add_test(NAME package.umbrella_header_needs_no_ompl_or_gdal
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
                  -I${PROJECT_BINARY_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp)
+# The components' includes run one way (core <- io, core <- ompl <- planner <- cli), and the check
+# itself refuses each kind of violation.
+add_test(NAME package.includes_run_down_the_components
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/CheckLayering.cmake)
+add_test(NAME package.layering_check_refuses_violations
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/package/CheckLayering.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_selftest -P ${CMAKE_CURRENT_SOURCE_DIR}/package/LayeringSelfTest.cmake)
 # The header-only part of the core compiles and links with the include directories alone.
 add_test(NAME package.header_only_core_needs_no_library
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include

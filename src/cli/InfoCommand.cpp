@@ -1,45 +1,45 @@
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
-#include "../util/JsonWriter.hpp"
 #include "Commands.hpp"
+#include "io/Json.hpp"
 #include "stp/io/GeoTiff.hpp"
 
 namespace stp::cli {
 namespace {
 
-int runInfo(const ParsedArgs& args) {
-  if (args.positional().size() != 1) throw UsageError("expected exactly one DEM file");
-  const std::string& path = args.positional().front();
+struct InfoArgs {
+  std::string dem;
+  bool json = false;
+};
+
+int runInfo(const InfoArgs& args) {
+  const std::string& path = args.dem;
   const ElevationGrid dem = readElevationGrid(path);
   const GridGeometry& g = dem.geometry();
   const Bounds b = g.bounds();
   const ElevationStats& s = dem.stats();
   const CrsDescription crs = describeCrs(g.crsWkt());
 
-  if (args.has("json")) {
-    util::JsonWriter json;
-    json.beginObject();
-    json.key("file").value(path);
-    json.key("cols").value(static_cast<long long>(g.cols()));
-    json.key("rows").value(static_cast<long long>(g.rows()));
-    json.key("cell_size_m").value(g.cellSize());
-    json.key("crs").value(crs.name);
-    json.key("crs_authority").value(crs.authority);
-    json.key("extent").beginObject();
-    json.key("min_x").value(b.minX).key("min_y").value(b.minY).key("max_x").value(b.maxX).key("max_y").value(
-        b.maxY);
-    json.endObject();
-    json.key("valid_cells").value(s.validCells);
-    json.key("nodata_cells").value(s.nodataCells);
-    json.key("nodata_share").value(s.nodataShare());
+  if (args.json) {
+    util::Json json{{"file", path},
+                    {"cols", g.cols()},
+                    {"rows", g.rows()},
+                    {"cell_size_m", g.cellSize()},
+                    {"crs", crs.name},
+                    {"crs_authority", crs.authority},
+                    {"extent", {{"min_x", b.minX}, {"min_y", b.minY}, {"max_x", b.maxX}, {"max_y", b.maxY}}},
+                    {"valid_cells", s.validCells},
+                    {"nodata_cells", s.nodataCells},
+                    {"nodata_share", s.nodataShare()}};
     if (s.validCells > 0) {
-      json.key("min_height_m").value(s.minHeight);
-      json.key("max_height_m").value(s.maxHeight);
+      json["min_height_m"] = s.minHeight;
+      json["max_height_m"] = s.maxHeight;
     }
-    json.endObject();
-    std::cout << json.str() << "\n";
+    std::cout << util::jsonText(json);
     return kExitOk;
   }
 
@@ -63,14 +63,21 @@ int runInfo(const ParsedArgs& args) {
   return kExitOk;
 }
 
+std::function<int()> declareInfo(CLI::App& app) {
+  auto args = std::make_shared<InfoArgs>();
+  addPositional(app, "DEM", args->dem, "elevation raster (GeoTIFF or any GDAL raster)");
+  addFlag(app, "json", args->json, "print a machine-readable JSON summary");
+  return [&app, args] {
+    requirePositional(app, "DEM", "expected exactly one DEM file");
+    return runInfo(*args);
+  };
+}
+
 }  // namespace
 
 Command infoCommand() {
-  return {"info",
-          "summarise an elevation raster: size, cell size, CRS, extent, heights, nodata",
-          "stp info DEM [--json]",
-          {{"json", "", "print a machine-readable JSON summary"}},
-          &runInfo};
+  return {"info", "summarise an elevation raster: size, cell size, CRS, extent, heights, nodata",
+          "stp info DEM [--json]", &declareInfo};
 }
 
 }  // namespace stp::cli

@@ -1,15 +1,24 @@
+// stp plan: the request from the command line, the planning run and what it measured, the files
+// it writes, and the report.
+
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
 
-#include "../util/JsonWriter.hpp"
 #include "Commands.hpp"
+#include "OutputPaths.hpp"
 #include "ProgressBar.hpp"
+#include "io/Json.hpp"
 #include "render/MissionPictures.hpp"
 #include "render/PngWriter.hpp"
 #include "stp/Heading.hpp"
@@ -22,6 +31,9 @@
 namespace stp::cli {
 namespace {
 
+// --- The request ----------------------------------------------------------------------------
+
+/// A loiter centre as given [m] and its direction.
 struct CentreArg {
   double x = 0.0;
   double y = 0.0;
@@ -37,8 +49,8 @@ CentreArg parseCentre(const std::string& text, const std::string& what) {
   while (std::getline(in, part, ',')) parts.push_back(part);
   if (parts.size() < 2 || parts.size() > 3)
     throw UsageError(what + " expects X,Y or X,Y,cw|ccw, got '" + text + "'");
-  centre.x = ParsedArgs::parseNumber(parts[0], what + " X");
-  centre.y = ParsedArgs::parseNumber(parts[1], what + " Y");
+  centre.x = parseNumber(parts[0], what + " X");
+  centre.y = parseNumber(parts[1], what + " Y");
   if (parts.size() == 3) {
     if (parts[2] == "cw") {
       centre.direction = LoiterDirection::kClockwise;
@@ -49,33 +61,108 @@ CentreArg parseCentre(const std::string& text, const std::string& what) {
   return centre;
 }
 
-Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool snap) {
-  if (relative) {
-    c.x += planner.map().geometry().centreX();
-    c.y += planner.map().geometry().centreY();
-  }
-  try {
-    return planner.makeLoiter(c.x, c.y, c.direction);
-  } catch (const LoiterPlacementError& e) {
-    if (snap && e.nearestValid()) return *e.nearestValid();
-    throw;
-  }
-}
+/// What the files of `--out DIR` are made with. The step and the tolerance are the CLI's own
+/// defaults (the library takes them as arguments); the rest are the library's.
+struct OutputRequest {
+  std::string dir;                 ///< empty: no files
+  double step = 10.0;              ///< CSV / GeoJSON / KML sample spacing [m]
+  double waypointTolerance = 2.0;  ///< largest distance of the path to the mission's chords [m]
+  HeightReference heights = HeightReference::kDem;
+  std::string demVerticalCrs;  ///< the DEM's vertical datum when the file does not say
+  double cruiseSpeed = MissionDescription{}.cruiseSpeed;  ///< [m/s], written into mission.plan
+};
 
-HeightReference heightReferenceFrom(const std::string& text) {
-  if (text == "dem") return HeightReference::kDem;
-  if (text == "egm96") return HeightReference::kEgm96;
-  if (text == "ellipsoid") return HeightReference::kEllipsoid;
-  throw UsageError("--vertical-datum expects dem, egm96 or ellipsoid, got '" + text + "'");
+/// What one `stp plan` run is asked to do, in the library's types and units; the defaults are
+/// the library's.
+struct PlanRequest {
+  std::string dem;
+  CentreArg start;
+  CentreArg goal;
+  bool relative = false;  ///< the centres are offsets from the map centre
+  bool snap = false;      ///< an invalid centre is replaced by the nearest valid one
+  SurfaceParameters surfaces;
+  DubinsAirplaneLimits limits;  ///< turnRadius: the loiter radius unless --turn-radius
+  PlannerOptions options;
+  PlanBudget budget;
+  OutputRequest output;
+  bool progress = false;
+  bool json = false;
+};
+
+/// The command line of `stp plan`: the request's fields the options fill one to one, and the
+/// values the request is derived from.
+struct PlanArgs {
+  PlanRequest request;
+  std::optional<CentreArg> start;
+  std::optional<CentreArg> goal;
+  std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
+};
+
+std::string plannerNames() {
+  std::string names;
+  for (const std::string& name : SafePlanner::availablePlanners())
+    names += (names.empty() ? "" : ", ") + name;
+  return names;
 }
 
 PlannerKind plannerFrom(const std::string& text) {
   if (const auto kind = plannerKindFromName(text)) return *kind;
-  std::string names;
-  for (const std::string& name : SafePlanner::availablePlanners())
-    names += (names.empty() ? "" : ", ") + name;
-  throw UsageError("--planner expects one of " + names + ", got '" + text + "'");
+  throw UsageError("--planner expects one of " + plannerNames() + ", got '" + text + "'");
 }
+
+void declarePlanArgs(CLI::App& app, PlanArgs& a) {
+  PlanRequest& r = a.request;
+  addPositional(app, "DEM", r.dem, "elevation raster");
+  addValue(app, "start", "X,Y[,DIR]", "start loiter centre [m, DEM CRS] and direction (ccw default)",
+           [&a](const std::string& text) { a.start = parseCentre(text, "--start"); });
+  addValue(app, "goal", "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined",
+           [&a](const std::string& text) { a.goal = parseCentre(text, "--goal"); });
+  addFlag(app, "relative", r.relative, "--start/--goal are offsets from the map centre [m]");
+  addFlag(app, "snap", r.snap, "use the nearest valid loiter centre when a centre is not valid");
+  addNumber(app, "budget", r.budget.seconds, "SECONDS", "planning time");
+  addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
+  addInteger(app, "iterations", r.budget.maxIterations, 0, 1LL << 40,
+             "stop after N planner iterations (0: no limit); with --seed, repeatable");
+  addValue(app, "planner", "NAME", withDefault("one of " + plannerNames(), toString(r.options.planner)),
+           [&r](const std::string& text) { r.options.planner = plannerFrom(text); });
+  addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
+  addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
+  addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
+  addNumber(app, "turn-radius", a.turnRadius, "M", "minimum turn radius (default: the loiter radius)");
+  addDegrees(app, "climb-deg", r.limits.maxClimbAngle, "steepest climb");
+  addDegrees(app, "descent-deg", r.limits.maxDescentAngle, "steepest descent");
+  addText(app, "out", r.output.dir, "DIR",
+          "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png profile.png "
+          "summary.json into DIR (created)");
+  addNumber(app, "step", r.output.step, "M", "CSV / GeoJSON / KML sample spacing along the path");
+  addNumber(app, "waypoint-tolerance", r.output.waypointTolerance, "M",
+            "largest distance of the true path to the mission's chords");
+  addChoice(app, "vertical-datum", r.output.heights, "REF",
+            "heights in the files: dem (the DEM's own), egm96 or ellipsoid",
+            {{"dem", HeightReference::kDem},
+             {"egm96", HeightReference::kEgm96},
+             {"ellipsoid", HeightReference::kEllipsoid}});
+  addText(app, "dem-vertical-crs", r.output.demVerticalCrs, "DEF",
+          "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
+  addNumber(app, "cruise-speed", r.output.cruiseSpeed, "M/S", "cruise speed written into mission.plan");
+  addFlag(app, "progress", r.progress, "show progress on stderr even when it is not a terminal");
+  addFlag(app, "json", r.json, "print a machine-readable JSON summary");
+}
+
+/// The request from a parsed command line; UsageError when it is incomplete or out of range.
+PlanRequest planRequest(const PlanArgs& a) {
+  PlanRequest r = a.request;
+  if (!a.start || !a.goal) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
+  r.start = *a.start;
+  r.goal = *a.goal;
+  r.limits.turnRadius = a.turnRadius.value_or(r.surfaces.loiterRadius);
+  if (!(r.output.step > 0.0)) throw UsageError("--step must be positive");
+  if (!(r.output.waypointTolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
+  if (!(r.output.cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
+  return r;
+}
+
+// --- The planning run and its measurements --------------------------------------------------
 
 /// Height above the terrain along the path, every metre and at the end [m].
 struct Clearance {
@@ -95,263 +182,271 @@ Clearance clearanceAlong(const FlightPath& path, const ElevationGrid& dem) {
   return c;
 }
 
-void writeLoiter(util::JsonWriter& json, const char* name, const Loiter& loiter) {
-  json.key(name).beginObject();
-  json.key("x").value(loiter.centreX).key("y").value(loiter.centreY);
-  json.key("altitude").value(loiter.altitude).key("radius").value(loiter.radius);
-  json.key("direction").value(toString(loiter.direction));
-  json.endObject();
+Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool snap) {
+  if (relative) {
+    c.x += planner.map().geometry().centreX();
+    c.y += planner.map().geometry().centreY();
+  }
+  try {
+    return planner.makeLoiter(c.x, c.y, c.direction);
+  } catch (const LoiterPlacementError& e) {
+    if (snap && e.nearestValid()) return *e.nearestValid();
+    throw;
+  }
 }
 
-/// Everything one run knows, for the JSON summary (stdout with --json, summary.json with --out).
-struct RunFacts {
-  const PlanResult* result = nullptr;
-  const Loiter* start = nullptr;
-  std::optional<Clearance> clearance;
-  const GeodeticTransform* transform = nullptr;
-  std::string dem;
-  std::string outDir;
-  double step = 10.0;
-  double tolerance = 2.0;
+/// Everything one run made and measured.
+struct PlanRun {
+  explicit PlanRun(ElevationGrid grid) : dem(std::move(grid)) {}
+
+  ElevationGrid dem;
+  std::optional<GeodeticTransform> transform;  ///< with --out: to WGS 84 in the requested heights
+  std::shared_ptr<const SafetyMap> map;
+  Loiter start;
+  PlanResult result;
+  std::optional<Clearance> clearance;  ///< solved runs
+  /// Solved runs with --out: the mission the files describe, and its certified waypoints.
+  std::optional<MissionDescription> mission;
   std::optional<MissionWaypoints> waypoints;
 };
 
-std::string jsonSummary(const RunFacts& f) {
-  const PlanResult& result = *f.result;
-  util::JsonWriter json;
-  json.beginObject();
-  json.key("status").value(toString(result.status));
-  json.key("message").value(result.diagnostics.message);
-  json.key("planner").value(toString(result.planner));
-  json.key("dem").value(f.dem);
-  writeLoiter(json, "start", *f.start);
-  writeLoiter(json, "goal", result.goal);
-  json.key("length_m").value(result.length);
-  json.key("time_to_first_solution_s").value(result.timeToFirstSolution.value_or(std::nan("")));
-  json.key("planning_time_s").value(result.planningTime);
-  json.key("iterations");
-  if (result.iterations) {
-    json.value(*result.iterations);
-  } else {
-    json.value(std::nan(""));  // null: the query was refused before planning
-  }
-  if (result.solved()) {
-    json.key("min_margin_to_min_surface_m").value(result.audit.minLowerMargin);
-    json.key("min_margin_to_max_surface_m").value(result.audit.minUpperMargin);
-  }
-  if (f.clearance) {
-    json.key("min_height_above_terrain_m").value(f.clearance->min);
-    json.key("max_height_above_terrain_m").value(f.clearance->max);
-  }
-  if (f.transform != nullptr) {
-    json.key("horizontal_crs").value(f.transform->demCrsName());
-    json.key("dem_vertical_datum")
-        .value(f.transform->demVerticalDatum().empty() ? "not declared" : f.transform->demVerticalDatum());
-    json.key("export_height_reference").value(toString(f.transform->target()));
-    json.key("export_height_datum").value(f.transform->heightLabel());
-    const GeodeticPoint p = f.transform->toWgs84(f.start->centreX, f.start->centreY, f.start->altitude);
-    if (const auto n = GeodeticTransform::egm96Undulation(p.longitude, p.latitude))
-      json.key("egm96_undulation_at_start_m").value(*n);
-  }
-  if (!f.outDir.empty()) {
-    json.key("out").value(f.outDir);
-    json.key("csv_step_m").value(f.step);
-    json.key("waypoint_tolerance_m").value(f.tolerance);
-    if (f.waypoints) {
-      json.key("mission_items").value(f.waypoints->waypoints.size() + 1);  // + the goal loiter
-      json.key("mission_max_deviation_m").value(f.waypoints->maxDeviation);
-      json.key("mission_min_margin_to_min_surface_m").value(f.waypoints->minLowerMargin);
-      json.key("mission_min_margin_to_max_surface_m").value(f.waypoints->minUpperMargin);
-    }
-    json.key("files").beginArray();
-    if (result.solved()) {
-      for (const char* name : {"path.csv", "path.geojson", "path.kml", "mission.plan", "mission.waypoints",
-                               "map.png", "profile.png"})
-        json.value(name);
-    }
-    json.value("summary.json").endArray();
-  }
-  json.endObject();
-  return json.str() + "\n";
-}
-
-int runPlan(const ParsedArgs& args) {
-  if (args.positional().size() != 1) throw UsageError("expected exactly one DEM file");
-  const auto startText = args.text("start");
-  const auto goalText = args.text("goal");
-  if (!startText || !goalText) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
-  const CentreArg startArg = parseCentre(*startText, "--start");
-  const CentreArg goalArg = parseCentre(*goalText, "--goal");
-
-  SurfaceParameters surfaces;
-  surfaces.minClearance = args.number("min-clearance", surfaces.minClearance);
-  surfaces.maxClearance = args.number("max-clearance", surfaces.maxClearance);
-  surfaces.loiterRadius = args.number("loiter-radius", surfaces.loiterRadius);
-  DubinsAirplaneLimits limits;
-  limits.turnRadius = args.number("turn-radius", surfaces.loiterRadius);
-  limits.maxClimbAngle = args.number("climb-deg", 8.6) * kPi / 180.0;
-  limits.maxDescentAngle = args.number("descent-deg", 8.6) * kPi / 180.0;
-  PlannerOptions options;
-  if (const auto name = args.text("planner")) options.planner = plannerFrom(*name);
-  options.seed = static_cast<std::uint64_t>(args.integer("seed", 1, 0, 1LL << 62));
-  PlanBudget budget;
-  budget.seconds = args.number("budget", 5.0);
-  budget.maxIterations = static_cast<std::size_t>(args.integer("iterations", 0, 0, 1LL << 40));
-  const std::string outDir = args.text("out", "");
-  const double step = args.number("step", 10.0);
-  const double tolerance = args.number("waypoint-tolerance", 2.0);
-  const double cruiseSpeed = args.number("cruise-speed", 15.0);
-  if (!(step > 0.0)) throw UsageError("--step must be positive");
-  if (!(tolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
-  if (!(cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
-  const HeightReference heights = heightReferenceFrom(args.text("vertical-datum", "dem"));
-  const bool progress = ProgressBar::wanted(args.has("progress"));
-
-  const std::string demPath = args.positional().front();
-  const ElevationGrid dem = readElevationGrid(demPath);
+PlanRun planRun(const PlanRequest& request) {
+  PlanRun run(readElevationGrid(request.dem));
+  const bool wantsFiles = !request.output.dir.empty();
   // Refuse a height conversion PROJ cannot do before spending the planning budget.
-  std::optional<GeodeticTransform> transform;
-  if (!outDir.empty()) transform.emplace(dem.geometry(), heights, args.text("dem-vertical-crs", ""));
+  if (wantsFiles)
+    run.transform.emplace(run.dem.geometry(), request.output.heights, request.output.demVerticalCrs);
 
-  std::shared_ptr<const SafetyMap> map;
+  const bool progress = ProgressBar::wanted(request.progress);
   {
     ProgressBar bar("terrain surfaces", 0.0, progress);
-    map = std::make_shared<const SafetyMap>(dem, surfaces);
+    run.map = std::make_shared<const SafetyMap>(run.dem, request.surfaces);
   }
-  const SafePlanner planner(map, limits, options);
-  const bool relative = args.has("relative");
-  const bool snap = args.has("snap");
-  const Loiter start = loiterFor(planner, startArg, relative, snap);
-  const Loiter goal = loiterFor(planner, goalArg, relative, snap);
-  PlanResult result;
+  const SafePlanner planner(run.map, request.limits, request.options);
+  run.start = loiterFor(planner, request.start, request.relative, request.snap);
+  const Loiter goal = loiterFor(planner, request.goal, request.relative, request.snap);
   {
-    ProgressBar bar("planning", budget.seconds, progress);
+    ProgressBar bar("planning", request.budget.seconds, progress);
     PlanCallbacks callbacks;
     callbacks.onImprovedSolution = [&bar](const FlightPath&, double length) {
       std::ostringstream detail;
       detail << std::fixed << std::setprecision(1) << "best path " << length << " m";
       bar.setDetail(detail.str());
     };
-    result = planner.plan(start, goal, budget, callbacks);
+    run.result = planner.plan(run.start, goal, request.budget, callbacks);
   }
+  if (!run.result.solved()) return run;
 
-  RunFacts facts;
-  facts.result = &result;
-  facts.start = &start;
-  facts.dem = demPath;
-  facts.step = step;
-  facts.tolerance = tolerance;
-  if (result.solved()) facts.clearance = clearanceAlong(result.path, dem);
-  if (transform) facts.transform = &*transform;
-
-  if (!outDir.empty()) {
-    std::filesystem::create_directories(outDir);
-    const auto file = [&outDir](const char* name) { return (std::filesystem::path(outDir) / name).string(); };
-    facts.outDir = outDir;
-    if (result.solved()) {
-      MissionDescription mission;
-      mission.path = result.path;
-      mission.start = start;
-      mission.goal = result.goal;
-      mission.limits = limits;
-      mission.minClearance = surfaces.minClearance;
-      mission.maxClearance = surfaces.maxClearance;
-      mission.homeHeight = dem.height(start.centreX, start.centreY);
-      mission.cruiseSpeed = cruiseSpeed;
-      mission.source = std::filesystem::path(demPath).filename().string();
-      const MissionWaypoints waypoints = bandSafeWaypoints(mission.path, *map, tolerance);
-      mission.waypoints = waypoints.waypoints;
-      mission.waypointTolerance = tolerance;
-      facts.waypoints = waypoints;
-      writeTextFile(file("path.csv"), pathCsv(mission.path, step));
-      writeTextFile(file("path.geojson"), pathGeoJson(mission, *transform, step));
-      writeTextFile(file("path.kml"), pathKml(mission, *transform, step));
-      writeTextFile(file("mission.plan"), qgcPlan(mission, *transform));
-      writeTextFile(file("mission.waypoints"), mavlinkWaypointList(mission, *transform));
-      render::MapContent content;
-      content.dem = &dem;
-      content.map = map.get();
-      content.path = &result.path;
-      content.start = start;
-      content.goal = result.goal;
-      io::writePng(render::renderMissionMap(content), file("map.png"));
-      io::writePng(render::renderAltitudeProfile(dem, *map, result.path), file("profile.png"));
-    }
-    writeTextFile(file("summary.json"), jsonSummary(facts));
+  run.clearance = clearanceAlong(run.result.path, run.dem);
+  if (wantsFiles) {
+    MissionDescription mission;
+    mission.path = run.result.path;
+    mission.start = run.start;
+    mission.goal = run.result.goal;
+    mission.limits = request.limits;
+    mission.minClearance = request.surfaces.minClearance;
+    mission.maxClearance = request.surfaces.maxClearance;
+    mission.homeHeight = run.dem.height(run.start.centreX, run.start.centreY);
+    mission.cruiseSpeed = request.output.cruiseSpeed;
+    mission.source = std::filesystem::path(request.dem).filename().string();
+    run.waypoints = bandSafeWaypoints(mission.path, *run.map, request.output.waypointTolerance);
+    mission.waypoints = run.waypoints->waypoints;
+    mission.waypointTolerance = request.output.waypointTolerance;
+    run.mission = std::move(mission);
   }
+  return run;
+}
 
-  if (args.has("json")) {
-    std::cout << jsonSummary(facts);
-  } else {
-    std::ostringstream out;
-    out << std::fixed << std::setprecision(1);
-    out << "start loiter: (" << start.centreX << ", " << start.centreY << ") at " << start.altitude << " m, "
-        << toString(start.direction) << "\n";
-    out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "
-        << result.goal.altitude << " m, " << toString(result.goal.direction) << "\n";
-    out << "status:       " << toString(result.status) << " (" << result.diagnostics.message << ")\n";
-    if (result.solved()) {
-      out << "length:       " << result.length << " m\n";
-      out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
-          << " s; planned " << result.planningTime << " s, " << *result.iterations << " iterations ("
-          << toString(result.planner) << ")\n";
-      out << std::setprecision(1) << "margin:       >= " << result.audit.minLowerMargin
-          << " m above D-, >= " << result.audit.minUpperMargin << " m below D+ (audited every 1 m)\n";
-      out << "clearance:    " << facts.clearance->min << " - " << facts.clearance->max
-          << " m above the terrain along the path\n";
-    }
-    if (facts.waypoints) {
-      out << std::setprecision(2) << "mission:      " << facts.waypoints->waypoints.size() + 1
-          << " items, chords within " << facts.waypoints->maxDeviation
-          << " m of the path, >= " << facts.waypoints->minLowerMargin
-          << " m above D-, >= " << facts.waypoints->minUpperMargin << " m below D+ (certified)\n";
-    }
-    if (!outDir.empty()) {
-      out << "heights:      " << transform->heightLabel() << "\n";
-      out << "wrote:        " << outDir << "/"
-          << (result.solved()
-                  ? "{path.csv, path.geojson, path.kml, mission.plan, mission.waypoints, map.png, "
-                    "profile.png, summary.json}"
-                  : "summary.json")
-          << "\n";
-    }
-    std::cout << out.str();
+// --- The report -----------------------------------------------------------------------------
+
+util::Json loiterJson(const Loiter& loiter) {
+  return {{"x", loiter.centreX},
+          {"y", loiter.centreY},
+          {"altitude", loiter.altitude},
+          {"radius", loiter.radius},
+          {"direction", toString(loiter.direction)}};
+}
+
+/// The run as JSON (stdout with --json, summary.json with --out); `files` are the files written.
+std::string summaryJson(const PlanRequest& request, const PlanRun& run,
+                        const std::vector<std::string>& files) {
+  const PlanResult& result = run.result;
+  util::Json json;
+  json["status"] = toString(result.status);
+  json["message"] = result.diagnostics.message;
+  json["planner"] = toString(result.planner);
+  json["dem"] = request.dem;
+  json["start"] = loiterJson(run.start);
+  json["goal"] = loiterJson(result.goal);
+  json["length_m"] = result.length;
+  json["time_to_first_solution_s"] =
+      result.timeToFirstSolution ? util::Json(*result.timeToFirstSolution) : util::Json(nullptr);
+  json["planning_time_s"] = result.planningTime;
+  // null: the query was refused before planning
+  json["iterations"] = result.iterations ? util::Json(*result.iterations) : util::Json(nullptr);
+  if (result.solved()) {
+    json["min_margin_to_min_surface_m"] = result.audit.minLowerMargin;
+    json["min_margin_to_max_surface_m"] = result.audit.minUpperMargin;
   }
-  return result.solved() ? kExitOk : kExitNoSolution;
+  if (run.clearance) {
+    json["min_height_above_terrain_m"] = run.clearance->min;
+    json["max_height_above_terrain_m"] = run.clearance->max;
+  }
+  if (run.transform) {
+    const GeodeticTransform& t = *run.transform;
+    json["horizontal_crs"] = t.demCrsName();
+    json["dem_vertical_datum"] = t.demVerticalDatum().empty() ? "not declared" : t.demVerticalDatum();
+    json["export_height_reference"] = toString(t.target());
+    json["export_height_datum"] = t.heightLabel();
+    const GeodeticPoint p = t.toWgs84(run.start.centreX, run.start.centreY, run.start.altitude);
+    if (const auto n = GeodeticTransform::egm96Undulation(p.longitude, p.latitude))
+      json["egm96_undulation_at_start_m"] = *n;
+  }
+  if (!request.output.dir.empty()) {
+    json["out"] = request.output.dir;
+    json["csv_step_m"] = request.output.step;
+    json["waypoint_tolerance_m"] = request.output.waypointTolerance;
+    if (run.waypoints) {
+      json["mission_items"] = run.waypoints->waypoints.size() + 1;  // + the goal loiter
+      json["mission_max_deviation_m"] = run.waypoints->maxDeviation;
+      json["mission_min_margin_to_min_surface_m"] = run.waypoints->minLowerMargin;
+      json["mission_min_margin_to_max_surface_m"] = run.waypoints->minUpperMargin;
+    }
+    json["files"] = files;
+  }
+  return util::jsonText(json);
+}
+
+/// The run as text, for a person.
+std::string reportText(const PlanRequest& request, const PlanRun& run,
+                       const std::vector<std::string>& files) {
+  const PlanResult& result = run.result;
+  const Loiter& start = run.start;
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  out << "start loiter: (" << start.centreX << ", " << start.centreY << ") at " << start.altitude << " m, "
+      << toString(start.direction) << "\n";
+  out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "
+      << result.goal.altitude << " m, " << toString(result.goal.direction) << "\n";
+  out << "status:       " << toString(result.status) << " (" << result.diagnostics.message << ")\n";
+  if (result.solved()) {
+    out << "length:       " << result.length << " m\n";
+    out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
+        << " s; planned " << result.planningTime << " s, " << *result.iterations << " iterations ("
+        << toString(result.planner) << ")\n";
+    out << std::setprecision(1) << "margin:       >= " << result.audit.minLowerMargin
+        << " m above D-, >= " << result.audit.minUpperMargin << " m below D+ (audited every 1 m)\n";
+    out << "clearance:    " << run.clearance->min << " - " << run.clearance->max
+        << " m above the terrain along the path\n";
+  }
+  if (run.waypoints) {
+    out << std::setprecision(2) << "mission:      " << run.waypoints->waypoints.size() + 1
+        << " items, chords within " << run.waypoints->maxDeviation
+        << " m of the path, >= " << run.waypoints->minLowerMargin
+        << " m above D-, >= " << run.waypoints->minUpperMargin << " m below D+ (certified)\n";
+  }
+  if (!request.output.dir.empty()) {
+    out << "heights:      " << run.transform->heightLabel() << "\n";
+    std::string names;
+    for (const std::string& name : files) names += (names.empty() ? "" : ", ") + name;
+    out << "wrote:        " << request.output.dir << "/" << (files.size() == 1 ? names : "{" + names + "}")
+        << "\n";
+  }
+  return out.str();
+}
+
+// --- The files ------------------------------------------------------------------------------
+
+/// One file of `--out DIR` and what writes it to a path.
+struct OutputFile {
+  std::string name;
+  std::function<void(const std::string& path)> write;
+};
+
+constexpr const char* kSummaryFile = "summary.json";
+
+/// The mission's files, in the order they are written and listed: none unless the run made a
+/// mission (a safe path and --out). summary.json follows them (writeOutputs).
+std::vector<OutputFile> missionFiles(const PlanRequest& request, const PlanRun& run) {
+  if (!run.mission) return {};
+  const double step = request.output.step;
+  // The writers run after this returns: they take `run` by reference, the rest by value.
+  return {
+      {"path.csv",
+       [&run, step](const std::string& path) { writeTextFile(path, pathCsv(run.result.path, step)); }},
+      {"path.geojson",
+       [&run, step](const std::string& path) {
+         writeTextFile(path, pathGeoJson(*run.mission, *run.transform, step));
+       }},
+      {"path.kml",
+       [&run, step](const std::string& path) {
+         writeTextFile(path, pathKml(*run.mission, *run.transform, step));
+       }},
+      {"mission.plan",
+       [&run](const std::string& path) { writeTextFile(path, qgcPlan(*run.mission, *run.transform)); }},
+      {"mission.waypoints",
+       [&run](const std::string& path) {
+         writeTextFile(path, mavlinkWaypointList(*run.mission, *run.transform));
+       }},
+      {"map.png",
+       [&run](const std::string& path) {
+         render::MapContent content;
+         content.dem = &run.dem;
+         content.map = run.map.get();
+         content.path = &run.result.path;
+         content.start = run.start;
+         content.goal = run.result.goal;
+         io::writePng(render::renderMissionMap(content), path);
+       }},
+      {"profile.png",
+       [&run](const std::string& path) {
+         io::writePng(render::renderAltitudeProfile(run.dem, *run.map, run.result.path), path);
+       }},
+  };
+}
+
+/// Writes every file of the run into the output folder and returns their names, summary.json last.
+std::vector<std::string> writeOutputs(const PlanRequest& request, const PlanRun& run) {
+  const std::vector<OutputFile> files = missionFiles(request, run);
+  std::vector<std::string> names;
+  for (const OutputFile& file : files) names.push_back(file.name);
+  names.push_back(kSummaryFile);
+
+  const std::filesystem::path dir(request.output.dir);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw IoError("cannot create the output folder '" + dir.string() + "': " + error.message());
+  for (const OutputFile& file : files) file.write((dir / file.name).string());
+  writeTextFile((dir / kSummaryFile).string(), summaryJson(request, run, names));
+  return names;
+}
+
+// --- The command ----------------------------------------------------------------------------
+
+int runPlan(const PlanRequest& request) {
+  // A folder we could not write would only be found after the whole planning budget.
+  if (!request.output.dir.empty()) checkOutputFolder(request.output.dir);
+  const PlanRun run = planRun(request);
+  std::vector<std::string> files;
+  if (!request.output.dir.empty()) files = writeOutputs(request, run);
+  std::cout << (request.json ? summaryJson(request, run, files) : reportText(request, run, files));
+  return run.result.solved() ? kExitOk : kExitNoSolution;
+}
+
+std::function<int()> declarePlan(CLI::App& app) {
+  auto args = std::make_shared<PlanArgs>();
+  declarePlanArgs(app, *args);
+  return [&app, args] {
+    requirePositional(app, "DEM", "expected exactly one DEM file");
+    return runPlan(planRequest(*args));
+  };
 }
 
 }  // namespace
 
 Command planCommand() {
-  return {
-      "plan",
-      "plan a safe path between two loiter circles",
-      "stp plan DEM --start X,Y[,cw|ccw] --goal X,Y [--out DIR] [options]",
-      {{"start", "X,Y[,DIR]", "start loiter centre [m, DEM CRS] and direction (ccw default)"},
-       {"goal", "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined"},
-       {"relative", "", "--start/--goal are offsets from the map centre [m]"},
-       {"snap", "", "use the nearest valid loiter centre when a centre is not valid"},
-       {"budget", "SECONDS", "planning time (default 5)"},
-       {"seed", "N", "random seed (default 1)"},
-       {"iterations", "N", "stop after N planner iterations (default 0: none); with --seed, repeatable"},
-       {"planner", "NAME", "rrtstar (default), rrtstar-unseeded, rrtconnect or rrt"},
-       {"min-clearance", "M", "minimum distance to terrain (default 50)"},
-       {"max-clearance", "M", "maximum distance to terrain (default 120)"},
-       {"loiter-radius", "M", "loiter circle radius (default 66.67)"},
-       {"turn-radius", "M", "minimum turn radius (default: the loiter radius)"},
-       {"climb-deg", "DEG", "steepest climb (default 8.6)"},
-       {"descent-deg", "DEG", "steepest descent (default 8.6)"},
-       {"out", "DIR",
-        "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png "
-        "profile.png summary.json into DIR (created)"},
-       {"step", "M", "CSV / GeoJSON / KML sample spacing along the path (default 10)"},
-       {"waypoint-tolerance", "M", "largest distance of the true path to the mission's chords (default 2)"},
-       {"vertical-datum", "REF", "heights in the files: dem (default, the DEM's own), egm96 or ellipsoid"},
-       {"dem-vertical-crs", "DEF", "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)"},
-       {"cruise-speed", "M/S", "cruise speed written into mission.plan (default 15)"},
-       {"progress", "", "show progress on stderr even when it is not a terminal"},
-       {"json", "", "print a machine-readable JSON summary"}},
-      &runPlan};
+  return {"plan", "plan a safe path between two loiter circles",
+          "stp plan DEM --start X,Y[,cw|ccw] --goal X,Y [--out DIR] [options]", &declarePlan};
 }
 
 }  // namespace stp::cli
