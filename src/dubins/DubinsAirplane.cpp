@@ -13,9 +13,8 @@
 namespace stp {
 namespace {
 
-using detail::AirplanePlan;
+using PlanPiece = DubinsAirplanePlan::Piece;
 using detail::DubinsWord;
-using detail::PlanPiece;
 using detail::UnitPose;
 using detail::WordSolution;
 
@@ -51,6 +50,12 @@ constexpr double kMaxCoordinate = 1e9;
   throw InvalidArgumentError(msg.str());
 }
 
+[[noreturn]] __attribute__((noinline, cold)) void throwPieceCount(int count) {
+  throw InvalidArgumentError("DubinsAirplane::pathOf: a plan has 0 to " +
+                             std::to_string(DubinsAirplanePlan::kMaxPieces) + " pieces, this one " +
+                             std::to_string(count));
+}
+
 // Inline: it runs twice per distance() call; the message is built out of line.
 inline void requireFinite(const DubinsState& s, const char* which) {
   if (!(std::fabs(s.x) <= kMaxCoordinate) || !(std::fabs(s.y) <= kMaxCoordinate) ||
@@ -74,14 +79,14 @@ DubinsWord reversedWord(DubinsWord w) {
   }
 }
 
-void appendWord(AirplanePlan& plan, const WordSolution& w) {
+void appendWord(DubinsAirplanePlan& plan, const WordSolution& w) {
   const double lengths[3] = {w.t, w.p, w.q};
   for (int i = 0; i < 3; ++i) {
     const int turn = detail::dubinsLetter(w.word, i);
     if (i == 1 && turn == 0) {
-      plan.pieces[plan.count++] = {0, false, lengths[i], 1.0};
+      plan.pieces[plan.pieceCount++] = {0, false, lengths[i], 1.0};
     } else {
-      plan.pieces[plan.count++] = {static_cast<std::int8_t>(turn), false, lengths[i], 1.0};
+      plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(turn), false, lengths[i], 1.0};
     }
   }
 }
@@ -340,7 +345,7 @@ double familyEdge(const UnitPose& a, const UnitPose& b, int side, DubinsWord wor
 // sign change of g - target is refined, and a refined root is accepted only if it really hits
 // the target (g can jump by 2 pi where an arc wraps). False when no family brackets a root.
 bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& shortest, double target,
-                    AirplanePlan& plan) {
+                    DubinsAirplanePlan& plan) {
   const DubinsWord primary = shortest.word;
   const int firstTurn = detail::dubinsLetter(primary, 0);
   struct Family {
@@ -364,8 +369,8 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
     }
   }
   auto take = [&](const Family& fam, double root, const WordSolution& word) {
-    plan.count = 0;
-    plan.pieces[plan.count++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
+    plan.pieceCount = 0;
+    plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(fam.side), false, root, 1.0};
     appendWord(plan, word);
   };
   const double tolerance = kSearchTolerance * std::max(1.0, target);
@@ -474,7 +479,7 @@ bool stretchAtStart(const UnitPose& a, const UnitPose& b, const WordSolution& sh
 // from 0 to ~2.31 rad. Solving 4 (theta - sin theta) = extra is a monotone 1D problem
 // (Newton from the right of the root never leaves [0, pi]). Climbs fly the detour at the
 // start of the straight, descents at its end. False when the straight is too short.
-bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePlan& plan) {
+bool bumpInStraight(const WordSolution& w, double extra, bool climb, DubinsAirplanePlan& plan) {
   if (w.word != DubinsWord::kLsl && w.word != DubinsWord::kRsr && w.word != DubinsWord::kLsr &&
       w.word != DubinsWord::kRsl) {
     return false;
@@ -513,14 +518,16 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, AirplanePla
   const double chord = 4.0 * sinTheta;
   if (chord > w.p) return false;
   constexpr int side = 1;  // the detour's first arc turns left
-  plan.count = 0;
-  plan.pieces[plan.count++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 0)), false, w.t, 1.0};
-  if (!climb) plan.pieces[plan.count++] = {0, false, w.p - chord, 1.0};
-  plan.pieces[plan.count++] = {static_cast<std::int8_t>(side), false, theta, 1.0};
-  plan.pieces[plan.count++] = {static_cast<std::int8_t>(-side), false, 2.0 * theta, 1.0};
-  plan.pieces[plan.count++] = {static_cast<std::int8_t>(side), false, theta, 1.0};
-  if (climb) plan.pieces[plan.count++] = {0, false, w.p - chord, 1.0};
-  plan.pieces[plan.count++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 2)), false, w.q, 1.0};
+  plan.pieceCount = 0;
+  plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 0)), false, w.t,
+                                    1.0};
+  if (!climb) plan.pieces[plan.pieceCount++] = {0, false, w.p - chord, 1.0};
+  plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(side), false, theta, 1.0};
+  plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(-side), false, 2.0 * theta, 1.0};
+  plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(side), false, theta, 1.0};
+  if (climb) plan.pieces[plan.pieceCount++] = {0, false, w.p - chord, 1.0};
+  plan.pieces[plan.pieceCount++] = {static_cast<std::int8_t>(detail::dubinsLetter(w.word, 2)), false, w.q,
+                                    1.0};
   return true;
 }
 
@@ -540,9 +547,147 @@ bool detourCertainlyFits(double p, double extra) {
 }
 
 // Reverses a horizontal plan: the same curve flown backwards (order reversed, turns mirrored).
-void reversePieces(AirplanePlan& plan) {
-  std::reverse(plan.pieces, plan.pieces + plan.count);
-  for (int i = 0; i < plan.count; ++i) plan.pieces[i].turn = static_cast<std::int8_t>(-plan.pieces[i].turn);
+void reversePieces(DubinsAirplanePlan& plan) {
+  std::reverse(plan.pieces, plan.pieces + plan.pieceCount);
+  for (int i = 0; i < plan.pieceCount; ++i)
+    plan.pieces[i].turn = static_cast<std::int8_t>(-plan.pieces[i].turn);
+}
+
+// The planar problem of a pair of states in units of R, relative to the start so that large
+// map coordinates keep their precision, with its shortest word (solved or not).
+struct PlanarProblem {
+  UnitPose a;
+  UnitPose b;
+  detail::ShortestLength shortest;
+};
+
+// `invRadius` (1 / R) by reference: read from the airplane where it is used, not kept live
+// across the calls inside, which costs spills on this hot path.
+PlanarProblem planarProblem(const DubinsState& from, const DubinsState& to, const double& invRadius,
+                            PlanarWordSearch wordSearch) {
+  requireFinite(from, "start");
+  requireFinite(to, "goal");
+  const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
+  const UnitPose b =
+      detail::makeUnitPose((to.x - from.x) * invRadius, (to.y - from.y) * invRadius, to.heading);
+  // Built in place (no zeroing, no copy): this runs once per distance() call.
+  if (wordSearch == PlanarWordSearch::kClassified) return {a, b, detail::shortestLengthClassified(a, b)};
+  const WordSolution w = detail::shortestWordExhaustive(a, b);
+  return {a, b, {w.length(), w.word, true, w.p, w}};
+}
+
+// L* = |dz| / tan(limit) [R], the horizontal length a climb or descent of dz [m] needs.
+double horizontalNeeded(double dz, double radius, double tanClimb, double tanDescent) {
+  return std::fabs(dz) / (radius * (dz >= 0.0 ? tanClimb : tanDescent));
+}
+
+// 3D length [m] of a constant flight-path angle over `horizontal` [R] climbing dz [m].
+double lengthOver(double horizontal, double dz, double radius) {
+  const double h = horizontal * radius;
+  return std::sqrt(h * h + dz * dz);
+}
+
+// Whole helix turns for `extra` [R] beyond the planar length; throws above 1e9 turns.
+int helixTurnsFor(double extra, double dz) {
+  const double turns = std::floor(extra / kTwoPi);
+  if (turns > kMaxHelixTurns) {
+    throw InvalidArgumentError("DubinsAirplane: altitude difference " + std::to_string(dz) +
+                               " m needs more than 1e9 helix turns");
+  }
+  return static_cast<int>(turns);
+}
+
+// The horizontal length [R] distance() flies in closed form, NaN where it needs the plan
+// (`needed`: L* of dz). The low and high cases, the sub-optimal medium case and the medium pairs
+// whose S-detour certainly fits have their length in closed form: it needs only the planar
+// length, which comes without the word's arcs for most pairs. For the detour the plan reaches L*
+// to the search tolerance (1e-10); elsewhere the closed form is the plan's length to rounding.
+double closedFormHorizontal(const PlanarProblem& problem, double dz, double needed, MediumAltitudeMode mode) {
+  const double planar = problem.shortest.length;
+  const double extra = needed - planar;
+  if (extra <= 0.0) return planar;
+  if (extra >= kTwoPi) {
+    helixTurnsFor(extra, dz);  // throws where the plan would
+    return needed;
+  }
+  if (mode == MediumAltitudeMode::kSubOptimal) return planar + kTwoPi;
+  if (static_cast<int>(problem.shortest.word) < 4 && detourCertainlyFits(problem.shortest.middle, extra)) {
+    return needed;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The plan of a pair (`needed`: L* of dz; `closedForm`: closedFormHorizontal's answer).
+DubinsAirplanePlan planFrom(const PlanarProblem& problem, double dz, double needed, double closedForm,
+                            double radius, MediumAltitudeMode mode) {
+  const UnitPose& a = problem.a;
+  const UnitPose& b = problem.b;
+  const WordSolution shortest = detail::solveShortest(problem.shortest, a, b);
+  // The case is decided on the length distance() sees, so both always agree on it.
+  const double planar = problem.shortest.length;  // [R]
+  const bool climb = dz >= 0.0;
+  const double extra = needed - planar;
+
+  DubinsAirplanePlan plan;
+  if (extra <= 0.0) {
+    plan.altitudeCase = AltitudeCase::kLow;
+    appendWord(plan, shortest);
+  } else if (extra >= kTwoPi) {
+    plan.altitudeCase = AltitudeCase::kHigh;
+    const int turns = helixTurnsFor(extra, dz);
+    // k whole turns of radius rho >= R make the horizontal length exactly L*: the angle limit
+    // holds with equality, the optimum |dz| / sin(gamma) (Owen et al. enlarge the radius of the
+    // whole path instead; this keeps the planar word and needs no root finding).
+    const double rho = std::max(1.0, extra / (kTwoPi * turns));
+    const PlanPiece helix{static_cast<std::int8_t>(detail::dubinsLetter(shortest.word, climb ? 0 : 2)), true,
+                          kTwoPi * turns * rho, rho};
+    if (climb) plan.pieces[plan.pieceCount++] = helix;
+    appendWord(plan, shortest);
+    if (!climb) plan.pieces[plan.pieceCount++] = helix;
+    plan.helixTurns = turns;
+  } else {
+    plan.altitudeCase = AltitudeCase::kMedium;
+    bool found = false;
+    if (mode == MediumAltitudeMode::kOptimal) found = bumpInStraight(shortest, extra, climb, plan);
+    if (mode == MediumAltitudeMode::kOptimal && !found) {
+      if (climb) {
+        found = stretchAtStart(a, b, shortest, needed, plan);
+      } else {
+        // A descent stretches at the end: solve the reversed problem, then fly it backwards.
+        const UnitPose ra = detail::makeUnitPose(b.x, b.y, b.heading + kPi);
+        const UnitPose rb = detail::makeUnitPose(a.x, a.y, a.heading + kPi);
+        const WordSolution reversed{reversedWord(shortest.word), shortest.q, shortest.p, shortest.t, true};
+        found = stretchAtStart(ra, rb, reversed, needed, plan);
+        if (found) reversePieces(plan);
+      }
+      plan.mediumFallback = !found;
+    }
+    if (!found) {
+      // Schneider (2016): one whole turn of radius R, flown at a shallower angle.
+      plan.pieceCount = 0;
+      const PlanPiece loop{static_cast<std::int8_t>(detail::dubinsLetter(shortest.word, climb ? 0 : 2)), true,
+                           kTwoPi, 1.0};
+      if (climb) plan.pieces[plan.pieceCount++] = loop;
+      appendWord(plan, shortest);
+      if (!climb) plan.pieces[plan.pieceCount++] = loop;
+      plan.helixTurns = 1;
+    }
+  }
+
+  double horizontal = 0.0;  // [R]
+  for (int i = 0; i < plan.pieceCount; ++i) horizontal += plan.pieces[i].length;
+  plan.horizontalLength = horizontal * radius;
+  plan.dz = dz;
+  if (plan.horizontalLength > 0.0) {
+    // Each segment's 3D length is its horizontal length / cos(gamma); summed in pathOf's order.
+    const double secant =
+        std::sqrt(plan.horizontalLength * plan.horizontalLength + dz * dz) / plan.horizontalLength;
+    double length = 0.0;
+    for (int i = 0; i < plan.pieceCount; ++i) length += plan.pieces[i].length * radius * secant;
+    plan.length = length;
+  }
+  plan.distance = std::isnan(closedForm) ? plan.length : lengthOver(closedForm, dz, radius);
+  return plan;
 }
 
 }  // namespace
@@ -568,154 +713,27 @@ DubinsAirplane::DubinsAirplane(const DubinsAirplaneLimits& limits, MediumAltitud
   invRadius_ = 1.0 / limits.turnRadius;
 }
 
-namespace detail {
-
-/// The planar problem of a pair of states in units of R, relative to the start so that large
-/// map coordinates keep their precision, with its shortest word (solved or not).
-struct PlanarProblem {
-  UnitPose a;
-  UnitPose b;
-  ShortestLength shortest;
-};
-
-}  // namespace detail
-
-detail::PlanarProblem DubinsAirplane::planarProblem(const DubinsState& from, const DubinsState& to) const {
-  requireFinite(from, "start");
-  requireFinite(to, "goal");
-  const UnitPose a = detail::makeUnitPose(0.0, 0.0, from.heading);
-  const UnitPose b =
-      detail::makeUnitPose((to.x - from.x) * invRadius_, (to.y - from.y) * invRadius_, to.heading);
-  // Built in place (no zeroing, no copy): this runs once per distance() call.
-  if (wordSearch_ == PlanarWordSearch::kClassified) return {a, b, detail::shortestLengthClassified(a, b)};
-  const WordSolution w = detail::shortestWordExhaustive(a, b);
-  return {a, b, {w.length(), w.word, true, w.p, w}};
-}
-
-int DubinsAirplane::helixTurnsFor(double extra, double dz) {
-  const double turns = std::floor(extra / kTwoPi);
-  if (turns > kMaxHelixTurns) {
-    throw InvalidArgumentError("DubinsAirplane: altitude difference " + std::to_string(dz) +
-                               " m needs more than 1e9 helix turns");
-  }
-  return static_cast<int>(turns);
-}
-
-detail::AirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsState& to) const {
-  const detail::PlanarProblem problem = planarProblem(from, to);
+DubinsAirplanePlan DubinsAirplane::plan(const DubinsState& from, const DubinsState& to) const {
+  const PlanarProblem problem = planarProblem(from, to, invRadius_, wordSearch_);
   const double dz = to.z - from.z;
-  return planFrom(problem, dz, closedFormHorizontal(problem, dz));
-}
-
-// The low and high cases, the sub-optimal medium case and the medium pairs whose S-detour
-// certainly fits have their length in closed form: it needs only the planar length, which comes
-// without the word's arcs for most pairs. For the detour plan() reaches L* to the search
-// tolerance (1e-10); elsewhere the closed form is the plan's length to rounding.
-double DubinsAirplane::closedFormHorizontal(const detail::PlanarProblem& problem, double dz) const {
-  const double planar = problem.shortest.length;
-  const double needed = horizontalNeeded(dz);
-  const double extra = needed - planar;
-  if (extra <= 0.0) return planar;
-  if (extra >= kTwoPi) {
-    helixTurnsFor(extra, dz);  // throws where the plan would
-    return needed;
-  }
-  if (mediumMode_ == MediumAltitudeMode::kSubOptimal) return planar + kTwoPi;
-  if (static_cast<int>(problem.shortest.word) < 4 && detourCertainlyFits(problem.shortest.middle, extra)) {
-    return needed;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-double DubinsAirplane::lengthOver(double horizontal, double dz) const {
-  const double h = horizontal * limits_.turnRadius;
-  return std::sqrt(h * h + dz * dz);
-}
-
-detail::AirplanePlan DubinsAirplane::planFrom(const detail::PlanarProblem& problem, double dz,
-                                              double closedForm) const {
   const double radius = limits_.turnRadius;
-  const UnitPose& a = problem.a;
-  const UnitPose& b = problem.b;
-  const WordSolution shortest = detail::solveShortest(problem.shortest, a, b);
-  // The case is decided on the length distance() sees, so both always agree on it.
-  const double planar = problem.shortest.length;  // [R]
-  const bool climb = dz >= 0.0;
-  const double needed = horizontalNeeded(dz);  // L* [R]
-  const double extra = needed - planar;
-
-  AirplanePlan plan;
-  if (extra <= 0.0) {
-    plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kLow);
-    appendWord(plan, shortest);
-  } else if (extra >= kTwoPi) {
-    plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kHigh);
-    const int turns = helixTurnsFor(extra, dz);
-    // k whole turns of radius rho >= R make the horizontal length exactly L*: the angle limit
-    // holds with equality, the optimum |dz| / sin(gamma) (Owen et al. enlarge the radius of the
-    // whole path instead; this keeps the planar word and needs no root finding).
-    const double rho = std::max(1.0, extra / (kTwoPi * turns));
-    const PlanPiece helix{static_cast<std::int8_t>(detail::dubinsLetter(shortest.word, climb ? 0 : 2)), true,
-                          kTwoPi * turns * rho, rho};
-    if (climb) plan.pieces[plan.count++] = helix;
-    appendWord(plan, shortest);
-    if (!climb) plan.pieces[plan.count++] = helix;
-    plan.helixTurns = turns;
-  } else {
-    plan.altitudeCase = static_cast<std::uint8_t>(AltitudeCase::kMedium);
-    bool found = false;
-    if (mediumMode_ == MediumAltitudeMode::kOptimal) found = bumpInStraight(shortest, extra, climb, plan);
-    if (mediumMode_ == MediumAltitudeMode::kOptimal && !found) {
-      if (climb) {
-        found = stretchAtStart(a, b, shortest, needed, plan);
-      } else {
-        // A descent stretches at the end: solve the reversed problem, then fly it backwards.
-        const UnitPose ra = detail::makeUnitPose(b.x, b.y, b.heading + kPi);
-        const UnitPose rb = detail::makeUnitPose(a.x, a.y, a.heading + kPi);
-        const WordSolution reversed{reversedWord(shortest.word), shortest.q, shortest.p, shortest.t, true};
-        found = stretchAtStart(ra, rb, reversed, needed, plan);
-        if (found) reversePieces(plan);
-      }
-      plan.mediumFallback = !found;
-    }
-    if (!found) {
-      // Schneider (2016): one whole turn of radius R, flown at a shallower angle.
-      plan.count = 0;
-      const PlanPiece loop{static_cast<std::int8_t>(detail::dubinsLetter(shortest.word, climb ? 0 : 2)), true,
-                           kTwoPi, 1.0};
-      if (climb) plan.pieces[plan.count++] = loop;
-      appendWord(plan, shortest);
-      if (!climb) plan.pieces[plan.count++] = loop;
-      plan.helixTurns = 1;
-    }
-  }
-
-  double horizontal = 0.0;  // [R]
-  for (int i = 0; i < plan.count; ++i) horizontal += plan.pieces[i].length;
-  plan.horizontalLength = horizontal * radius;
-  plan.dz = dz;
-  if (plan.horizontalLength > 0.0) {
-    // Each segment's 3D length is its horizontal length / cos(gamma); summed in pathOf's order.
-    const double secant =
-        std::sqrt(plan.horizontalLength * plan.horizontalLength + dz * dz) / plan.horizontalLength;
-    double length = 0.0;
-    for (int i = 0; i < plan.count; ++i) length += plan.pieces[i].length * radius * secant;
-    plan.length = length;
-  }
-  plan.distance = std::isnan(closedForm) ? plan.length : lengthOver(closedForm, dz);
-  return plan;
+  const double needed = horizontalNeeded(dz, radius, tanClimb_, tanDescent_);
+  return planFrom(problem, dz, needed, closedFormHorizontal(problem, dz, needed, mediumMode_), radius,
+                  mediumMode_);
 }
 
-DubinsAirplaneSolution DubinsAirplane::pathOf(const detail::AirplanePlan& plan, const DubinsState& from,
+DubinsAirplaneSolution DubinsAirplane::pathOf(const DubinsAirplanePlan& plan, const DubinsState& from,
                                               const DubinsState& to) const {
-  DubinsPath::SegmentSpec specs[AirplanePlan::kMaxPieces];
+  if (plan.pieceCount < 0 || plan.pieceCount > DubinsAirplanePlan::kMaxPieces)
+    throwPieceCount(plan.pieceCount);
+  DubinsPath::SegmentSpec specs[DubinsAirplanePlan::kMaxPieces];
   const double radius = limits_.turnRadius;
   const double h = plan.horizontalLength;
   const double secant = h > 0.0 ? std::sqrt(h * h + plan.dz * plan.dz) / h : 1.0;
   // The constant flight-path angle that spreads dz over the horizontal length; never steeper
   // than the limit because h >= L* = |dz| / tan(limit).
   const double gamma = h > 0.0 ? std::atan2(plan.dz, h) : 0.0;
-  for (int i = 0; i < plan.count; ++i) {
+  for (int i = 0; i < plan.pieceCount; ++i) {
     const PlanPiece& p = plan.pieces[i];
     DubinsSegmentKind kind = DubinsSegmentKind::kStraight;
     double curvature = 0.0;
@@ -727,8 +745,8 @@ DubinsAirplaneSolution DubinsAirplane::pathOf(const detail::AirplanePlan& plan, 
     specs[i] = {kind, p.length * radius * secant, curvature, gamma};
   }
   DubinsAirplaneSolution solution;
-  solution.path = DubinsPath(from, specs, static_cast<std::size_t>(plan.count), &to);
-  solution.altitudeCase = static_cast<AltitudeCase>(plan.altitudeCase);
+  solution.path = DubinsPath(from, specs, static_cast<std::size_t>(plan.pieceCount), &to);
+  solution.altitudeCase = plan.altitudeCase;
   solution.mediumFallback = plan.mediumFallback;
   solution.helixTurns = plan.helixTurns;
   return solution;
@@ -743,19 +761,21 @@ double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to) 
 }
 
 double DubinsAirplane::distance(const DubinsState& from, const DubinsState& to,
-                                detail::AirplanePlan* built) const {
-  if (built != nullptr) built->count = 0;
-  const detail::PlanarProblem problem = planarProblem(from, to);
+                                DubinsAirplanePlan* built) const {
+  if (built != nullptr) built->pieceCount = 0;
+  const PlanarProblem problem = planarProblem(from, to, invRadius_, wordSearch_);
   const double dz = to.z - from.z;
-  const double closedForm = closedFormHorizontal(problem, dz);
-  if (!std::isnan(closedForm)) return lengthOver(closedForm, dz);
-  const AirplanePlan plan = planFrom(problem, dz, closedForm);
+  const double radius = limits_.turnRadius;
+  const double needed = horizontalNeeded(dz, radius, tanClimb_, tanDescent_);
+  const double closedForm = closedFormHorizontal(problem, dz, needed, mediumMode_);
+  if (!std::isnan(closedForm)) return lengthOver(closedForm, dz, radius);
+  const DubinsAirplanePlan plan = planFrom(problem, dz, needed, closedForm, radius, mediumMode_);
   if (built != nullptr) *built = plan;
   return plan.distance;
 }
 
 double DubinsAirplane::planarDistance(const DubinsState& from, const DubinsState& to) const {
-  return planarProblem(from, to).shortest.length * limits_.turnRadius;
+  return planarProblem(from, to, invRadius_, wordSearch_).shortest.length * limits_.turnRadius;
 }
 
 }  // namespace stp

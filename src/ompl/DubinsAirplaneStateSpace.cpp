@@ -10,6 +10,7 @@
 
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
+#include "stp/dubins/DubinsAirplanePlan.hpp"
 
 namespace stp {
 namespace {
@@ -22,12 +23,12 @@ std::atomic<std::uint64_t> nextSpaceId{1};
 // reused) and the exact normalised values, so a stale entry can never answer another query.
 // distance() mostly needs no path (its length has a closed form), so the length and the path
 // are filled on demand; where distance() had to build the plan (the expensive medium searches)
-// the path reuses it, and a path's plan carries the length (AirplanePlan::distance).
+// the path reuses it, and a path's plan carries the length (DubinsAirplanePlan::distance).
 struct PairCache {
   std::uint64_t owner = 0;
   double key[8] = {};
-  double length = 0.0;        // distance(), always known for the pair
-  detail::AirplanePlan plan;  // where built (count > 0): by distance() for a 1D search, or for the path
+  double length = 0.0;      // distance(), always known for the pair
+  DubinsAirplanePlan plan;  // where built (pieceCount > 0): by distance() for a 1D search, or for the path
   bool hasPath = false;
   DubinsAirplaneSolution solution;
 };
@@ -132,7 +133,7 @@ const DubinsPath& DubinsAirplaneStateSpace::pathBetween(const ob::State* from, c
   const bool hit = caching_ && cache.owner == id_ && sameKey(cache.key, a, b);
   if (hit && cache.hasPath) return cache.solution.path;
   cache.owner = 0;
-  if (!hit || cache.plan.count == 0) cache.plan = airplane_.plan(a, b);
+  if (!hit || cache.plan.pieceCount == 0) cache.plan = airplane_.plan(a, b);
   cache.solution = airplane_.pathOf(cache.plan, a, b);
   cache.hasPath = true;
   cache.length = cache.plan.distance;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <limits>
 #include <memory>
@@ -13,6 +14,9 @@
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
+#include "stp/dubins/DubinsAirplanePlan.hpp"
+#include "stp/dubins/DubinsPath.hpp"
+#include "stp/dubins/DubinsSegment.hpp"
 #include "stp/dubins/detail/DubinsWords.hpp"
 #include "support/DubinsChecks.hpp"
 
@@ -405,6 +409,49 @@ TEST(DubinsAirplane, MapCoordinatesKeepTheGoalExact) {
   }
 }
 
+// Segment by segment, exactly.
+bool samePath(const DubinsPath& a, const DubinsPath& b) {
+  if (a.segmentCount() != b.segmentCount() || a.length() != b.length()) return false;
+  for (std::size_t i = 0; i < a.segmentCount(); ++i) {
+    const DubinsSegment &s = a.segment(i), &t = b.segment(i);
+    if (s.kind != t.kind || s.length != t.length || s.curvature != t.curvature ||
+        s.flightPathAngle != t.flightPathAngle || s.start.x != t.start.x || s.start.y != t.start.y ||
+        s.start.z != t.start.z || s.start.heading != t.start.heading) {
+      return false;
+    }
+  }
+  const DubinsState &e = a.endState(), &f = b.endState();
+  return e.x == f.x && e.y == f.y && e.z == f.z && e.heading == f.heading;
+}
+
+TEST(DubinsAirplane, APlanKeptByDistanceFliesTheSolvedPath) {
+  // Short and long range, all three altitude cases.
+  const DubinsAirplane airplane(testLimits());
+  RandomStates near(3, 120.0, 80.0), far(4, 600.0, 250.0);
+  int kept = 0, failures = 0;
+  for (int i = 0; i < propertyPairCount() / 5; ++i) {
+    const DubinsState from = i % 2 == 0 ? near() : far(), to = i % 2 == 0 ? near() : far();
+    const DubinsAirplaneSolution sol = airplane.solve(from, to);
+    const DubinsAirplanePlan plan = airplane.plan(from, to);
+    DubinsAirplanePlan built;
+    built.pieceCount = -1;
+    const double distance = airplane.distance(from, to, &built);
+    bool ok = plan.pieceCount >= 3 && plan.pieceCount <= DubinsAirplanePlan::kMaxPieces &&
+              plan.altitudeCase == sol.altitudeCase && plan.mediumFallback == sol.mediumFallback &&
+              plan.helixTurns == sol.helixTurns && plan.length == sol.path.length() &&
+              plan.distance == distance && built.pieceCount >= 0;
+    // Only the optimal medium case outside the S-detour's closed form needs the plan.
+    if (built.pieceCount > 0) {
+      ++kept;
+      ok = ok && sol.altitudeCase == AltitudeCase::kMedium && built.distance == distance &&
+           samePath(airplane.pathOf(built, from, to).path, sol.path);
+    }
+    if (!ok && ++failures <= 5) ADD_FAILURE() << "pair " << i;
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(kept, 0);
+}
+
 TEST(DubinsAirplane, RejectsInvalidLimitsAndStates) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -426,6 +473,15 @@ TEST(DubinsAirplane, RejectsInvalidLimitsAndStates) {
   // A climb that would need more than 1e9 helix turns is refused, not looped forever.
   const DubinsAirplane tiny({1e-3, 0.2, 0.2});
   EXPECT_THROW(tiny.distance(ok, {0.0, 0.0, 1e9, 0.0}), InvalidArgumentError);
+  // A plan flies only the pair it was made for, and has 0 to kMaxPieces pieces.
+  const DubinsState goal{300.0, 100.0, 20.0, 1.0};
+  DubinsAirplanePlan plan = airplane.plan(ok, goal);
+  EXPECT_NO_THROW(airplane.pathOf(plan, ok, goal));
+  EXPECT_THROW(airplane.pathOf(plan, ok, {300.0, 101.0, 20.0, 1.0}), InvalidArgumentError);
+  plan.pieceCount = DubinsAirplanePlan::kMaxPieces + 1;
+  EXPECT_THROW(airplane.pathOf(plan, ok, goal), InvalidArgumentError);
+  plan.pieceCount = -1;
+  EXPECT_THROW(airplane.pathOf(plan, ok, goal), InvalidArgumentError);
 }
 
 }  // namespace

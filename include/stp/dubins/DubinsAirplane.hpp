@@ -1,17 +1,12 @@
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 
-#include "stp/dubins/detail/AirplanePlan.hpp"
-
+#include "stp/dubins/DubinsAirplanePlan.hpp"
 #include "stp/dubins/DubinsPath.hpp"
 #include "stp/dubins/DubinsState.hpp"
 
 namespace stp {
-namespace detail {
-struct PlanarProblem;
-}  // namespace detail
 
 /// Vehicle limits of the Dubins airplane (paper Sec. III-A: kappa in [-kappa_max, kappa_max],
 /// gamma in [gamma_min, gamma_max]).
@@ -20,14 +15,6 @@ struct DubinsAirplaneLimits {
   double maxClimbAngle = 0.2618;    ///< gamma_max [rad], in (0, pi/2): steepest climb
   double maxDescentAngle = 0.2618;  ///< |gamma_min| [rad], in (0, pi/2): steepest descent, given as
                                     ///< a positive magnitude (gamma_min = -maxDescentAngle)
-};
-
-/// Altitude case of Owen, Beard & McLain (2014), decided by the horizontal length
-/// L* = |dz| / tan(gamma_limit) that the climb or descent needs against the 2D Dubins length L.
-enum class AltitudeCase : std::uint8_t {
-  kLow,     ///< L* <= L: the climb is spread over the 2D path at a shallower angle
-  kMedium,  ///< L < L* < L + 2 pi R: an extra manoeuvre lengthens the path by less than a turn
-  kHigh,    ///< L* >= L + 2 pi R: k whole helix turns (radius >= R) absorb the altitude
 };
 
 /// How the medium-altitude case is built. Default kOptimal (see include/stp/dubins/README.md for
@@ -92,19 +79,22 @@ class DubinsAirplane {
 
   /// distance() for a caller that may fly the pair next (the OMPL state space): where the length
   /// needed the plan (the optimal medium case outside the S-detour's closed form, the expensive
-  /// one) the plan is stored in `*built` (then built->count > 0); elsewhere built->count is 0.
-  /// Every plan carries this number as `distance`.
-  double distance(const DubinsState& from, const DubinsState& to, detail::AirplanePlan* built) const;
+  /// one) the plan is stored in `*built` (then built->pieceCount > 0); elsewhere only
+  /// built->pieceCount is set, to 0. Every plan carries this number as `distance`.
+  double distance(const DubinsState& from, const DubinsState& to, DubinsAirplanePlan* built) const;
 
   /// The path itself, with its altitude case. Same preconditions as distance().
   DubinsAirplaneSolution solve(const DubinsState& from, const DubinsState& to) const;
 
   /// The compact plan behind distance() and solve(): what a caller that needs both (the OMPL
   /// state space) keeps. Same preconditions as distance().
-  detail::AirplanePlan plan(const DubinsState& from, const DubinsState& to) const;
+  DubinsAirplanePlan plan(const DubinsState& from, const DubinsState& to) const;
 
-  /// Builds the path of a plan returned by plan(from, to).
-  DubinsAirplaneSolution pathOf(const detail::AirplanePlan& plan, const DubinsState& from,
+  /// Builds the path of a plan this airplane returned for the pair (from plan(from, to) or
+  /// distance(from, to, &plan)): solve(from, to) is pathOf(plan(from, to), from, to). Throws
+  /// InvalidArgumentError when the plan's pieceCount is outside [0, kMaxPieces] or its pieces do
+  /// not lead from `from` to `to` (see DubinsPath's constructor).
+  DubinsAirplaneSolution pathOf(const DubinsAirplanePlan& plan, const DubinsState& from,
                                 const DubinsState& to) const;
 
   /// Shortest planar Dubins length [m] between the horizontal projections, by this solver's
@@ -112,20 +102,6 @@ class DubinsAirplane {
   double planarDistance(const DubinsState& from, const DubinsState& to) const;
 
  private:
-  detail::PlanarProblem planarProblem(const DubinsState& from, const DubinsState& to) const;
-  /// `closedForm`: closedFormHorizontal(problem, dz).
-  detail::AirplanePlan planFrom(const detail::PlanarProblem& problem, double dz, double closedForm) const;
-  /// The horizontal length [R] distance() flies in closed form, NaN where it needs the plan.
-  double closedFormHorizontal(const detail::PlanarProblem& problem, double dz) const;
-  /// 3D length [m] of a constant flight-path angle over `horizontal` [R] climbing dz [m].
-  double lengthOver(double horizontal, double dz) const;
-  /// L* = |dz| / tan(limit) [R], the horizontal length a climb or descent of dz [m] needs.
-  double horizontalNeeded(double dz) const {
-    return std::fabs(dz) / (limits_.turnRadius * (dz >= 0.0 ? tanClimb_ : tanDescent_));
-  }
-  /// Whole helix turns for `extra` [R] beyond the planar length; throws above 1e9 turns.
-  static int helixTurnsFor(double extra, double dz);
-
   DubinsAirplaneLimits limits_;
   MediumAltitudeMode mediumMode_;
   PlanarWordSearch wordSearch_;
