@@ -12,6 +12,8 @@ stp_add_benchmark(surfaces)
 stp_add_benchmark(planner)
 
 stp_add_benchmark(dubins)
+# The word-search benchmark reaches the private kernels of src/dubins/detail.
+target_include_directories(dubins_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # Deadline and cancellation promptness (issue 7), on the shared DEMs and the demo DEM.
 stp_add_benchmark(reliability)

@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
+#include "dubins/detail/DubinsWords.hpp"
 #include "stp/Heading.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
-#include "stp/dubins/detail/DubinsWords.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 
 namespace {

@@ -113,6 +113,8 @@ stp_add_test_module(dubins
   dubins/DubinsPathTest.cpp
   dubins/DubinsAirplaneTest.cpp
 )
+# FastTrigTest, DubinsWordsTest and DubinsAirplaneTest reach the private kernels of src/dubins/detail.
+target_include_directories(dubins_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 stp_add_test_module(surfaces
   surfaces/OffsetSurfaceTest.cpp

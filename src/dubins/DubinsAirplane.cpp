@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include "detail/DubinsWords.hpp"
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
-#include "stp/dubins/detail/DubinsWords.hpp"
 
 namespace stp {
 namespace {

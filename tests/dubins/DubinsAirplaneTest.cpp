@@ -11,13 +11,13 @@
 #include <memory>
 #include <vector>
 
+#include "dubins/detail/DubinsWords.hpp"
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/dubins/DubinsAirplanePlan.hpp"
 #include "stp/dubins/DubinsPath.hpp"
 #include "stp/dubins/DubinsSegment.hpp"
-#include "stp/dubins/detail/DubinsWords.hpp"
 #include "support/DubinsChecks.hpp"
 
 namespace stp {

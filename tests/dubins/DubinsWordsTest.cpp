@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <random>
 
+#include "dubins/detail/DubinsWords.hpp"
 #include "stp/Heading.hpp"
-#include "stp/dubins/detail/DubinsWords.hpp"
 #include "support/DubinsChecks.hpp"
 
 namespace stp::detail {

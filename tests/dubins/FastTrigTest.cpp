@@ -5,8 +5,8 @@
 #include <limits>
 #include <random>
 
+#include "dubins/detail/FastTrig.hpp"
 #include "stp/Heading.hpp"
-#include "stp/dubins/detail/FastTrig.hpp"
 
 namespace stp::detail {
 namespace {

@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <utility>
 
+#include "FastTrig.hpp"
 #include "stp/Heading.hpp"
-#include "stp/dubins/detail/FastTrig.hpp"
 
 namespace stp::detail {
 
