@@ -52,6 +52,7 @@ add_library(safe_terrain_planner
   src/grid/SyntheticTerrain.cpp
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
+  src/dubins/MediumAltitude.cpp
   src/path/FlightPath.cpp
   src/tracking/PathTracker.cpp
   src/planner/PathAudit.cpp
