@@ -77,6 +77,7 @@ stp_add_component(core
   src/surfaces/SafetyMap.cpp
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
+  src/dubins/MediumAltitude.cpp
   src/path/FlightPath.cpp
   src/path/PathSamples.cpp
   src/tracking/PathTracker.cpp

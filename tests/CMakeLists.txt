@@ -136,6 +136,8 @@ stp_add_test_module(dubins safe_terrain_planner::safe_terrain_planner
   dubins/DubinsPathTest.cpp
   dubins/DubinsAirplaneTest.cpp
 )
+# FastTrigTest, DubinsWordsTest and DubinsAirplaneTest reach the private kernels of src/dubins/detail.
+target_include_directories(dubins_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 # The surfaces tests read the shared DEMs and write layers back through GDAL.
 stp_add_test_module(surfaces safe_terrain_planner::safe_terrain_planner
