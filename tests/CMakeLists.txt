@@ -78,6 +78,23 @@ if(TARGET stp)
     plan ${_plan_query} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_bad --vertical-datum msl)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
+  # A DEM without any known height (every cell the tagged nodata value), made by GDAL's own tool.
+  find_program(STP_GDAL_CREATE gdal_create)
+  if(STP_GDAL_CREATE)
+    set(_unknown_dem ${CMAKE_CURRENT_BINARY_DIR}/all_nodata.tif)
+    add_test(NAME cli.setup_all_nodata_dem
+      COMMAND ${STP_GDAL_CREATE} -q -of GTiff -outsize 40 30 -bands 1 -ot Float32 -burn -9999 -a_nodata -9999
+              -a_srs EPSG:2056 -a_ullr 2600000 1200300 2600400 1200000 ${_unknown_dem})
+    set_tests_properties(cli.setup_all_nodata_dem PROPERTIES FIXTURES_SETUP all_nodata_dem)
+    stp_cli_test(surfaces_refuses_a_dem_without_any_known_height 3
+      "all_nodata.tif': none of its 1200 cells has a known height" surfaces ${_unknown_dem}
+      --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_unknown)
+    stp_cli_test(plan_refuses_a_dem_without_any_known_height 3
+      "all_nodata.tif': none of its 1200 cells has a known height" plan ${_unknown_dem}
+      --start 100,100 --goal -100,-100 --relative --snap)
+    set_tests_properties(cli.surfaces_refuses_a_dem_without_any_known_height
+      cli.plan_refuses_a_dem_without_any_known_height PROPERTIES FIXTURES_REQUIRED all_nodata_dem)
+  endif()
   stp_cli_test(render_draws_the_valid_loiter_map 0 "wrote .*demo_loiter.png.*valid loiter centres [0-9.]+ %"
     render ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/demo_loiter.png)
 

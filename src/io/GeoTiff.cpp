@@ -221,7 +221,20 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
       out[col] = static_cast<float>(h);
     }
   }
-  return ElevationGrid(std::move(heights));
+  ElevationGrid dem(std::move(heights));
+  if (dem.stats().validCells == 0) {
+    // Such a grid would load as a map on which every place is unsafe: each later step would
+    // answer "nothing valid", which looks like a planning outcome when it is a wrong file.
+    std::ostringstream unknown;
+    unknown.precision(10);
+    unknown << "NaN";
+    if (hasNodata) unknown << (maskBand != nullptr ? ", " : " or ") << "the nodata value " << nodata;
+    if (maskBand != nullptr) unknown << " or masked";
+    throw NodataError(quoted(path) + ": none of its " + std::to_string(dem.stats().nodataCells) +
+                      " cells has a known height (every cell is " + unknown.str() +
+                      "); there is no terrain to plan over");
+  }
+  return dem;
 }
 
 namespace {

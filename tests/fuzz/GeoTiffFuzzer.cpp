@@ -22,11 +22,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.maxCells = std::size_t{1} << 22;  // keep each input's allocation bounded
   try {
     const stp::ElevationGrid dem = stp::readElevationGrid(path, options);
-    // A grid that loads must honour its invariants: finite or NaN heights inside the range.
+    // A grid that loads must honour its invariants: finite or NaN heights inside the range, and
+    // at least one known height.
     const auto& s = dem.stats();
     if (s.validCells + s.nodataCells != dem.geometry().cellCount()) std::abort();
-    if (s.validCells > 0 &&
-        !(s.minHeight >= options.minPlausibleHeight && s.maxHeight <= options.maxPlausibleHeight)) {
+    if (s.validCells == 0) std::abort();
+    if (!(s.minHeight >= options.minPlausibleHeight && s.maxHeight <= options.maxPlausibleHeight)) {
       std::abort();
     }
   } catch (const stp::Error&) {

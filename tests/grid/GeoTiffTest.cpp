@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "stp/io/GeoTiff.hpp"
 #include "support/RasterFixtures.hpp"
@@ -165,13 +168,59 @@ TEST(GeoTiff, UntaggedNodataValuesAreRefusedAsImplausible) {
   }
 }
 
-TEST(GeoTiff, NanBandIsAllNodata) {
-  const std::string path = pathIn("nanband", "nan.tif");
+TEST(GeoTiff, BandWithoutAnyKnownHeightIsRefusedNamingTheFile) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  RasterSpec nanBand;
+  RasterSpec taggedInt16;
+  taggedInt16.type = GDT_Int16;
+  taggedInt16.nodata = -9999.0;
+  const std::vector<std::pair<RasterSpec, double>> cases = {{nanBand, nan}, {taggedInt16, -9999.0}};
+  for (const auto& [spec, fill] : cases) {
+    SCOPED_TRACE(fill);
+    const std::string path = pathIn("unknownband", "unknown.tif");
+    std::vector<double> values(48, fill);
+    writeRaster(path, spec, values);
+    std::string message;
+    EXPECT_EQ(errorCodeOf([&] { (void)readElevationGrid(path); }, &message), ErrorCode::kNodata);
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("none of its 48 cells has a known height"), std::string::npos) << message;
+    if (spec.nodata) {
+      EXPECT_NE(message.find("nodata value -9999"), std::string::npos) << message;
+    }
+    // One known cell is terrain: it loads, with every other cell unknown.
+    values[13] = 1234.0;
+    writeRaster(path, spec, values);
+    const ElevationGrid dem = readElevationGrid(path);
+    EXPECT_EQ(dem.stats().validCells, 1u);
+    EXPECT_EQ(dem.stats().nodataCells, 47u);
+    EXPECT_DOUBLE_EQ(dem.stats().minHeight, 1234.0);
+  }
+}
+
+TEST(GeoTiff, FullyMaskedBandIsRefusedAndAMaskedCellIsUnknown) {
+  const std::string path = pathIn("maskedband", "masked.tif");
   RasterSpec spec;
-  writeRaster(path, spec, std::vector<double>(48, std::numeric_limits<double>::quiet_NaN()));
+  const auto setMask = [&](std::uint8_t fill, int validCell) {
+    writeRaster(path, spec, rampValues(spec.cols, spec.rows));
+    GDALDatasetH ds = GDALOpen(path.c_str(), GA_Update);
+    ASSERT_NE(ds, nullptr);
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    ASSERT_EQ(GDALCreateMaskBand(band, GMF_PER_DATASET), CE_None);
+    std::vector<std::uint8_t> mask(48, fill);
+    if (validCell >= 0) mask[static_cast<std::size_t>(validCell)] = 255;
+    ASSERT_EQ(GDALRasterIO(GDALGetMaskBand(band), GF_Write, 0, 0, spec.cols, spec.rows, mask.data(),
+                           spec.cols, spec.rows, GDT_Byte, 0, 0),
+              CE_None);
+    GDALClose(ds);
+  };
+  setMask(0, -1);
+  std::string message;
+  EXPECT_EQ(errorCodeOf([&] { (void)readElevationGrid(path); }, &message), ErrorCode::kNodata);
+  EXPECT_NE(message.find("or masked"), std::string::npos) << message;
+  setMask(0, 9);  // file row 1, column 1
   const ElevationGrid dem = readElevationGrid(path);
-  EXPECT_EQ(dem.stats().validCells, 0u);
-  EXPECT_EQ(dem.stats().nodataCells, 48u);
+  EXPECT_EQ(dem.stats().validCells, 1u);
+  EXPECT_FLOAT_EQ(dem.heights()(1, 1), 1011.0f);
 }
 
 TEST(GeoTiff, RotatedOrShearedGeotransformIsRefused) {

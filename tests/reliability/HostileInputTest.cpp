@@ -1,46 +1,51 @@
-// Hostile and broken input (issue 7): each gives its typed error or a defined planning status,
-// never a crash, hang, huge allocation or an unsafe result. The inputs the issue lists, and the
-// test that covers each (file: test name):
+// Hostile and broken input: each gives its typed error or a defined planning status, never a
+// crash, hang, huge allocation or an unsafe result. The inputs of the reliability list and the test
+// that covers each (file: test name; GeoTiffTest is grid/GeoTiffTest, GeoTiff.*; "here" is
+// HostileInput.*; the other files are under tests/<module>/):
 //
-// | Input                                           | Covered by |
-// |-------------------------------------------------|-------------------------------------------------------------------|
-// | truncated GeoTIFF (10 %, 50 %, 99 %)            | grid/GeoTiffTest:
-// GeoTiff.TruncatedFilesGiveErrorsNotGarbage      | | header claiming 2^31 x 2^31 pixels              | here:
-// HostileInput.HeaderClaimingHugeRastersIsRefusedBeforeAllocating | | configurable cell budget |
-// grid/GeoTiffTest: GeoTiff.CellBudgetIsEnforcedBeforeReading       | | NaN band; band all nodata |
-// grid/GeoTiffTest: GeoTiff.NanBandIsAllNodata; here:               | | |
-// HostileInput.AllNodataMapHasNoLoiterAndPlansNothing             | | nodata islands in the middle of a
-// valley        | here: HostileInput.NodataIslandInAValleyIsFlownAroundNeverOver;   | | |
-// surfaces/OffsetSurfaceTest: NodataMakesTheFloorUnknown...       | | rotated (or sheared) geotransform |
-// grid/GeoTiffTest: GeoTiff.RotatedOrShearedGeotransformIsRefused   | | geographic CRS (and feet, missing
-// CRS)          | grid/GeoTiffTest: GeographicCrsIsRefused, FootUnitsAreRefused,    | | |
-// MissingCrsIsRefusedUnlessAllowed; cli.geographic_crs_is_a_bad_input | | int16 raster | grid/GeoTiffTest:
-// GeoTiff.Int16WithNodataAndScaleOffsetIsConverted| | multi-band raster                               |
-// grid/GeoTiffTest: GeoTiff.MultiBandRasterIsRefused                | | 1 x 1 and 2 x 2 grid | here:
-// HostileInput.TinyGridsGiveDefinedAnswersThroughMapAndPlanner| | start or goal off the map |
-// planner/SafePlannerTest: MakeLoiterSaysWhyAndWhereTheNearest...;  | | |   here:
-// HostileInput.HandBuiltLoitersOffTheMapAreStatuses         | | start or goal on an invalid loiter centre |
-// planner/SafePlannerTest: UnsafeStartAndGoalAreStatusesNotExceptions, | | |   MakeLoiterSaysWhy...;
-// cli.plan_refuses_an_unsafe_centre...      | | start or goal at the map edge                   | here:
-// HostileInput.StartOrGoalAtTheMapEdgeIsRefusedWithTheNearestValidCentre | | a radius larger than the map |
-// here: HostileInput.LoiterRadiusLargerThanTheMapLeavesNoValidLoiter| | clearances leaving no valid loiter
-// anywhere     | here: HostileInput.ClearancesLeavingNoValidLoiterAreRefusedClearly;| | |
-// surfaces/SafetyMapTest: PlaneSteeperThanTheBandAllows...        | | south-up raster | grid/GeoTiffTest:
-// GeoTiff.SouthUpRasterIsFlippedNorthUp           | | scale/offset metadata                           |
-// grid/GeoTiffTest: GeoTiff.Int16WithNodataAndScaleOffsetIsConverted| | nodata -32768, -9999, FLT_MAX with
-// the tag      | grid/GeoTiffTest: GeoTiff.TaggedNodataValuesBecomeNan             | | ... and without the
-// tag                         | grid/GeoTiffTest: GeoTiff.UntaggedNodataValuesAreRefusedAsImplausible | | VRT
-// renamed to .tif pointing at another file    | grid/GeoTiffTest: GeoTiff.VrtRenamedToTifIsNotFollowed | |
-// other drivers renamed to .tif (allow-list)      | grid/GeoTiffTest:
-// GeoTiff.OtherDriversAreRefusedByTheAllowList    | | /vsicurl/ path (and /vsizip/)                   |
-// grid/GeoTiffTest: GeoTiff.NetworkAndArchivePathsAreNotOpened      | | a directory, a FIFO and a missing
-// file          | grid/GeoTiffTest: GeoTiff.MissingFileDirectoryAndFifoGiveIoErrors; | | |
-// cli.missing_file_is_a_bad_input                                 | | empty file, garbage bytes |
-// grid/GeoTiffTest: GeoTiff.EmptyAndGarbageFilesGiveIoErrors;       | | |   fuzz/GeoTiffFuzzer (libFuzzer,
-// .ci/fuzz)                        | | bad parameters at every public entry point      | here:
-// HostileInput.Every*Names*; surfaces/SafetyMapTest:          | | |   RejectsBadParameters; dubins:
-// RejectsInvalidLimitsAndStates     | | malformed command lines                         |
-// tests/CMakeLists.txt cli.*; fuzz/CommandLineFuzzer                |
+// clang-format off
+// | Input                                 | Covered by                                                      |
+// |---------------------------------------|-----------------------------------------------------------------|
+// | truncated GeoTIFF (10, 50, 99 %)      | GeoTiffTest: TruncatedFilesGiveErrorsNotGarbage                 |
+// | header claiming 2^31 x 2^31 pixels    | here: HeaderClaimingHugeRastersIsRefusedBeforeAllocating        |
+// | configurable cell budget              | GeoTiffTest: CellBudgetIsEnforcedBeforeReading                  |
+// | file without any known height         | GeoTiffTest: BandWithoutAnyKnownHeightIsRefusedNamingTheFile,   |
+// |   (all NaN, nodata or masked)         |   FullyMaskedBandIsRefusedAndAMaskedCellIsUnknown;              |
+// |                                       |   cli.surfaces_refuses_a_dem_without_any_known_height,          |
+// |                                       |   cli.plan_refuses_a_dem_without_any_known_height               |
+// | all-unknown grid built in memory      | here: AllNodataMapHasNoLoiterAndPlansNothing                    |
+// | nodata islands in a valley            | here: NodataIslandInAValleyIsFlownAroundNeverOver;              |
+// |                                       |   OffsetSurfaceTest: NodataMakesTheFloorUnknown...              |
+// | rotated (or sheared) geotransform     | GeoTiffTest: RotatedOrShearedGeotransformIsRefused              |
+// | geographic CRS (feet, missing CRS)    | GeoTiffTest: GeographicCrsIsRefused, FootUnitsAreRefused,       |
+// |                                       |   MissingCrsIsRefusedUnlessAllowed;                             |
+// |                                       |   cli.geographic_crs_is_a_bad_input                             |
+// | int16 raster                          | GeoTiffTest: Int16WithNodataAndScaleOffsetIsConverted           |
+// | multi-band raster                     | GeoTiffTest: MultiBandRasterIsRefused                           |
+// | 1 x 1 and 2 x 2 grid                  | here: TinyGridsGiveDefinedAnswersThroughMapAndPlanner           |
+// | start or goal off the map             | SafePlannerTest: MakeLoiterSaysWhyAndWhereTheNearest...;        |
+// |                                       |   here: HandBuiltLoitersOffTheMapAreStatuses                    |
+// | start or goal on an invalid centre    | SafePlannerTest: UnsafeStartAndGoalAreStatusesNotExceptions,    |
+// |                                       |   MakeLoiterSaysWhy...; cli.plan_refuses_an_unsafe_centre...    |
+// | start or goal at the map edge         | here: StartOrGoalAtTheMapEdgeIsRefusedWithTheNearestValidCentre |
+// | a radius larger than the map          | here: LoiterRadiusLargerThanTheMapLeavesNoValidLoiter           |
+// | clearances leaving no valid loiter    | here: ClearancesLeavingNoValidLoiterAreRefusedClearly;          |
+// |                                       |   SafetyMapTest: PlaneSteeperThanTheBandAllows...               |
+// | south-up raster                       | GeoTiffTest: SouthUpRasterIsFlippedNorthUp                      |
+// | scale/offset metadata                 | GeoTiffTest: Int16WithNodataAndScaleOffsetIsConverted           |
+// | nodata -32768, -9999, FLT_MAX, tagged | GeoTiffTest: TaggedNodataValuesBecomeNan                        |
+// | ... and untagged                      | GeoTiffTest: UntaggedNodataValuesAreRefusedAsImplausible        |
+// | VRT renamed to .tif                   | GeoTiffTest: VrtRenamedToTifIsNotFollowed                       |
+// | other drivers renamed to .tif         | GeoTiffTest: OtherDriversAreRefusedByTheAllowList               |
+// | /vsicurl/ path (and /vsizip/)         | GeoTiffTest: NetworkAndArchivePathsAreNotOpened                 |
+// | a directory, a FIFO, a missing file   | GeoTiffTest: MissingFileDirectoryAndFifoGiveIoErrors;           |
+// |                                       |   cli.missing_file_is_a_bad_input                               |
+// | empty file, garbage bytes             | GeoTiffTest: EmptyAndGarbageFilesGiveIoErrors;                  |
+// |                                       |   fuzz/GeoTiffFuzzer (libFuzzer, .ci/fuzz)                      |
+// | bad parameters at every entry point   | here: Every*Names*; SafetyMapTest: RejectsBadParameters;        |
+// |                                       |   dubins: RejectsInvalidLimitsAndStates                         |
+// | malformed command lines               | tests/CMakeLists.txt cli.*; fuzz/CommandLineFuzzer              |
+// clang-format on
 
 #include <gtest/gtest.h>
 
@@ -196,6 +201,8 @@ TEST(HostileInput, CertifierNeverPassesALineClippingAPatchWithAnUnknownCorner) {
   EXPECT_GT(clipping, 20);
 }
 
+// readElevationGrid refuses a file without any known height; a grid built in memory may be all
+// unknown (a tile not filled yet), and everything on it must then be unsafe.
 TEST(HostileInput, AllNodataMapHasNoLoiterAndPlansNothing) {
   const GridGeometry g(0.0, 1000.0, 10.0, 100, 100);
   const auto map = mapOf(FloatGrid(g, std::numeric_limits<float>::quiet_NaN()));

@@ -36,8 +36,10 @@ struct RasterReadOptions {
 /// allow-list, several bands or a complex band (UnsupportedFormatError); a missing, rotated,
 /// sheared or non-square geotransform, a geographic CRS in degrees, a non-metre unit or a
 /// missing CRS (GeoreferenceError; reproject with `gdalwarp -t_srs EPSG:<metric code> -tr g g`);
-/// more cells than allowed (ResourceLimitError); a height outside the plausible range
-/// (NodataError); a truncated file (IoError with GDAL's message).
+/// more cells than allowed (ResourceLimitError); a height outside the plausible range, or no
+/// known height at all, every cell nodata, NaN or masked (NodataError); a truncated file (IoError
+/// with GDAL's message). A grid built in memory may be all unknown (a tile not yet filled): the
+/// SafetyMap over it has no valid loiter, and the planner refuses every loiter on it.
 /// Paths under /vsimem/ (GDAL in-memory files) are accepted; other /vsi prefixes are not.
 ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options = {});
 
