@@ -48,6 +48,7 @@ configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/ver
 
 add_library(safe_terrain_planner
   src/io/GeoTiff.cpp
+  src/io/SafetyLayerFiles.cpp
   src/io/PngWriter.cpp
   src/grid/SyntheticTerrain.cpp
   src/dubins/DubinsPath.cpp

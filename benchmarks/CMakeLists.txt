@@ -10,6 +10,7 @@ endfunction()
 stp_add_benchmark(grid)
 stp_add_benchmark(surfaces)
 stp_add_benchmark(planner)
+stp_add_benchmark(io)
 
 stp_add_benchmark(dubins)
 

@@ -13,6 +13,7 @@
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
+#include "stp/io/SafetyLayerFiles.hpp"
 #include "stp/path/FlightPath.hpp"
 #include "stp/planner/PathAudit.hpp"
 #include "stp/planner/SafePlanner.hpp"

@@ -1,11 +1,12 @@
 #include <chrono>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <string>
 
 #include "Commands.hpp"
 #include "ProgressBar.hpp"
 #include "stp/io/GeoTiff.hpp"
+#include "stp/io/SafetyLayerFiles.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 namespace stp::cli {
@@ -27,6 +28,12 @@ LoiterTest loiterTestFrom(const std::string& text) {
   if (text == "disk") return LoiterTest::kDisk;
   if (text == "ring") return LoiterTest::kRing;
   throw UsageError("--loiter-test expects disk or ring, got '" + text + "'");
+}
+
+std::string layerFileList() {
+  std::string list;
+  for (const char* file : kSafetyLayerFiles) list += (list.empty() ? "" : " ") + std::string(file);
+  return list;
 }
 
 int runSurfaces(const ParsedArgs& args) {
@@ -51,16 +58,12 @@ int runSurfaces(const ParsedArgs& args) {
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::filesystem::path dir(*out);
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw IoError("cannot create output folder " + dir.string() + ": " + error.message());
-  writeGeoTiff(map.minSurfaceLayer(), (dir / "min_surface.tif").string());
-  writeGeoTiff(map.maxSurfaceLayer(), (dir / "max_surface.tif").string());
-  writeGeoTiff(map.loiterFloorLayer(), (dir / "loiter_floor.tif").string());
-  writeGeoTiff(map.loiterCeilingLayer(), (dir / "loiter_ceiling.tif").string());
-  writeGeoTiff(map.loiterAltitudeLayer(), (dir / "loiter_altitude.tif").string());
-  writeGeoTiff(map.validLoiterMask(), (dir / "valid_loiter.tif").string());
+  SafetyLayerWriteOptions writeOptions;
+  writeOptions.threads = parameters.threads;
+  const auto writeStart = std::chrono::steady_clock::now();
+  (void)writeSafetyLayers(map, *out, writeOptions);
+  const double writeSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
 
   std::cout << std::fixed << std::setprecision(2) << "surfaces of " << args.positional().front() << " ("
             << dem.geometry().cols() << " x " << dem.geometry().rows() << " cells of "
@@ -70,8 +73,8 @@ int runSurfaces(const ParsedArgs& args) {
             << ", loiter test " << toString(parameters.loiterTest)
             << "\nvalid loiter positions: " << map.validLoiterCount() << " of " << dem.geometry().cellCount()
             << " cells (" << 100.0 * map.validLoiterShare() << " %)\ncomputed in " << std::setprecision(3)
-            << seconds * 1000.0 << " ms on " << parameters.threads << " thread(s); layers written to "
-            << dir.string() << "\n";
+            << seconds * 1000.0 << " ms on " << parameters.threads << " thread(s); layers written to " << *out
+            << " in " << writeSeconds * 1000.0 << " ms on " << writeOptions.threads << " thread(s)\n";
   return kExitOk;
 }
 
@@ -81,9 +84,7 @@ Command surfacesCommand() {
   return {"surfaces",
           "compute the terrain safety layers (offset surfaces, loiter floor/ceiling, valid loiter map)",
           "stp surfaces DEM --out DIR [options]",
-          {{"out", "DIR",
-            "folder for min_surface.tif max_surface.tif loiter_floor.tif loiter_ceiling.tif "
-            "loiter_altitude.tif valid_loiter.tif (required)"},
+          {{"out", "DIR", "folder for " + layerFileList() + " (required)"},
            {"min-clearance", "M", "minimum distance to terrain in metres (default 50)"},
            {"max-clearance", "M", "maximum distance to terrain in metres (default 120)"},
            {"loiter-radius", "M", "loiter circle radius in metres (default 66.67)"},
@@ -91,7 +92,7 @@ Command surfacesCommand() {
            {"terrain", "MODEL",
             "bilinear (default: clearance from the interpolated ground) or samples (the paper's)"},
            {"loiter-test", "TEST", "ring (default: the cells the circle passes over) or disk (the paper's)"},
-           {"threads", "N", "worker threads (default 1)"},
+           {"threads", "N", "worker threads for the layers and for writing the files (default 1)"},
            {"progress", "", "show progress on stderr even when it is not a terminal"}},
           &runSurfaces};
 }

@@ -10,7 +10,9 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "GdalSession.hpp"
 
@@ -239,28 +241,68 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
 
 namespace {
 
+/// The CRS to tag a written file with. A WKT2 CRS names its datum and ellipsoid without their
+/// authority codes, and GDAL's GeoTIFF writer then looks each up in PROJ's database by name, a
+/// search that costs more than compressing a small layer, for every file. When the CRS is exactly
+/// its authority's definition (the usual case: one read from a file with an EPSG code), that
+/// definition, which carries every code, is written instead: the same CRS, found by code.
+SpatialReference crsForWriting(const std::string& wkt, const std::string& context) {
+  SpatialReference parsed = spatialReferenceFromWkt(wkt, context);
+  auto* handle = static_cast<OGRSpatialReferenceH>(parsed.get());
+  const char* authority = OSRGetAuthorityName(handle, nullptr);
+  const char* code = OSRGetAuthorityCode(handle, nullptr);
+  if (authority == nullptr || code == nullptr) return parsed;
+  SpatialReference byCode(OSRNewSpatialReference(nullptr));
+  auto* byCodeHandle = static_cast<OGRSpatialReferenceH>(byCode.get());
+  if (!byCode ||
+      OSRSetFromUserInput(byCodeHandle, (std::string(authority) + ":" + code).c_str()) != OGRERR_NONE ||
+      OSRIsSame(handle, byCodeHandle) == 0) {
+    return parsed;
+  }
+  return byCode;
+}
+
+/// GDAL creation options for `options`; the strings live as long as the returned vector.
+std::vector<std::string> creationOptions(const GeoTiffWriteOptions& options, bool floats) {
+  const bool zstd = options.compression == GeoTiffCompression::kZstd;
+  const int maxLevel = zstd ? 22 : 12;
+  if (options.level < 1 || options.level > maxLevel) {
+    throw InvalidArgumentError(std::string(zstd ? "ZSTD" : "DEFLATE") + " level must be in [1, " +
+                               std::to_string(maxLevel) + "], got " + std::to_string(options.level));
+  }
+  return {zstd ? "COMPRESS=ZSTD" : "COMPRESS=DEFLATE",
+          (zstd ? "ZSTD_LEVEL=" : "ZLEVEL=") + std::to_string(options.level),
+          floats && options.predictor == FloatPredictor::kFloatingPoint ? "PREDICTOR=3" : "PREDICTOR=2",
+          "TILED=YES"};
+}
+
 template <typename T>
-void writeLayer(const Grid<T>& layer, const std::string& path, GDALDataType type, const char* predictor,
-                bool nanNodata) {
+void writeLayer(const Grid<T>& layer, const std::string& path, const GeoTiffWriteOptions& options,
+                GDALDataType type, bool floats) {
+  const std::vector<std::string> optionText = creationOptions(options, floats);
+  std::vector<const char*> createOptions;
+  for (const std::string& option : optionText) createOptions.push_back(option.c_str());
+  createOptions.push_back(nullptr);
   io::GdalErrorCapture gdalErrors;
   const GDALDriverH driver = GDALGetDriverByName("GTiff");
   if (driver == nullptr) throw IoError("GDAL has no GTiff driver");
   const GridGeometry& g = layer.geometry();
-  const std::string predictorOption = std::string("PREDICTOR=") + predictor;
-  const char* createOptions[] = {"COMPRESS=DEFLATE", predictorOption.c_str(), "TILED=YES", nullptr};
   io::DatasetHandle dataset(GDALCreate(driver, path.c_str(), static_cast<int>(g.cols()),
                                        static_cast<int>(g.rows()), 1, type,
-                                       const_cast<char**>(createOptions)));
+                                       const_cast<char**>(createOptions.data())));
   if (!dataset) throw IoError(quoted(path) + ": cannot be created: " + gdalErrors.lastMessage());
   double gt[6] = {g.originX(), g.cellSize(), 0.0, g.originY(), 0.0, -g.cellSize()};
   if (GDALSetGeoTransform(dataset.get(), gt) != CE_None) {
     throw IoError(quoted(path) + ": setting the geotransform failed: " + gdalErrors.lastMessage());
   }
-  if (!g.crsWkt().empty() && GDALSetProjection(dataset.get(), g.crsWkt().c_str()) != CE_None) {
-    throw IoError(quoted(path) + ": setting the CRS failed: " + gdalErrors.lastMessage());
+  if (!g.crsWkt().empty()) {
+    const SpatialReference srs = crsForWriting(g.crsWkt(), quoted(path));
+    if (GDALSetSpatialRef(dataset.get(), static_cast<OGRSpatialReferenceH>(srs.get())) != CE_None) {
+      throw IoError(quoted(path) + ": setting the CRS failed: " + gdalErrors.lastMessage());
+    }
   }
   const GDALRasterBandH band = GDALGetRasterBand(dataset.get(), 1);
-  if (nanNodata && GDALSetRasterNoDataValue(band, std::numeric_limits<double>::quiet_NaN()) != CE_None) {
+  if (floats && GDALSetRasterNoDataValue(band, std::numeric_limits<double>::quiet_NaN()) != CE_None) {
     throw IoError(quoted(path) + ": setting nodata failed: " + gdalErrors.lastMessage());
   }
   if (GDALRasterIO(band, GF_Write, 0, 0, static_cast<int>(g.cols()), static_cast<int>(g.rows()),
@@ -275,12 +317,12 @@ void writeLayer(const Grid<T>& layer, const std::string& path, GDALDataType type
 
 }  // namespace
 
-void writeGeoTiff(const FloatGrid& layer, const std::string& path) {
-  writeLayer(layer, path, GDT_Float32, "3", true);
+void writeGeoTiff(const FloatGrid& layer, const std::string& path, const GeoTiffWriteOptions& options) {
+  writeLayer(layer, path, options, GDT_Float32, true);
 }
 
-void writeGeoTiff(const MaskGrid& mask, const std::string& path) {
-  writeLayer(mask, path, GDT_Byte, "2", false);
+void writeGeoTiff(const MaskGrid& mask, const std::string& path, const GeoTiffWriteOptions& options) {
+  writeLayer(mask, path, options, GDT_Byte, false);
 }
 
 std::string crsWktFromDefinition(const std::string& definition) {

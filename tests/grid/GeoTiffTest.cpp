@@ -3,6 +3,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -10,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+#include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
+#include "stp/io/SafetyLayerFiles.hpp"
 #include "support/RasterFixtures.hpp"
 #include "support/TestData.hpp"
 
@@ -392,6 +395,132 @@ TEST(GeoTiff, DescribeCrsTellsMetricFromGeographic) {
   EXPECT_FALSE(wgs84.projected);
   EXPECT_FALSE(wgs84.metric);
   EXPECT_FALSE(describeCrs(crsWktFromDefinition("EPSG:2227")).metric);  // US survey feet
+}
+
+/// Band 1 of `path` as raw bytes of `type`, with the file's compression and predictor.
+struct RasterBytes {
+  std::vector<unsigned char> bytes;
+  std::string compression;
+  std::string predictor;
+  bool nanNodata = false;
+  std::string authority;
+};
+
+RasterBytes readBytes(const std::string& path, GDALDataType type) {
+  RasterBytes out;
+  GDALDatasetH ds = GDALOpen(path.c_str(), GA_ReadOnly);
+  if (ds == nullptr) {
+    ADD_FAILURE() << "cannot open " << path;
+    return out;
+  }
+  GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+  EXPECT_EQ(GDALGetRasterDataType(band), type) << path;
+  const int cols = GDALGetRasterXSize(ds);
+  const int rows = GDALGetRasterYSize(ds);
+  out.bytes.resize(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows) *
+                   static_cast<std::size_t>(GDALGetDataTypeSizeBytes(type)));
+  EXPECT_EQ(GDALRasterIO(band, GF_Read, 0, 0, cols, rows, out.bytes.data(), cols, rows, type, 0, 0), CE_None);
+  const char* compression = GDALGetMetadataItem(ds, "COMPRESSION", "IMAGE_STRUCTURE");
+  const char* predictor = GDALGetMetadataItem(ds, "PREDICTOR", "IMAGE_STRUCTURE");
+  out.compression = compression != nullptr ? compression : "none";
+  out.predictor = predictor != nullptr ? predictor : "none";
+  int hasNodata = 0;
+  out.nanNodata = std::isnan(GDALGetRasterNoDataValue(band, &hasNodata)) && hasNodata != 0;
+  const OGRSpatialReferenceH srs = GDALGetSpatialRef(ds);
+  if (srs != nullptr && OSRGetAuthorityCode(srs, nullptr) != nullptr) {
+    out.authority = std::string(OSRGetAuthorityName(srs, nullptr)) + ":" + OSRGetAuthorityCode(srs, nullptr);
+  }
+  GDALClose(ds);
+  return out;
+}
+
+TEST(GeoTiff, SafetyLayersReadBackBitForBitWithEveryCodecAndThreadCount) {
+  // Not a multiple of the 256-cell tile in either direction, with unknown cells (NaN layers).
+  const GridGeometry g(2600000.0, 1200000.0, 10.0, 301, 263, crsWktFromDefinition("EPSG:2056"));
+  FloatGrid heights = makeTerrain(g, AlpineTerrain{11, 1500.0, 600.0}).heights();
+  for (std::ptrdiff_t r = 120; r < 140; ++r) {
+    for (std::ptrdiff_t c = 40; c < 75; ++c) heights(c, r) = std::numeric_limits<float>::quiet_NaN();
+  }
+  const SafetyMap map(ElevationGrid(std::move(heights)), SurfaceParameters{});
+  ASSERT_GT(map.validLoiterCount(), 0u);
+  const FloatGrid* floats[] = {&map.minSurfaceLayer(), &map.maxSurfaceLayer(), &map.loiterFloorLayer(),
+                               &map.loiterCeilingLayer(), &map.loiterAltitudeLayer()};
+
+  struct Case {
+    SafetyLayerWriteOptions options;
+    const char* compression;
+    const char* floatPredictor;
+  };
+  std::vector<Case> cases;
+  cases.push_back({SafetyLayerWriteOptions{}, "ZSTD", "2"});
+  SafetyLayerWriteOptions threaded;
+  threaded.threads = 4;
+  cases.push_back({threaded, "ZSTD", "2"});
+  SafetyLayerWriteOptions portable;
+  portable.file = GeoTiffWriteOptions{};
+  cases.push_back({portable, "DEFLATE", "3"});
+  SafetyLayerWriteOptions zstdFloat;
+  zstdFloat.file = {GeoTiffCompression::kZstd, 9, FloatPredictor::kFloatingPoint};
+  zstdFloat.threads = 2;
+  cases.push_back({zstdFloat, "ZSTD", "3"});
+  SafetyLayerWriteOptions deflateFast;
+  deflateFast.file = {GeoTiffCompression::kDeflate, 1, FloatPredictor::kHorizontal};
+  cases.push_back({deflateFast, "DEFLATE", "2"});
+
+  const auto dir = scratchDir("safety_layers");
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    SCOPED_TRACE(k);
+    const std::string folder = (dir / ("case" + std::to_string(k)) / "layers").string();
+    const std::vector<std::string> paths = writeSafetyLayers(map, folder, cases[k].options);
+    ASSERT_EQ(paths.size(), kSafetyLayerFiles.size());
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      EXPECT_EQ(paths[i], (std::filesystem::path(folder) / kSafetyLayerFiles[i]).string());
+      const bool isMask = i == std::size(floats);
+      const RasterBytes back = readBytes(paths[i], isMask ? GDT_Byte : GDT_Float32);
+      EXPECT_EQ(back.compression, cases[k].compression) << paths[i];
+      EXPECT_EQ(back.predictor, isMask ? "2" : cases[k].floatPredictor) << paths[i];
+      EXPECT_EQ(back.authority, "EPSG:2056") << paths[i];
+      EXPECT_EQ(back.nanNodata, !isMask) << paths[i];
+      const void* expected = isMask ? static_cast<const void*>(map.validLoiterMask().data())
+                                    : static_cast<const void*>(floats[i]->data());
+      ASSERT_EQ(back.bytes.size(), isMask ? map.validLoiterMask().size() : floats[i]->size() * sizeof(float));
+      EXPECT_EQ(std::memcmp(back.bytes.data(), expected, back.bytes.size()), 0) << paths[i] << " differs";
+    }
+  }
+  // The loaded geometry is the map's.
+  const ElevationGrid floor = readElevationGrid((dir / "case0" / "layers" / "loiter_floor.tif").string());
+  EXPECT_EQ(floor.geometry(), map.geometry());
+}
+
+TEST(GeoTiff, BadWriteOptionsAndUnwritableFoldersAreRefused) {
+  const FloatGrid layer(GridGeometry(0.0, 10.0, 1.0, 2, 2), 1.0f);
+  const auto dir = scratchDir("badwrite");
+  const std::string path = (dir / "x.tif").string();
+  EXPECT_EQ(errorCodeOf([&] {
+              writeGeoTiff(layer, path, {GeoTiffCompression::kDeflate, 0});
+            }),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(errorCodeOf([&] {
+              writeGeoTiff(layer, path, {GeoTiffCompression::kDeflate, 13});
+            }),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(errorCodeOf([&] {
+              writeGeoTiff(layer, path, {GeoTiffCompression::kZstd, 23});
+            }),
+            ErrorCode::kInvalidArgument);
+  EXPECT_NO_THROW(writeGeoTiff(layer, path, {GeoTiffCompression::kDeflate, 12}));
+
+  const SafetyMap map(makeTerrain(GridGeometry(0.0, 400.0, 10.0, 40, 40), FlatTerrain{1000.0}),
+                      SurfaceParameters{});
+  SafetyLayerWriteOptions options;
+  options.threads = 0;
+  EXPECT_EQ(errorCodeOf([&] { (void)writeSafetyLayers(map, (dir / "layers").string(), options); }),
+            ErrorCode::kInvalidArgument);
+  // A folder below a regular file cannot be created.
+  std::string message;
+  EXPECT_EQ(errorCodeOf([&] { (void)writeSafetyLayers(map, (dir / "x.tif" / "layers").string()); }, &message),
+            ErrorCode::kIo);
+  EXPECT_NE(message.find("x.tif"), std::string::npos) << message;
 }
 
 TEST(GeoTiff, WritingIntoAMissingFolderIsAnIoError) {

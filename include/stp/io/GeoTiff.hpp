@@ -43,12 +43,37 @@ struct RasterReadOptions {
 /// Paths under /vsimem/ (GDAL in-memory files) are accepted; other /vsi prefixes are not.
 ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options = {});
 
+/// Lossless codecs for written rasters, in 256 x 256 tiles. Both are read by GDAL, hence QGIS.
+enum class GeoTiffCompression {
+  kDeflate,  ///< read by every TIFF reader; the more portable choice
+  kZstd,     ///< needs a GDAL (2.3 or later) built with libzstd, as Debian's is; at level 1 it
+             ///< takes about 40 % less CPU time than DEFLATE level 1 for a file of about the same size
+};
+
+/// TIFF's predictor for float32 layers (uint8 masks always use horizontal differencing). Both are
+/// lossless and part of TIFF (libtiff, hence GDAL, reads both).
+enum class FloatPredictor {
+  kFloatingPoint,  ///< predictor 3, made for floats: the smallest files
+  kHorizontal,     ///< predictor 2 on the 32-bit words: a few per cent larger, much cheaper to compute
+};
+
+/// How a raster is compressed. The default is the portable, compact one (DEFLATE at libtiff's
+/// default level, floating-point predictor).
+struct GeoTiffWriteOptions {
+  GeoTiffCompression compression = GeoTiffCompression::kDeflate;
+  /// Codec level, 1 = fastest: DEFLATE 1-12, ZSTD 1-22.
+  int level = 6;
+  FloatPredictor predictor = FloatPredictor::kFloatingPoint;
+};
+
 /// Writes a float32 layer as a compressed GeoTIFF with the layer's georeference and CRS; NaN
-/// cells are tagged nodata (NaN). Throws IoError on any GDAL failure.
-void writeGeoTiff(const FloatGrid& layer, const std::string& path);
+/// cells are tagged nodata (NaN); the pixels read back bit for bit. Throws InvalidArgumentError on
+/// a level outside the codec's range, GeoreferenceError when the layer's CRS WKT cannot be parsed
+/// and IoError on any GDAL failure (GDAL's message included, e.g. when it lacks the codec).
+void writeGeoTiff(const FloatGrid& layer, const std::string& path, const GeoTiffWriteOptions& options = {});
 
 /// Writes a uint8 mask (0/1) as a compressed GeoTIFF with the mask's georeference and CRS.
-void writeGeoTiff(const MaskGrid& mask, const std::string& path);
+void writeGeoTiff(const MaskGrid& mask, const std::string& path, const GeoTiffWriteOptions& options = {});
 
 /// WKT of a CRS given as "EPSG:2056", PROJ or WKT text; throws GeoreferenceError when GDAL
 /// cannot resolve it.
