@@ -43,17 +43,20 @@ int runRender(const ParsedArgs& args) {
 }  // namespace
 
 Command renderCommand() {
-  return {"render",
-          "draw the terrain (hillshade) and its valid loiter centres (paper Fig. 7) as PNG",
-          "stp render DEM --out FILE.png [--max-pixels N] [--hillshade-only]",
-          {{"out", "FILE", "PNG to write (required)"},
-           {"max-pixels", "N", "longer side of the picture in pixels (default 1400)"},
-           {"hillshade-only", "", "draw the hillshade only (no terrain surfaces computed)"},
-           {"min-clearance", "M", "minimum distance to terrain (default 50)"},
-           {"max-clearance", "M", "maximum distance to terrain (default 120)"},
-           {"loiter-radius", "M", "loiter circle radius (default 66.67)"},
-           {"progress", "", "show progress on stderr even when it is not a terminal"}},
-          &runRender};
+  return {
+      "render",
+      "draw the terrain (hillshade) and its valid loiter centres (paper Fig. 7) as PNG",
+      "stp render DEM --out FILE.png [--max-pixels N] [--hillshade-only]",
+      {{"out", "FILE", "PNG to write (required)"},
+       {"max-pixels", "N",
+        "longer side of the picture in pixels, at most (default 1400; a small DEM is enlarged towards 600 "
+        "on the shorter side)"},
+       {"hillshade-only", "", "draw the hillshade only (no terrain surfaces computed)"},
+       {"min-clearance", "M", "minimum distance to terrain (default 50)"},
+       {"max-clearance", "M", "maximum distance to terrain (default 120)"},
+       {"loiter-radius", "M", "loiter circle radius (default 66.67)"},
+       {"progress", "", "show progress on stderr even when it is not a terminal"}},
+      &runRender};
 }
 
 }  // namespace stp::cli

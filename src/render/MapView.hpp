@@ -1,7 +1,7 @@
 #pragma once
 
 // Private to src/: draws georeferenced content (hillshade, masks, circles, paths) into an Image,
-// mapping world coordinates [m] of a grid to pixels, downscaled so the picture stays readable.
+// mapping world coordinates [m] of a grid to pixels, scaled so the picture stays readable.
 
 #include <algorithm>
 #include <cmath>
@@ -11,13 +11,27 @@
 
 namespace stp::render {
 
+/// Metres per pixel for a picture of `geometry`. A grid whose longer side has more than
+/// `maxPixels` cells is shrunk to that many pixels. A smaller one gets a whole number of pixels
+/// per cell (so every cell stays a square of equal pixels), the smallest that gives the shorter
+/// side at least `minPixels` pixels, as far as the longer side stays within `maxPixels`: text,
+/// lines and markers keep their size in pixels, so on a picture of one pixel per cell of a small
+/// grid they would cover most of it.
+inline double metresPerPixelFor(const GridGeometry& geometry, int maxPixels, int minPixels) {
+  const auto longer = static_cast<double>(std::max(geometry.cols(), geometry.rows()));
+  const auto shorter = static_cast<double>(std::min(geometry.cols(), geometry.rows()));
+  if (longer > maxPixels) return longer * geometry.cellSize() / static_cast<double>(maxPixels);
+  const double wanted = std::ceil(static_cast<double>(minPixels) / shorter);
+  const double allowed = std::floor(static_cast<double>(maxPixels) / longer);
+  return geometry.cellSize() / std::max(1.0, std::min(wanted, allowed));
+}
+
 class MapView {
  public:
-  /// A picture of `geometry`'s extent whose longer side has at most `maxPixels` pixels.
-  MapView(const GridGeometry& geometry, int maxPixels = 1400)
+  /// A picture of `geometry`'s extent, scaled by metresPerPixelFor.
+  MapView(const GridGeometry& geometry, int maxPixels = 1400, int minPixels = 600)
       : bounds_(geometry.bounds()),
-        metresPerPixel_(std::max(geometry.cellSize(), std::max(bounds_.width(), bounds_.height()) /
-                                                          static_cast<double>(maxPixels))),
+        metresPerPixel_(metresPerPixelFor(geometry, maxPixels, minPixels)),
         image_(std::max(1, static_cast<int>(std::lround(bounds_.width() / metresPerPixel_))),
                std::max(1, static_cast<int>(std::lround(bounds_.height() / metresPerPixel_)))) {}
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "BitmapFont.hpp"
@@ -34,7 +35,48 @@ double bandFraction(double aboveTerrain, const SurfaceParameters& p) {
   return (aboveTerrain - p.minClearance) / (p.maxClearance - p.minClearance);
 }
 
-void drawLoiter(MapView& view, const Loiter& loiter, Rgb colour, const std::string& label) {
+/// Pixels the legend should not hide, marked while the map is drawn.
+class KeepMask {
+ public:
+  KeepMask(int width, int height)
+      : width_(width),
+        height_(height),
+        marks_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {}
+
+  /// Every pixel whose centre lies within `radius` of (x, y) [px].
+  void markDisk(double x, double y, double radius) {
+    const int x0 = std::max(0, static_cast<int>(std::floor(x - radius)));
+    const int x1 = std::min(width_ - 1, static_cast<int>(std::ceil(x + radius)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(y - radius)));
+    const int y1 = std::min(height_ - 1, static_cast<int>(std::ceil(y + radius)));
+    for (int py = y0; py <= y1; ++py) {
+      for (int px = x0; px <= x1; ++px) {
+        if (std::hypot(px + 0.5 - x, py + 0.5 - y) <= radius) mark(px, py);
+      }
+    }
+  }
+
+  void markBox(const PixelBox& box) {
+    for (int py = std::max(0, box.y0); py < std::min(height_, box.y1); ++py) {
+      for (int px = std::max(0, box.x0); px < std::min(width_, box.x1); ++px) mark(px, py);
+    }
+  }
+
+  const std::vector<std::uint8_t>& marks() const { return marks_; }
+
+ private:
+  void mark(int px, int py) {
+    marks_[static_cast<std::size_t>(py) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(px)] =
+        1;
+  }
+
+  int width_;
+  int height_;
+  std::vector<std::uint8_t> marks_;
+};
+
+/// Draws a loiter circle with its direction and label; marks what it drew in `keep`.
+void drawLoiter(MapView& view, const Loiter& loiter, Rgb colour, const std::string& label, KeepMask& keep) {
   view.drawCircle(loiter.centreX, loiter.centreY, loiter.radius, kBlack, 4.5);
   view.drawCircle(loiter.centreX, loiter.centreY, loiter.radius, colour, 2.5);
   // An arrow head on the circle shows the loiter direction.
@@ -45,13 +87,24 @@ void drawLoiter(MapView& view, const Loiter& loiter, Rgb colour, const std::stri
     view.drawLine(tip.x, tip.y, tip.x + size * std::cos(a), tip.y + size * std::sin(a), colour, 2.5);
   }
   Image& image = view.image();
-  const int x = static_cast<int>(view.pixelX(loiter.centreX + loiter.radius)) + 6;
+  const int x = std::min(static_cast<int>(view.pixelX(loiter.centreX + loiter.radius)) + 6,
+                         image.width() - BitmapFont::textWidth(label, 2) - 3);
   const int y = static_cast<int>(view.pixelY(loiter.centreY)) - BitmapFont::textHeight(2) / 2;
-  BitmapFont::drawBoxed(image, std::min(x, image.width() - BitmapFont::textWidth(label, 2) - 3), y, label,
-                        colour, kWhite, 2);
+  BitmapFont::drawBoxed(image, x, y, label, colour, kWhite, 2);
+
+  const double radius = loiter.radius / view.metresPerPixel();
+  const int samples = std::max(24, static_cast<int>(std::ceil(4.0 * kPi * radius)));  // every 0.5 px
+  for (int i = 0; i < samples; ++i) {
+    const double a = 2.0 * kPi * i / samples;
+    keep.markDisk(view.pixelX(loiter.centreX) + radius * std::cos(a),
+                  view.pixelY(loiter.centreY) + radius * std::sin(a), 3.0);
+  }
+  keep.markDisk(view.pixelX(tip.x), view.pixelY(tip.y), size / view.metresPerPixel() + 2.0);  // arrow head
+  keep.markBox({x - 2, y - 2, x + BitmapFont::textWidth(label, 2) + 2, y + BitmapFont::textHeight(2) + 2});
 }
 
-void drawScaleBar(MapView& view) {
+/// Draws the scale bar in the bottom-left corner and returns its box.
+PixelBox drawScaleBar(MapView& view) {
   Image& image = view.image();
   const double metres = niceTickStep(image.width() * view.metresPerPixel(), 4);
   const double pixels = metres / view.metresPerPixel();
@@ -61,33 +114,62 @@ void drawScaleBar(MapView& view) {
       metres >= 1000.0
           ? formatNumber(metres / 1000.0, metres < 2000.0 && std::fmod(metres, 1000.0) != 0.0 ? 1 : 0) + " km"
           : formatNumber(metres) + " m";
-  for (int py = y0 - 22; py < y0 + 8; ++py)
-    for (int px = x0 - 6; px < x0 + static_cast<int>(pixels) + 8; ++px) image.blend(px, py, kWhite, 0.8);
+  const PixelBox box{x0 - 6, y0 - 22, x0 + static_cast<int>(pixels) + 8, y0 + 8};
+  for (int py = box.y0; py < box.y1; ++py)
+    for (int px = box.x0; px < box.x1; ++px) image.blend(px, py, kWhite, 0.8);
   image.line(x0, y0, x0 + pixels, y0, kBlack, 3.0);
   image.line(x0, y0 - 5, x0, y0 + 5, kBlack, 2.0);
   image.line(x0 + pixels, y0 - 5, x0 + pixels, y0 + 5, kBlack, 2.0);
   BitmapFont::draw(image, x0, y0 - 20, label, kBlack, 2);
+  return box;
 }
 
-/// Legend box in the top-left corner: the valid-loiter tint and the colour bar of the path.
-void drawLegend(Image& image, const MapContent& content) {
-  const int scale = 2;
-  const int lineHeight = BitmapFont::textHeight(scale) + 8;
+/// The legend's lines, and whether it has the colour bar of the path.
+struct LegendContent {
   std::vector<std::string> lines;
-  if (content.map != nullptr) lines.push_back("valid loiter centre");
-  if (content.start) lines.push_back("start loiter");
-  if (content.goal) lines.push_back("goal loiter");
-  const bool bar = content.path != nullptr && content.map != nullptr;
+  bool bar = false;
+};
+
+constexpr int kLegendScale = 2;
+constexpr int kLegendLineHeight = BitmapFont::kGlyphHeight * kLegendScale + 8;
+const char* const kBarTitle = "height above terrain";
+
+LegendContent legendContent(const MapContent& content) {
+  LegendContent legend;
+  if (content.map != nullptr) legend.lines.push_back("valid loiter centre");
+  if (content.start) legend.lines.push_back("start loiter");
+  if (content.goal) legend.lines.push_back("goal loiter");
+  legend.bar = content.path != nullptr && content.map != nullptr;
+  return legend;
+}
+
+/// Width and height of the legend's text block [px]; 0 wide when there is nothing to explain.
+std::pair<int, int> legendTextSize(const LegendContent& legend) {
   int width = 0;
-  for (const auto& l : lines) width = std::max(width, BitmapFont::textWidth(l, scale) + 28);
-  const std::string barTitle = "height above terrain";
-  if (bar) width = std::max(width, BitmapFont::textWidth(barTitle, scale));
-  const int height = static_cast<int>(lines.size()) * lineHeight + (bar ? 3 * lineHeight : 0);
-  if (width == 0) return;
-  const int x0 = 10;
-  const int y0 = 10;
-  for (int py = y0 - 6; py < y0 + height; ++py)
-    for (int px = x0 - 6; px < x0 + width + 8; ++px) image.blend(px, py, kWhite, 0.85);
+  for (const auto& l : legend.lines) width = std::max(width, BitmapFont::textWidth(l, kLegendScale) + 28);
+  if (legend.bar) width = std::max(width, BitmapFont::textWidth(kBarTitle, kLegendScale));
+  const int height =
+      static_cast<int>(legend.lines.size()) * kLegendLineHeight + (legend.bar ? 3 * kLegendLineHeight : 0);
+  return {width, height};
+}
+
+// The legend's background reaches 6 px left of and above its text, 8 px right of it.
+constexpr int kLegendPadLeft = 6;
+constexpr int kLegendPadRight = 8;
+constexpr int kLegendPadTop = 6;
+
+/// The legend (the valid-loiter tint, the circles and the colour bar of the path) in `box`.
+void drawLegend(Image& image, const MapContent& content, const LegendContent& legend, const PixelBox& box) {
+  const int scale = kLegendScale;
+  const int lineHeight = kLegendLineHeight;
+  const int width = box.x1 - box.x0 - kLegendPadLeft - kLegendPadRight;
+  const int x0 = box.x0 + kLegendPadLeft;
+  const int y0 = box.y0 + kLegendPadTop;
+  for (int py = box.y0; py < box.y1; ++py)
+    for (int px = box.x0; px < box.x1; ++px) image.blend(px, py, kWhite, 0.85);
+  const bool bar = legend.bar;
+  const std::string barTitle = kBarTitle;
+  const std::vector<std::string>& lines = legend.lines;
   int y = y0;
   for (const auto& l : lines) {
     const Rgb swatch =
@@ -126,10 +208,44 @@ double niceTickStep(double span, int count) {
   return 10.0 * power;
 }
 
-Image renderMissionMap(const MapContent& content, int maxPixels) {
-  MapView view(content.dem->geometry(), maxPixels);
+PixelBox placeLegend(int imageWidth, int imageHeight, int width, int height,
+                     const std::vector<std::uint8_t>& keep) {
+  constexpr int kMargin = 4;
+  const int left = kMargin;
+  const int right = imageWidth - kMargin - width;
+  const int top = kMargin;
+  const int bottom = imageHeight - kMargin - height;
+  const PixelBox corners[] = {{left, top, left + width, top + height},
+                              {right, top, right + width, top + height},
+                              {right, bottom, right + width, bottom + height},
+                              {left, bottom, left + width, bottom + height}};
+  const auto covered = [&](const PixelBox& box) {
+    std::size_t count = 0;
+    for (int py = std::max(0, box.y0); py < std::min(imageHeight, box.y1); ++py) {
+      for (int px = std::max(0, box.x0); px < std::min(imageWidth, box.x1); ++px) {
+        count += keep[static_cast<std::size_t>(py) * static_cast<std::size_t>(imageWidth) +
+                      static_cast<std::size_t>(px)] != 0;
+      }
+    }
+    return count;
+  };
+  PixelBox best = corners[0];
+  std::size_t bestCount = covered(best);
+  for (const PixelBox& box : corners) {
+    const std::size_t count = covered(box);
+    if (count < bestCount) {
+      best = box;
+      bestCount = count;
+    }
+  }
+  return best;
+}
+
+Image renderMissionMap(const MapContent& content, int maxPixels, int minPixels, MapLayout* layout) {
+  MapView view(content.dem->geometry(), maxPixels, minPixels);
   view.drawHillshade(content.dem->heights());
   Image& image = view.image();
+  KeepMask keep(image.width(), image.height());
   if (content.map != nullptr) {
     const MaskGrid& valid = content.map->validLoiterMask();
     const GridGeometry& g = valid.geometry();
@@ -140,8 +256,8 @@ Image renderMissionMap(const MapContent& content, int maxPixels) {
       }
     }
   }
-  if (content.start) drawLoiter(view, *content.start, kStartColour, "start");
-  if (content.goal) drawLoiter(view, *content.goal, kGoalColour, "goal");
+  if (content.start) drawLoiter(view, *content.start, kStartColour, "start", keep);
+  if (content.goal) drawLoiter(view, *content.goal, kGoalColour, "goal", keep);
   if (content.path != nullptr && !content.path->empty()) {
     const FlightPath& path = *content.path;
     const double step = 0.5 * view.metresPerPixel();
@@ -151,6 +267,7 @@ Image renderMissionMap(const MapContent& content, int maxPixels) {
       states.push_back(path.stateAt(std::min(path.length(), static_cast<double>(i) * step)));
     for (std::size_t i = 1; i < states.size(); ++i)
       view.drawLine(states[i - 1].x, states[i - 1].y, states[i].x, states[i].y, kBlack, 5.5);
+    for (const DubinsState& state : states) keep.markDisk(view.pixelX(state.x), view.pixelY(state.y), 3.0);
     for (std::size_t i = 1; i < states.size(); ++i) {
       const DubinsState& a = states[i - 1];
       const DubinsState& b = states[i];
@@ -163,8 +280,20 @@ Image renderMissionMap(const MapContent& content, int maxPixels) {
       view.drawLine(a.x, a.y, b.x, b.y, colour, 3.0);
     }
   }
-  drawScaleBar(view);
-  drawLegend(image, content);
+  const PixelBox scaleBar = drawScaleBar(view);
+  keep.markBox(scaleBar);
+  const LegendContent legend = legendContent(content);
+  const auto [textWidth, textHeight] = legendTextSize(legend);
+  PixelBox legendBox;
+  if (textWidth > 0) {
+    legendBox = placeLegend(image.width(), image.height(), textWidth + kLegendPadLeft + kLegendPadRight,
+                            textHeight + kLegendPadTop, keep.marks());
+    drawLegend(image, content, legend, legendBox);
+  }
+  if (layout != nullptr) {
+    const double perCell = content.dem->geometry().cellSize() / view.metresPerPixel();
+    *layout = {legendBox, scaleBar, perCell >= 1.0 ? static_cast<int>(std::lround(perCell)) : 0};
+  }
   return image;
 }
 

@@ -2,7 +2,10 @@
 
 // Private to src/: the stp pictures of a planned mission (paper Fig. 7 and Fig. 10b styles).
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "Image.hpp"
 #include "stp/grid/ElevationGrid.hpp"
@@ -21,10 +24,37 @@ struct MapContent {
   std::optional<Loiter> goal;
 };
 
+/// A box of pixels [x0, x1) x [y0, y1).
+struct PixelBox {
+  int x0 = 0;
+  int y0 = 0;
+  int x1 = 0;
+  int y1 = 0;
+  int area() const { return std::max(0, x1 - x0) * std::max(0, y1 - y0); }
+};
+
+/// Where renderMissionMap put its parts.
+struct MapLayout {
+  PixelBox legend;  ///< empty when there is nothing to explain
+  PixelBox scaleBar;
+  int pixelsPerCell = 1;  ///< 0 when the grid was shrunk (several cells per pixel)
+};
+
 /// Hillshade, valid-loiter overlay, start and goal circles, the path coloured by its height above
-/// the terrain (colour bar from d_min to d_max), a scale bar and a legend. The longer side has
-/// about `maxPixels` pixels (never more than one pixel per cell).
-Image renderMissionMap(const MapContent& content, int maxPixels = 1400);
+/// the terrain (colour bar from d_min to d_max), a scale bar and a legend. Scaled as
+/// metresPerPixelFor says (MapView.hpp): the longer side has at most `maxPixels` pixels, and a
+/// small grid is enlarged, whole pixels per cell, towards a shorter side of `minPixels` pixels.
+/// The legend takes the corner where it hides the least of the path, the circles and their
+/// labels (placeLegend). `layout`, when given, receives where the parts went.
+Image renderMissionMap(const MapContent& content, int maxPixels = 1400, int minPixels = 600,
+                       MapLayout* layout = nullptr);
+
+/// The corner for a legend of `width` x `height` pixels in a picture of `imageWidth` x
+/// `imageHeight` pixels: of the four boxes 10 px in from two edges, the one covering the fewest
+/// pixels that `keep` (row-major, one byte per pixel) marks non-zero, ties going to the first of
+/// top-left, top-right, bottom-right, bottom-left.
+PixelBox placeLegend(int imageWidth, int imageHeight, int width, int height,
+                     const std::vector<std::uint8_t>& keep);
 
 /// The altitude profile along the path (paper Fig. 10b): the path's height against D- and D+
 /// and the terrain below it, over the arc length, with axis ticks and a legend.

@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "render/BitmapFont.hpp"
+#include "render/MapView.hpp"
 #include "stp/dubins/DubinsPath.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 
@@ -10,6 +16,8 @@ namespace stp::render {
 namespace {
 
 bool isColour(Rgb p, Rgb c) { return p.r == c.r && p.g == c.g && p.b == c.b; }
+
+constexpr Rgb kValidGreenForTest{40, 170, 60};  // the legend's swatch of the valid-loiter tint
 
 // 4 x 4 km of flat ground at 500 m: every loiter is valid, the band is 550-620 m.
 struct FlatWorld {
@@ -70,6 +78,135 @@ TEST(MissionMap, DrawsTheLoiterCirclesOnTheirRadius) {
   EXPECT_LT(onCircle.g, 100);
   const Rgb inside = image.at(300, 299);
   EXPECT_EQ(inside.r, inside.g);  // untouched hillshade
+}
+
+TEST(MapScale, SmallGridsAreEnlargedByWholePixelsPerCellWithinTheCap) {
+  // fluela's size: 4 px per cell makes the shorter side 676 px (3 would give 507 < 600).
+  EXPECT_DOUBLE_EQ(metresPerPixelFor(GridGeometry(0.0, 0.0, 10.0, 222, 169), 1400, 600), 2.5);
+  // Already 600 on the shorter side: one pixel per cell.
+  EXPECT_DOUBLE_EQ(metresPerPixelFor(GridGeometry(0.0, 0.0, 10.0, 641, 917), 1400, 600), 10.0);
+  // The longer side caps the factor: 559 x 495 wants 2 and may have 2; 1000 x 100 may have none.
+  EXPECT_DOUBLE_EQ(metresPerPixelFor(GridGeometry(0.0, 0.0, 10.0, 559, 495), 1400, 600), 5.0);
+  EXPECT_DOUBLE_EQ(metresPerPixelFor(GridGeometry(0.0, 0.0, 10.0, 1000, 100), 1400, 600), 10.0);
+  EXPECT_DOUBLE_EQ(metresPerPixelFor(GridGeometry(0.0, 0.0, 2.0, 100, 100), 1400, 600), 2.0 / 6.0);
+  // Larger than the cap: shrunk to the cap on the longer side, as before.
+  EXPECT_DOUBLE_EQ(metresPerPixelFor(GridGeometry(0.0, 0.0, 10.0, 2800, 2000), 1400, 600), 20.0);
+  const MapView view(GridGeometry(0.0, 1690.0, 10.0, 222, 169));
+  EXPECT_EQ(view.image().width(), 888);
+  EXPECT_EQ(view.image().height(), 676);
+}
+
+TEST(PlaceLegend, TakesTheCornerThatHidesTheLeast) {
+  const int w = 100;
+  const int h = 80;
+  std::vector<std::uint8_t> keep(static_cast<std::size_t>(w * h), 0);
+  const auto mark = [&](int x, int y) { keep[static_cast<std::size_t>(y * w + x)] = 1; };
+  const auto corner = [&] {
+    const PixelBox b = placeLegend(w, h, 30, 20, keep);
+    EXPECT_EQ(b.x1 - b.x0, 30);
+    EXPECT_EQ(b.y1 - b.y0, 20);
+    return std::string(b.y0 < h / 2 ? "top" : "bottom") + (b.x0 < w / 2 ? "-left" : "-right");
+  };
+  EXPECT_EQ(corner(), "top-left");  // nothing to hide: the first corner
+  EXPECT_EQ(placeLegend(w, h, 30, 20, keep).x0, 4);
+  mark(10, 10);
+  EXPECT_EQ(corner(), "top-right");
+  mark(80, 10);
+  mark(81, 10);
+  EXPECT_EQ(corner(), "bottom-right");
+  mark(80, 70);
+  EXPECT_EQ(corner(), "bottom-left");
+  mark(10, 70);
+  mark(11, 70);
+  mark(12, 70);
+  EXPECT_EQ(corner(), "top-left");  // the fewest marks (1), not the first free corner
+  const PixelBox bottomRight = [&] {
+    std::vector<std::uint8_t> none(keep.size(), 0);
+    for (int x = 0; x < 70; ++x) none[static_cast<std::size_t>(10 * w + x)] = 1;  // across both left boxes
+    for (int x = 0; x < w; ++x) none[static_cast<std::size_t>(12 * w + x)] = 1;   // and the right top one
+    return placeLegend(w, h, 30, 20, none);
+  }();
+  EXPECT_EQ(bottomRight.x1, w - 4);
+  EXPECT_EQ(bottomRight.y1, h - 4);
+}
+
+/// Whether any pixel of `box` is exactly `colour`.
+bool boxHasColour(const Image& image, const PixelBox& box, Rgb colour) {
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x)
+      if (isColour(image.at(x, y), colour)) return true;
+  return false;
+}
+
+bool overlaps(const PixelBox& a, const PixelBox& b) {
+  return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+TEST(MissionMap, LegendLeavesAPathAndAGoalInTheTopLeftCornerVisible) {
+  FlatWorld world;
+  // At 2 px per cell (800 x 800 px): the path runs along y = 3800 m (py 40) from x = 200 m to
+  // 1800 m (px 40 to 360), where the top-left legend would be; the goal circles in the same corner.
+  world.path = FlightPath();
+  const DubinsPath::SegmentSpec straight{DubinsSegmentKind::kStraight, 1600.0, 0.0, 0.0};
+  world.path.append(DubinsPath({200.0, 3800.0, 585.0, 0.0}, &straight, 1));
+  MapContent content;
+  content.dem = &world.dem;
+  content.map = &world.map;
+  content.path = &world.path;
+  Loiter goal;
+  goal.centreX = 400.0;
+  goal.centreY = 3500.0;
+  goal.radius = 100.0;
+  content.goal = goal;
+  MapLayout layout;
+  const Image image = renderMissionMap(content, 1400, 600, &layout);
+  ASSERT_EQ(image.width(), 800);
+  EXPECT_EQ(layout.pixelsPerCell, 2);
+  ASSERT_GT(layout.legend.area(), 0);
+  EXPECT_GT(layout.legend.x0, 400);  // the top-right corner: the path ends at px 360
+  EXPECT_LT(layout.legend.y0, 100);
+  EXPECT_TRUE(boxHasColour(image, layout.legend, kValidGreenForTest));  // the legend's swatch is there
+  EXPECT_FALSE(overlaps(layout.legend, layout.scaleBar));
+  // The path (85 m above the ground: the middle of the band) and the goal circle (100 m = 20 px
+  // east of its centre at px 80, py 100) are drawn where the old legend sat.
+  EXPECT_TRUE(isColour(image.at(200, 39), rampColour(0.5)));
+  EXPECT_GT(image.at(119, 99).r, 150);
+  EXPECT_LT(image.at(119, 99).g, 100);
+}
+
+TEST(MissionMap, SmallMapIsEnlargedAndItsLegendCoversLittleOfIt) {
+  // fluela's size, 222 x 169 cells of 10 m, with a path corner to corner and both circles.
+  const GridGeometry g(0.0, 1690.0, 10.0, 222, 169);
+  const ElevationGrid dem = makeTerrain(g, FlatTerrain{500.0});
+  const SafetyMap map(dem, SurfaceParameters{});
+  FlightPath path;
+  const DubinsPath::SegmentSpec straight{DubinsSegmentKind::kStraight, 1600.0, 0.0, 0.0};
+  path.append(DubinsPath({300.0, 300.0, 585.0, 0.6}, &straight, 1));
+  MapContent content;
+  content.dem = &dem;
+  content.map = &map;
+  content.path = &path;
+  Loiter start;
+  start.centreX = 300.0;
+  start.centreY = 300.0;
+  start.radius = 66.67;
+  content.start = start;
+  Loiter goal = start;
+  goal.centreX = 300.0 + 1600.0 * std::cos(0.6);
+  goal.centreY = 300.0 + 1600.0 * std::sin(0.6);
+  content.goal = goal;
+  MapLayout layout;
+  const Image image = renderMissionMap(content, 1400, 600, &layout);
+  EXPECT_EQ(image.width(), 888);
+  EXPECT_EQ(image.height(), 676);
+  EXPECT_EQ(layout.pixelsPerCell, 4);
+  const double share = static_cast<double>(layout.legend.area()) / (image.width() * image.height());
+  EXPECT_GT(share, 0.0);
+  EXPECT_LT(share, 0.10) << "the legend covers " << 100.0 * share << " % of the map";
+  EXPECT_FALSE(overlaps(layout.legend, layout.scaleBar));
+  // The path runs from the bottom-left to the top-right: the legend takes the top-left corner.
+  EXPECT_LT(layout.legend.x0, image.width() / 2);
+  EXPECT_LT(layout.legend.y0, image.height() / 2);
 }
 
 TEST(AltitudeProfile, DrawsThePathBetweenTheSurfaces) {
