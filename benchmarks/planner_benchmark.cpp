@@ -8,9 +8,12 @@
 //
 //   build/benchmarks/planner_benchmark [--dem=PATH ...] [--runs=20] [--budget=5]
 //       [--range=600] [--goal-bias=0.05] [--circle-states=16] [--medium=suboptimal]
-//       [--csv=planner_benchmark.csv] [--log=planner_benchmark.log] [google benchmark flags]
+//       [--csv=planner_benchmark.csv] [--log-prefix=planner_benchmark] [google benchmark flags]
 //
-// The log file is in OMPL's benchmark format (ompl_benchmark_statistics.py, Planner Arena).
+// Besides the CSV of every run, one log per DEM, <prefix>_<dem>.log, in OMPL's benchmark format:
+// one experiment (the DEM's scenario) holding every planner, as OMPL's Benchmark writes it, because
+// ompl_benchmark_statistics.py (Debian: ompl-demos) reads one experiment per file:
+//   ompl_benchmark_statistics planner_benchmark_*.log -d planner_benchmark.db   (then Planner Arena)
 
 #include <benchmark/benchmark.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -26,6 +29,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <fstream>
@@ -58,7 +62,7 @@ struct Settings {
   double budget = 5.0;
   stp::PlannerOptions options;  // planner name and seed are set per experiment and run
   std::string csv = "planner_benchmark.csv";
-  std::string log = "planner_benchmark.log";
+  std::string logPrefix = "planner_benchmark";
 };
 Settings gSettings;
 
@@ -76,6 +80,9 @@ struct Run {
   bool audited = false;
 };
 std::vector<Run> gRuns;
+std::map<std::string, std::time_t> gExperimentStart;  // DEM -> when its first run began
+
+void noteExperimentStart(const std::string& dem) { gExperimentStart.emplace(dem, std::time(nullptr)); }
 
 using Scenario = stp::bench::PaperScenario;
 
@@ -107,6 +114,7 @@ void report(benchmark::State& state, const std::vector<Run>& runs) {
 
 /// The paper's method through the facade: circle start and goal.
 void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, const std::string& planner) {
+  noteExperimentStart(scenario->name);
   std::vector<Run> runs;
   int seed = 0;
   for (auto _ : state) {
@@ -137,6 +145,7 @@ void BM_CircleGoal(benchmark::State& state, const Scenario* scenario, const std:
 /// The paper's baseline: one start pose and one goal pose, random headings, no circles. Built
 /// from the same OMPL pieces as the facade (same validity, motion checks and sampler).
 void BM_PoseGoal(benchmark::State& state, const Scenario* scenario) {
+  noteExperimentStart(scenario->name);
   std::vector<Run> runs;
   int seed = 0;
   auto band = std::make_shared<const stp::TerrainBand>(scenario->map);
@@ -273,17 +282,23 @@ void writeCsv() {
   }
 }
 
-/// OMPL's benchmark log format, one experiment per DEM, one "planner" per experiment.
-void writeOmplLog() {
-  std::ofstream out(gSettings.log);
+/// OMPL's benchmark log format: one file per DEM, <prefix>_<dem>.log, holding one experiment with
+/// one "planner" per way of planning (circle_<planner>, pose_rrtstar).
+void writeOmplLogs() {
   char host[256] = "unknown";
   gethostname(host, sizeof host - 1);
   std::map<std::string, std::map<std::string, std::vector<Run>>> byDem;
   for (const Run& r : gRuns) byDem[r.dem][r.experiment].push_back(r);
   for (const auto& [dem, experiments] : byDem) {
-    const std::time_t now = std::time(nullptr);
+    const std::string path = gSettings.logPrefix + "_" + dem + ".log";
+    std::ofstream out(path);
+    if (!out) {
+      std::fprintf(stderr, "planner_benchmark: cannot write %s\n", path.c_str());
+      continue;
+    }
+    const std::time_t started = gExperimentStart.count(dem) != 0 ? gExperimentStart[dem] : std::time(nullptr);
     char date[64];
-    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::localtime(&started));
     double total = 0.0;
     for (const auto& e : experiments) {
       for (const Run& r : e.second) total += r.time;
@@ -322,6 +337,7 @@ void writeOmplLog() {
       }
       out << ".\n";
     }
+    std::printf("wrote %s\n", path.c_str());
   }
 }
 
@@ -347,8 +363,8 @@ int main(int argc, char** argv) {
       gSettings.options.mediumAltitude = stp::MediumAltitudeMode::kSubOptimal;
     } else if (std::strncmp(argv[i], "--csv=", 6) == 0) {
       gSettings.csv = argv[i] + 6;
-    } else if (std::strncmp(argv[i], "--log=", 6) == 0) {
-      gSettings.log = argv[i] + 6;
+    } else if (std::strncmp(argv[i], "--log-prefix=", 13) == 0) {
+      gSettings.logPrefix = argv[i] + 13;
     } else {
       argv[kept++] = argv[i];
     }
@@ -383,7 +399,7 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   if (!gRuns.empty()) {
     writeCsv();
-    writeOmplLog();
+    writeOmplLogs();
   }
   return 0;
 }
