@@ -88,6 +88,7 @@ stp_add_component(core
 
 stp_add_component(io
   src/io/GeoTiff.cpp
+  src/io/SafetyLayerFiles.cpp
   src/io/GeodeticTransform.cpp
   src/io/PathFiles.cpp
   src/io/MavlinkMission.cpp

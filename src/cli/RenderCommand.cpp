@@ -50,7 +50,9 @@ std::function<int()> declareRender(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   addPositional(app, "DEM", a->dem, "elevation raster");
   addText(app, "out", a->out, "FILE", "PNG to write (required)");
-  addInteger(app, "max-pixels", a->maxPixels, 64, 8000, "longer side of the picture in pixels");
+  addInteger(app, "max-pixels", a->maxPixels, 64, 8000,
+             "longer side of the picture in pixels, at most (a small DEM is enlarged towards 600 on the "
+             "shorter side)");
   addFlag(app, "hillshade-only", a->hillshadeOnly, "draw the hillshade only (no terrain surfaces computed)");
   addNumber(app, "min-clearance", a->surfaces.minClearance, "M", "minimum distance to terrain");
   addNumber(app, "max-clearance", a->surfaces.maxClearance, "M", "maximum distance to terrain");

@@ -1,15 +1,16 @@
 #include <chrono>
-#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "Commands.hpp"
 #include "OutputPaths.hpp"
 #include "ProgressBar.hpp"
 #include "stp/io/GeoTiff.hpp"
+#include "stp/io/SafetyLayerFiles.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 namespace stp::cli {
@@ -21,6 +22,12 @@ struct SurfacesArgs {
   SurfaceParameters parameters;
   bool progress = false;
 };
+
+std::string layerFileList() {
+  std::string list;
+  for (const char* file : kSafetyLayerFiles) list += (list.empty() ? "" : " ") + std::string(file);
+  return list;
+}
 
 int runSurfaces(const SurfacesArgs& args) {
   if (!args.out) throw UsageError("--out DIR is required");
@@ -36,16 +43,12 @@ int runSurfaces(const SurfacesArgs& args) {
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::filesystem::path dir(*args.out);
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error) throw IoError("cannot create the output folder '" + dir.string() + "': " + error.message());
-  writeGeoTiff(map.minSurfaceLayer(), (dir / "min_surface.tif").string());
-  writeGeoTiff(map.maxSurfaceLayer(), (dir / "max_surface.tif").string());
-  writeGeoTiff(map.loiterFloorLayer(), (dir / "loiter_floor.tif").string());
-  writeGeoTiff(map.loiterCeilingLayer(), (dir / "loiter_ceiling.tif").string());
-  writeGeoTiff(map.loiterAltitudeLayer(), (dir / "loiter_altitude.tif").string());
-  writeGeoTiff(map.validLoiterMask(), (dir / "valid_loiter.tif").string());
+  SafetyLayerWriteOptions writeOptions;
+  writeOptions.threads = parameters.threads;
+  const auto writeStart = std::chrono::steady_clock::now();
+  (void)writeSafetyLayers(map, *args.out, writeOptions);
+  const double writeSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
 
   std::cout << std::fixed << std::setprecision(2) << "surfaces of " << args.dem << " ("
             << dem.geometry().cols() << " x " << dem.geometry().rows() << " cells of "
@@ -56,7 +59,8 @@ int runSurfaces(const SurfacesArgs& args) {
             << "\nvalid loiter positions: " << map.validLoiterCount() << " of " << dem.geometry().cellCount()
             << " cells (" << 100.0 * map.validLoiterShare() << " %)\ncomputed in " << std::setprecision(3)
             << seconds * 1000.0 << " ms on " << parameters.threads << " thread(s); layers written to "
-            << dir.string() << "\n";
+            << *args.out << " in " << writeSeconds * 1000.0 << " ms on " << writeOptions.threads
+            << " thread(s)\n";
   return kExitOk;
 }
 
@@ -64,9 +68,7 @@ std::function<int()> declareSurfaces(CLI::App& app) {
   auto a = std::make_shared<SurfacesArgs>();
   SurfaceParameters& p = a->parameters;
   addPositional(app, "DEM", a->dem, "elevation raster");
-  addText(app, "out", a->out, "DIR",
-          "folder for min_surface.tif max_surface.tif loiter_floor.tif loiter_ceiling.tif "
-          "loiter_altitude.tif valid_loiter.tif (required)");
+  addText(app, "out", a->out, "DIR", "folder for " + layerFileList() + " (required)");
   addNumber(app, "min-clearance", p.minClearance, "M", "minimum distance to terrain in metres");
   addNumber(app, "max-clearance", p.maxClearance, "M", "maximum distance to terrain in metres");
   addNumber(app, "loiter-radius", p.loiterRadius, "M", "loiter circle radius in metres");
@@ -79,7 +81,7 @@ std::function<int()> declareSurfaces(CLI::App& app) {
   addChoice(app, "loiter-test", p.loiterTest, "TEST",
             "ring (the cells the circle passes over) or disk (the paper's)",
             {{"disk", LoiterTest::kDisk}, {"ring", LoiterTest::kRing}});
-  addInteger(app, "threads", p.threads, 1, 256, "worker threads");
+  addInteger(app, "threads", p.threads, 1, 256, "worker threads for the layers and for writing the files");
   addFlag(app, "progress", a->progress, "show progress on stderr even when it is not a terminal");
   return [&app, a] {
     requirePositional(app, "DEM", "expected one DEM file");
