@@ -157,8 +157,15 @@ add_test(NAME package.umbrella_header_needs_no_ompl_or_gdal
 # Reliability (issue 7): hostile input through the planner, parameter validation, determinism.
 stp_add_test_module(reliability
   reliability/HostileInputTest.cpp
-  reliability/DeterminismTest.cpp
 )
+# Determinism has its own main(): it runs the same binary as a child process in a mode that is no test.
+add_executable(determinism_test reliability/DeterminismTest.cpp)
+target_link_libraries(determinism_test PRIVATE safe_terrain_planner GTest::gtest stp_warnings)
+target_include_directories(determinism_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(determinism_test PRIVATE
+  STP_TEST_DEM_DIR="${STP_TEST_DEM_DIR}"
+  STP_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(determinism_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # Long plan/clear run (LeakSanitizer under .ci/sanitize). ASan's quarantine of freed blocks
 # counts as resident memory: a small one keeps the RSS growth measurable under ASan too.

@@ -1,6 +1,9 @@
 // Determinism (issue 7): the same seed, map, query and an iteration budget give the identical path,
 // bit for bit, across repeated runs, across planner instances and across processes (a child
 // process has its own address-space layout, so nothing may depend on pointer values).
+// The binary has its own main(): given --write-hashes FILE it is the child process of
+// SameSeedGivesTheSamePathAcrossProcesses, plans and writes its hashes to FILE without running any
+// test, so the child mode is no test that ctest lists or skips.
 
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -8,12 +11,12 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stp/detail/SplitMix.hpp"
@@ -88,12 +91,14 @@ std::vector<std::uint64_t> planAll(int* solved = nullptr) {
   return hashes;
 }
 
-/// In the child process (STP_DETERMINISM_OUT set): write the hashes there.
-TEST(Determinism, ChildWritesItsHashes) {
-  const char* out = std::getenv("STP_DETERMINISM_OUT");
-  if (out == nullptr) GTEST_SKIP() << "only run as the child of SameSeedGivesTheSamePathAcrossProcesses";
-  std::ofstream file(out);
+constexpr std::string_view kChildFlag = "--write-hashes";
+
+/// The child process: the hashes of planAll(), one a line, to `path`; exit status 0 when written.
+int writeHashes(const char* path) {
+  std::ofstream file(path);
   for (const std::uint64_t h : planAll()) file << h << "\n";
+  file.close();
+  return file ? 0 : 1;
 }
 
 TEST(Determinism, SameSeedGivesTheSamePathAcrossRunsAndInstances) {
@@ -107,18 +112,12 @@ TEST(Determinism, SameSeedGivesTheSamePathAcrossRunsAndInstances) {
 TEST(Determinism, SameSeedGivesTheSamePathAcrossProcesses) {
   const auto here = planAll();
   ASSERT_EQ(here.size(), static_cast<std::size_t>(kProblems));
-  const std::string out = (test::scratchDir("determinism") / "child.txt").string();
-  std::vector<std::string> env;
-  for (char** e = environ; *e != nullptr; ++e) env.emplace_back(*e);
-  env.push_back("STP_DETERMINISM_OUT=" + out);
-  std::vector<char*> envp;
-  for (auto& s : env) envp.push_back(s.data());
-  envp.push_back(nullptr);
+  std::string out = (test::scratchDir("determinism") / "child.txt").string();
   std::string exe = "/proc/self/exe";
-  std::string filter = "--gtest_filter=Determinism.ChildWritesItsHashes";
-  std::vector<char*> argv{exe.data(), filter.data(), nullptr};
+  std::string flag(kChildFlag);
+  std::vector<char*> argv{exe.data(), flag.data(), out.data(), nullptr};
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), envp.data()), 0);
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
   int status = 0;
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "child failed";
@@ -130,3 +129,9 @@ TEST(Determinism, SameSeedGivesTheSamePathAcrossProcesses) {
 
 }  // namespace
 }  // namespace stp
+
+int main(int argc, char** argv) {
+  if (argc == 3 && argv[1] == stp::kChildFlag) return stp::writeHashes(argv[2]);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
