@@ -66,6 +66,8 @@ function(stp_add_component name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  # src/ holds the private headers: each module's own and the helpers they share (src/detail/).
+  target_include_directories(stp_${name} PRIVATE "${PROJECT_SOURCE_DIR}/src")
   target_link_libraries(stp_${name} PRIVATE $<BUILD_INTERFACE:stp_warnings>)
 endfunction()
 

@@ -16,6 +16,6 @@ stp_add_benchmark(dubins)
 # The word-search benchmark reaches the private kernels of src/dubins/detail.
 target_include_directories(dubins_benchmark PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
-# Deadline and cancellation promptness (issue 7), on the shared DEMs and the demo DEM.
+# Deadline and cancellation promptness, on the shared DEMs and the demo DEM.
 stp_add_benchmark(reliability)
 target_compile_definitions(reliability_benchmark PRIVATE STP_BENCH_DEMO_DEM="${PROJECT_SOURCE_DIR}/data/demo_alpine.tif")

@@ -1,5 +1,5 @@
 // ns per Dubins (airplane) distance, against OMPL 1.5's planar DubinsStateSpace::distance in
-// the same binary. Targets (issue 4): classified >= 2x faster than exhaustive; the default 3D
+// the same binary. Targets: classified >= 2x faster than exhaustive; the default 3D
 // distance <= 0.5x OMPL's 2D distance over all pairs; the optimal medium case <= 5x OMPL's 2D
 // distance on medium pairs. Pairs: fixed seed, x, y uniform in [-600, 600] m, z in
 // [-250, 250] m, any heading, R = 66.67 m, climb 15 deg, descent 20 deg.

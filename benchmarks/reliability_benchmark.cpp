@@ -1,5 +1,5 @@
 // How promptly SafePlanner::plan returns once its wall-clock budget has run out, or once another
-// thread has called CancellationToken::cancel() (issue 7 target: within 50 ms). On each DEM (the
+// thread has called CancellationToken::cancel() (target: within 50 ms). On each DEM (the
 // shared real DEMs and the demo DEM) the paper's query of planner_benchmark (start at map centre +
 // (0.4 W, -0.35 H), goal at centre + (-0.4 W, 0.4 H), snapped to valid loiter centres) is planned
 // with RRT* refining until the budget ends, `runs` seeds each.

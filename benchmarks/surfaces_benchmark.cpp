@@ -283,7 +283,7 @@ void runLayer(benchmark::State& state, const std::string& name, Layer layer) {
   state.counters["x_stream"] = ns / streamNsPerCell(name);
   state.counters["x_fresh_stream"] = ns / freshStreamNsPerCell(name);
   if (layer == Layer::kFullStack) {
-    // The reference implementation's full stack as quoted in issue 3 (this machine, Release):
+    // The reference implementation's full stack (the paper's code, timed on this kind of machine, Release):
     // 11.1 s on davosdorf, 23.5 s on sertig_valley, 67 s on a flat 2 m map of 85 k cells.
     const std::map<std::string, double> referenceNsPerCell = {{"davosdorf", 11.1e9 / 276705.0},
                                                               {"sertig_valley", 23.5e9 / 587797.0},

@@ -217,7 +217,7 @@ stp_add_test_module(reliability safe_terrain_planner::safe_terrain_planner
 # Determinism has its own main(): it runs the same binary as a child process in a mode that is no test.
 add_executable(determinism_test reliability/DeterminismTest.cpp)
 target_link_libraries(determinism_test PRIVATE safe_terrain_planner GTest::gtest stp_warnings)
-target_include_directories(determinism_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(determinism_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/src")
 target_compile_definitions(determinism_test PRIVATE
   STP_TEST_DEM_DIR="${STP_TEST_DEM_DIR}"
   STP_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
@@ -227,6 +227,7 @@ gtest_discover_tests(determinism_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60
 # counts as resident memory: a small one keeps the RSS growth measurable under ASan too.
 add_executable(longrun_test reliability/LongRunTest.cpp)
 target_link_libraries(longrun_test PRIVATE safe_terrain_planner::safe_terrain_planner GTest::gtest GTest::gtest_main stp_warnings)
+target_include_directories(longrun_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(longrun_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:quarantine_size_mb=16")
 

@@ -445,7 +445,7 @@ bool bumpInStraight(const WordSolution& w, double extra, bool climb, DubinsAirpl
   // + c^7 / 25200 + ..., c = (6 y)^(1/3), all terms positive, so the start lies left of the
   // root; h is convex, so Newton's first step lands right of it and the rest stay there). The
   // step aims half a tolerance above the target: aiming at the target itself ends 1 ulp below it
-  // in ~8 % of the pairs, where the detour used to be given up for the 1D search.
+  // in ~8 % of the pairs, which would give the detour up for the slower 1D search.
   const double tolerance = kSearchTolerance * std::max(1.0, extra);
   const double c = std::cbrt(1.5 * extra), c2 = c * c;
   double theta = std::min(kPi, c * (1.0 + c2 * (1.0 / 60.0 + c2 * (1.0 / 1400.0 + c2 / 25200.0))));

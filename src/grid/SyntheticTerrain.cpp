@@ -1,5 +1,5 @@
 #include "stp/grid/SyntheticTerrain.hpp"
-#include "stp/detail/SplitMix.hpp"
+#include "detail/SplitMix.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/SplitMix.hpp"
 #include "stp/Heading.hpp"
-#include "stp/detail/SplitMix.hpp"
 
 namespace stp {
 namespace {}  // namespace

@@ -4,20 +4,11 @@
 #include <sstream>
 #include <string>
 
-#include "stp/detail/Check.hpp"
+#include "detail/Check.hpp"
+#include "detail/Format.hpp"
 
 namespace stp::detail {
-namespace {
-
-std::string fixed(double v, int precision) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << v;
-  return out.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void describeQueryGeometry(PlanDiagnostics& d, double x, double y, double z, const Loiter& goal,
                            const DubinsAirplaneLimits& airplane) {
@@ -40,7 +31,7 @@ void settleOutcome(PlanResult& result, bool auditRefused, bool cancelled,
   if (!result.path.empty()) {
     result.status = PlanStatus::kSolved;
     result.length = result.path.length();
-    d.message = "safe path of " + fixed(result.length, 1) + " m";
+    d.message = "safe path of " + fixedDecimals(result.length, 1) + " m";
     return;
   }
   STP_CHECK(result.iterations.has_value());
@@ -48,15 +39,17 @@ void settleOutcome(PlanResult& result, bool auditRefused, bool cancelled,
   d.closestApproach = closestApproach;
   std::ostringstream message;
   message << (cancelled ? "cancelled" : "no safe path within the budget") << " after "
-          << fixed(result.planningTime, 2) << " s (" << *result.iterations << " iterations, " << d.treeStates
-          << " tree states)";
+          << fixedDecimals(result.planningTime, 2) << " s (" << *result.iterations << " iterations, "
+          << d.treeStates << " tree states)";
   if (d.closestApproach) {
-    message << "; the closest tree state is " << fixed(*d.closestApproach, 1) << " m from the goal circle";
+    message << "; the closest tree state is " << fixedDecimals(*d.closestApproach, 1)
+            << " m from the goal circle";
   }
   if (!d.directClimbWithinLimit) {
-    message << "; the goal is " << fixed(std::abs(d.altitudeChange), 1) << " m "
-            << (d.altitudeChange > 0 ? "higher" : "lower") << " over " << fixed(d.horizontalDistance, 1)
-            << " m, steeper than the " << (d.altitudeChange > 0 ? "climb" : "descent")
+    message << "; the goal is " << fixedDecimals(std::abs(d.altitudeChange), 1) << " m "
+            << (d.altitudeChange > 0 ? "higher" : "lower") << " over "
+            << fixedDecimals(d.horizontalDistance, 1) << " m, steeper than the "
+            << (d.altitudeChange > 0 ? "climb" : "descent")
             << " limit: only spiralling or a detour can make up the height";
   }
   d.message = message.str();

@@ -13,7 +13,7 @@
 #include "SeededPlanner.hpp"
 #include "SeededRRTstar.hpp"
 #include "ShortestPairs.hpp"
-#include "stp/detail/SplitMix.hpp"
+#include "detail/SplitMix.hpp"
 
 namespace stp::detail {
 namespace {

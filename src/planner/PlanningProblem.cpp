@@ -5,7 +5,7 @@
 
 #include <utility>
 
-#include "stp/detail/SplitMix.hpp"
+#include "detail/SplitMix.hpp"
 #include "stp/ompl/TerrainValidity.hpp"
 
 namespace stp::detail {

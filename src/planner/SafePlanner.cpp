@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <sstream>
 #include <utility>
 
 #include "BandCorridor.hpp"
@@ -16,7 +15,8 @@
 #include "PlanningProblem.hpp"
 #include "QueryLimits.hpp"
 #include "SolutionKeeper.hpp"
-#include "stp/detail/SplitMix.hpp"
+#include "detail/Format.hpp"
+#include "detail/SplitMix.hpp"
 #include "stp/ompl/BandStateSampler.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 #include "stp/safety/LoiterPlacement.hpp"
@@ -25,17 +25,11 @@
 namespace stp {
 namespace {
 
+using detail::fixedDecimals;
+
 // The corridor that guides the first-path search is found on blocks of half a turn radius: fine
 // enough for the valleys a loiter circle fits in, coarse enough to search in a millisecond.
 constexpr double kCorridorBlockTurnRadii = 0.5;
-
-std::string metres(double v, int precision = 1) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << v;
-  return out.str();
-}
 
 void validateOptions(const PlannerOptions& o) {
   // Only a cast integer can be outside the enum; it must not fall through to some planner.
@@ -75,8 +69,9 @@ class SafePlanner::Impl {
     validateOptions(options_);
     const double loiterRadius = band_->map().parameters().loiterRadius;
     if (limits.turnRadius > loiterRadius * (1.0 + 1e-12)) {
-      throw InvalidArgumentError("turn radius " + metres(limits.turnRadius, 2) +
-                                 " m is larger than the map's loiter radius " + metres(loiterRadius, 2) +
+      throw InvalidArgumentError("turn radius " + fixedDecimals(limits.turnRadius, 2) +
+                                 " m is larger than the map's loiter radius " +
+                                 fixedDecimals(loiterRadius, 2) +
                                  " m: the loiter circles could not be flown");
     }
     box_ = planningBox();

@@ -1,23 +1,20 @@
 #include "stp/safety/LoiterPlacement.hpp"
 
 #include <cmath>
-#include <sstream>
+#include <string>
+
+#include "detail/Format.hpp"
 
 namespace stp {
 namespace {
 
+using detail::fixedDecimals;
+
 constexpr double kCentreTolerance = 1e-6;  // [m] a loiter centre must be a cell centre
 
-std::string metres(double v, int precision = 1) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(precision);
-  out << v;
-  return out.str();
-}
-
 std::string describeNearest(const std::optional<Loiter>& l) {
-  return l ? "; the nearest valid centre is (" + metres(l->centreX) + ", " + metres(l->centreY) + ")"
+  return l ? "; the nearest valid centre is (" + fixedDecimals(l->centreX) + ", " +
+                 fixedDecimals(l->centreY) + ")"
            : std::string("; the map has no valid loiter centre");
 }
 
@@ -43,7 +40,7 @@ std::optional<Loiter> nearestValidLoiter(const SafetyMap& map, double x, double 
 
 Loiter placeLoiter(const SafetyMap& map, double x, double y, LoiterDirection direction) {
   if (!std::isfinite(x) || !std::isfinite(y)) throw InvalidArgumentError("loiter centre must be finite");
-  const std::string where = "(" + metres(x) + ", " + metres(y) + ")";
+  const std::string where = "(" + fixedDecimals(x) + ", " + fixedDecimals(y) + ")";
   const auto cell = map.geometry().cellAt(x, y);
   if (!cell) {
     const auto n = nearestValidLoiter(map, x, y, direction);
@@ -61,8 +58,9 @@ Loiter placeLoiter(const SafetyMap& map, double x, double y, LoiterDirection dir
                                LoiterRefusal::kUnknownTerrain, n);
   }
   throw LoiterPlacementError("the loiter circle about " + where +
-                                 " does not fit in the band: its floor H- is " + metres(floor) +
-                                 " m and its ceiling H+ " + metres(ceiling) + " m" + describeNearest(n),
+                                 " does not fit in the band: its floor H- is " + fixedDecimals(floor) +
+                                 " m and its ceiling H+ " + fixedDecimals(ceiling) + " m" +
+                                 describeNearest(n),
                              LoiterRefusal::kBandTooNarrow, n);
 }
 
@@ -72,8 +70,8 @@ std::optional<std::string> loiterProblem(const TerrainBand& band, const Loiter& 
     return std::string("its centre or altitude is not finite");
   }
   if (!(std::abs(l.radius - m.parameters().loiterRadius) <= 1e-9 * m.parameters().loiterRadius)) {
-    return "its radius " + metres(l.radius, 2) + " m is not the map's loiter radius " +
-           metres(m.parameters().loiterRadius, 2) + " m";
+    return "its radius " + fixedDecimals(l.radius, 2) + " m is not the map's loiter radius " +
+           fixedDecimals(m.parameters().loiterRadius, 2) + " m";
   }
   const auto cell = m.geometry().cellAt(l.centreX, l.centreY);
   if (!cell) return std::string("its centre is off the map");
@@ -86,8 +84,8 @@ std::optional<std::string> loiterProblem(const TerrainBand& band, const Loiter& 
   const double floor = m.loiterFloorLayer()(cell->col, cell->row);
   const double ceiling = m.loiterCeilingLayer()(cell->col, cell->row);
   if (!(l.altitude > floor && l.altitude < ceiling)) {
-    return "its altitude " + metres(l.altitude) + " m is outside the safe range (" + metres(floor) + ", " +
-           metres(ceiling) + ") m";
+    return "its altitude " + fixedDecimals(l.altitude) + " m is outside the safe range (" +
+           fixedDecimals(floor) + ", " + fixedDecimals(ceiling) + ") m";
   }
   const DubinsPath orbit = l.orbitFrom(0.0);
   if (!band.certifier().certify(orbit, orbit.maxVerticalSlope()).safe) {

@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
+#include "detail/Check.hpp"
 #include "stp/Error.hpp"
-#include "stp/detail/Check.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>

@@ -19,6 +19,7 @@
 #include "stp/dubins/DubinsPath.hpp"
 #include "stp/dubins/DubinsSegment.hpp"
 #include "support/DubinsChecks.hpp"
+#include "support/Figures.hpp"
 
 namespace stp {
 namespace {
@@ -106,10 +107,11 @@ TEST(DubinsAirplane, RandomPairsEndAtTheGoalWithinTheLimits) {
     }
   }
   EXPECT_EQ(failures, 0);
-  std::printf(
-      "[pairs] distance() against the path length: worst relative difference %.3g, optimal medium %.3g\n",
-      worstGap, worstMediumGap);
-  std::printf("[pairs] %d: low %d, medium %d, high %d\n", n, cases[0], cases[1], cases[2]);
+  test::recordFigure("worst_relative_difference", worstGap);
+  test::recordFigure("worst_relative_difference_optimal_medium", worstMediumGap);
+  RecordProperty("low", cases[0]);
+  RecordProperty("medium", cases[1]);
+  RecordProperty("high", cases[2]);
   EXPECT_GT(cases[0], n / 20);
   EXPECT_GT(cases[1], n / 20);
   EXPECT_GT(cases[2], n / 20);
@@ -157,7 +159,8 @@ TEST(DubinsAirplane, ZeroAltitudeDifferenceEqualsOmplDubinsStateSpace) {
   }
   EXPECT_EQ(failures, 0);
   EXPECT_LT(skipped, propertyPairCount() / 10000 + 2);
-  std::printf("[ompl] worst relative difference %.3g, %d pairs skipped (OMPL would snap)\n", worst, skipped);
+  test::recordFigure("worst_relative_difference", worst);
+  RecordProperty("skipped_ompl_would_snap", skipped);
 }
 
 TEST(DubinsAirplane, ClassifiedAndExhaustiveWordsGiveTheSameLength) {
@@ -238,12 +241,12 @@ TEST(DubinsAirplane, LengthMeetsTheClosedFormOracleAndOptimalMediumBeatsSubOptim
   EXPECT_LE(farFallbacks, n / 200000);
   ASSERT_GT(medium, 0);
   std::sort(subExcess.begin(), subExcess.end());
-  std::printf(
-      "[oracle] %d pairs: %d off the bound (%.3f %%), all medium fallbacks; medium %d, fallback %d "
-      "(%.3f %% of medium), %d of them beyond 4 R\n",
-      n, notAtBound, 100.0 * notAtBound / n, medium, fallbacks, 100.0 * fallbacks / medium, farFallbacks);
-  std::printf("[oracle] sub-optimal medium over the bound: median %+.2f %%, max %+.1f %%\n",
-              100.0 * subExcess[subExcess.size() / 2], 100.0 * subExcess.back());
+  RecordProperty("off_the_bound", notAtBound);
+  RecordProperty("medium", medium);
+  RecordProperty("fallbacks", fallbacks);
+  RecordProperty("fallbacks_beyond_4r", farFallbacks);
+  test::recordFigure("suboptimal_excess_median", subExcess[subExcess.size() / 2]);
+  test::recordFigure("suboptimal_excess_max", subExcess.back());
   EXPECT_LT(fallbacks, medium / 50);  // the search finds the optimum for > 98 % of medium pairs
 }
 

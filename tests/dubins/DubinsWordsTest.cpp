@@ -7,6 +7,7 @@
 #include "dubins/detail/DubinsWords.hpp"
 #include "stp/Heading.hpp"
 #include "support/DubinsChecks.hpp"
+#include "support/Figures.hpp"
 
 namespace stp::detail {
 namespace {
@@ -34,8 +35,8 @@ TEST(DubinsWords, ClassificationEqualsExhaustiveOnRandomLongAndShortPairs) {
   EXPECT_GT(longPairs, n / 2);  // the classification really ran
   EXPECT_LE(worstUnsolved, 1e-13);
   EXPECT_GT(unsolved, n / 4);  // most lengths really came without the arcs
-  std::printf("[words] %d of %d lengths without arcs, worst relative difference %.3g\n", unsolved, n,
-              worstUnsolved);
+  RecordProperty("lengths_without_arcs", unsolved);
+  test::recordFigure("worst_relative_difference", worstUnsolved);
 }
 
 TEST(DubinsWords, ClassificationEqualsExhaustiveWithinFourRadii) {

@@ -7,6 +7,7 @@
 
 #include "dubins/detail/FastTrig.hpp"
 #include "stp/Heading.hpp"
+#include "support/Figures.hpp"
 
 namespace stp::detail {
 namespace {
@@ -49,7 +50,7 @@ TEST(FastTrig, SinCosIsWithinAFewUlpOnDenseSamplesAndAtTheEdges) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> wide(-1e4, 1e4);
   for (int i = 0; i < 1000000; ++i) expectSinCosAccurate(wide(rng), worst);
-  std::printf("[fasttrig] sin/cos worst %.2f ulp\n", worst);
+  test::recordFigure("sincos_worst_ulp", worst);
   // Exact at zero (the sign of sin(-0) is not kept: the kernels never need it).
   double s, c;
   fastSinCos(-0.0, s, c);
@@ -103,7 +104,7 @@ TEST(FastTrig, Atan2IsWithinAFewUlpOnDenseSamplesAndAtTheEdges) {
   std::uniform_int_distribution<int> exponent(-30, 30);
   for (int i = 0; i < 1000000; ++i)
     check(std::ldexp(unit(rng), exponent(rng)), std::ldexp(unit(rng), exponent(rng)));
-  std::printf("[fasttrig] atan2 worst %.2f ulp\n", worst);
+  test::recordFigure("atan2_worst_ulp", worst);
 }
 
 TEST(FastTrig, Atan2KeepsTheLibrarysConventionsForZerosAndSpecialValues) {

@@ -14,6 +14,7 @@
 #include "stp/Heading.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 #include "support/DubinsChecks.hpp"
+#include "support/Figures.hpp"
 
 namespace stp {
 namespace {
@@ -214,9 +215,8 @@ TEST(DubinsAirplaneStateSpace, ValidSegmentCountFollowsThePathLength) {
   EXPECT_GT(dubins2d->distance(p.get(), q.get()), 400.0);
   EXPECT_LT(dubins2d->validSegmentCount(p.get(), q.get()),
             space->validSegmentCount(a.get(), side.get()) / 10);
-  std::printf("[segments] %.1f m loop 10 m apart: OMPL DubinsStateSpace %u checks, ours %u (5 m spacing)\n",
-              loop, dubins2d->validSegmentCount(p.get(), q.get()),
-              space->validSegmentCount(a.get(), side.get()));
+  RecordProperty("ompl_dubins_checks", static_cast<int>(dubins2d->validSegmentCount(p.get(), q.get())));
+  RecordProperty("our_checks", static_cast<int>(space->validSegmentCount(a.get(), side.get())));
   // More flight, more checks: the count is ceil(length / spacing) for random pairs.
   RandomStates states(14, 900.0, 350.0);
   for (int i = 0; i < 5000; ++i) {

@@ -18,6 +18,7 @@
 #include "stp/ompl/DubinsAirplaneLengthObjective.hpp"
 #include "stp/ompl/DubinsAirplaneStateSpace.hpp"
 #include "support/DubinsChecks.hpp"
+#include "support/Figures.hpp"
 
 namespace stp {
 namespace {
@@ -102,9 +103,7 @@ TEST_F(DubinsAirplanePlanners, RrtStarPathsOverAnEmptyBoxKeepTheLimits) {
     const ob::PlannerStatus status = p.setup->solve(1.0);
     EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
     expectFlyable(p);
-    std::printf("[rrt*] %u waypoints, %.1f m (direct Dubins airplane path %.1f m)\n",
-                static_cast<unsigned>(p.setup->getSolutionPath().getStateCount()),
-                p.setup->getSolutionPath().length(), p.space->airplane().distance(start, goal));
+    test::recordFigure("rrtstar_length_m", p.setup->getSolutionPath().length());
     // Never shorter than the direct Dubins airplane path.
     EXPECT_GE(p.setup->getSolutionPath().length(), p.space->airplane().distance(start, goal) * (1.0 - 1e-9));
   }
@@ -145,7 +144,7 @@ TEST_F(DubinsAirplanePlanners, InformedRrtStarAndBitStarRunWithTheRejectionInfor
     p.setup->setPlanner(planner);
     EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     expectFlyable(p);
-    std::printf("[informed rrt*] %.1f m\n", p.setup->getSolutionPath().length());
+    test::recordFigure("informed_rrtstar_length_m", p.setup->getSolutionPath().length());
   }
   {
     Problem p = makeProblem({200.0, 200.0, 100.0, 0.0}, {1800.0, 1700.0, 400.0, kPi}, true);
@@ -154,7 +153,7 @@ TEST_F(DubinsAirplanePlanners, InformedRrtStarAndBitStarRunWithTheRejectionInfor
     p.setup->setPlanner(std::make_shared<og::BITstar>(p.setup->getSpaceInformation()));
     EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     expectFlyable(p);
-    std::printf("[bit*] %.1f m\n", p.setup->getSolutionPath().length());
+    test::recordFigure("bitstar_length_m", p.setup->getSolutionPath().length());
   }
 }
 

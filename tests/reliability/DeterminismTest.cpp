@@ -1,4 +1,4 @@
-// Determinism (issue 7): the same seed, map, query and an iteration budget give the identical path,
+// Determinism: the same seed, map, query and an iteration budget give the identical path,
 // bit for bit, across repeated runs, across planner instances and across processes (a child
 // process has its own address-space layout, so nothing may depend on pointer values).
 // The binary has its own main(): given --write-hashes FILE it is the child process of
@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "stp/detail/SplitMix.hpp"
+#include "detail/SplitMix.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "support/TestData.hpp"

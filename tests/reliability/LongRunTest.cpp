@@ -1,4 +1,4 @@
-// Long run (issue 7): thousands of plan/clear cycles on one planner and one map. No crash, no
+// Long run: thousands of plan/clear cycles on one planner and one map. No crash, no
 // leak (under .ci/sanitize, LeakSanitizer checks explicitly after the cycles), and the resident
 // memory grows by less than 10 MB between the end of a warm-up and the last cycle.
 // Cycles: 400 by default (CI), 10 000 with STP_FULL_PROPERTY_TESTS=1.
@@ -16,6 +16,7 @@
 
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/planner/SafePlanner.hpp"
+#include "support/Figures.hpp"
 
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
@@ -107,18 +108,18 @@ TEST(LongRun, ThousandsOfPlanClearCyclesNeitherLeakNorGrow) {
     peakRss = std::max(peakRss, residentBytes());
   }
   const double growth = residentBytes() - rssAfterWarmUp;
-  std::printf(
-      "long run: %d cycles (%d solved, %d replanned), RSS after warm-up %.1f MB, growth %.2f MB, peak %.1f "
-      "MB\n",
-      cycles, solved, replanned, rssAfterWarmUp / 1e6, growth / 1e6, peakRss / 1e6);
-  for (const auto& [name, count] : statuses) std::printf("  %s: %d\n", name.c_str(), count);
   RecordProperty("cycles", cycles);
-  RecordProperty("rss_growth_kb", static_cast<int>(growth / 1e3));
+  RecordProperty("solved", solved);
+  RecordProperty("replanned", replanned);
+  for (const auto& [name, count] : statuses) RecordProperty("status_" + name, count);
+  test::recordFigure("rss_after_warm_up_mb", rssAfterWarmUp / 1e6);
+  test::recordFigure("rss_growth_mb", growth / 1e6);
+  test::recordFigure("rss_peak_mb", peakRss / 1e6);
   EXPECT_LT(growth, 10e6);
   EXPECT_GT(solved, cycles / 4);
 #ifdef STP_TEST_ASAN
   const double heapGrowth = static_cast<double>(__sanitizer_get_current_allocated_bytes()) - heapAfterWarmUp;
-  std::printf("long run: live heap growth %.3f MB\n", heapGrowth / 1e6);
+  test::recordFigure("live_heap_growth_mb", heapGrowth / 1e6);
   EXPECT_LT(heapGrowth, 1e6);
   EXPECT_EQ(__lsan_do_recoverable_leak_check(), 0) << "LeakSanitizer found leaks (see above)";
 #endif

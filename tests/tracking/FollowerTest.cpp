@@ -17,6 +17,7 @@
 #include "stp/io/GeoTiff.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/tracking/PathTracker.hpp"
+#include "support/Figures.hpp"
 #include "support/TestData.hpp"
 
 namespace stp {
@@ -214,16 +215,9 @@ void expectFollowed(const std::string& name, const PlanResult& plan, const Safet
   ASSERT_EQ(plan.status, PlanStatus::kSolved) << name << ": " << plan.diagnostics.message;
   const FollowerErrors e = fly(plan, map, Vehicle{}, 1.0);
   const FollowerErrors unblended = fly(plan, map, Vehicle{}, 1.0, false);
-  std::printf(
-      "[follower] %s: path %.0f m, %zu segments; cross-track max %.2f m (rms %.2f, at s = %.0f m), altitude "
-      "max %.2f m "
-      "(rms %.2f), loiter cross-track max %.2f m; largest reference step %.3f m; without blending: "
-      "cross-track max %.2f m; band margins "
-      "vehicle %.1f m above D-, %.1f m below D+ (path audit %.1f / %.1f)\n",
-      name.c_str(), plan.path.length(), plan.path.segmentCount(), e.maxCrossTrack, e.rmsCrossTrack,
-      e.worstArcLength, e.maxAltitude, e.rmsAltitude, e.maxCrossTrackOnLoiter, e.maxProgressStep,
-      unblended.maxCrossTrack, e.minMarginAboveMin, e.minMarginBelowMax, plan.audit.minLowerMargin,
-      plan.audit.minUpperMargin);
+  test::recordFigure(name + "_max_cross_track_m", e.maxCrossTrack);
+  test::recordFigure(name + "_max_altitude_error_m", e.maxAltitude);
+  test::recordFigure(name + "_max_cross_track_unblended_m", unblended.maxCrossTrack);
   EXPECT_GE(e.flownLength, plan.path.length() + kTwoPi * plan.goal.radius)
       << name << ": the follower fell behind";
   // 1.5 m flown per 0.1 s: the reference advances by about that, never by a pass or a loop.
@@ -246,7 +240,7 @@ void expectFollowed(const std::string& name, const PlanResult& plan, const Safet
 /// not a tracking one), but the one default mission must be solved, and most of the full set.
 int followIfSolved(const std::string& name, const PlanResult& plan, const SafetyMap& map) {
   if (!plan.solved()) {
-    std::printf("[follower] %s: skipped, no plan (%s)\n", name.c_str(), plan.diagnostics.message.c_str());
+    ::testing::Test::RecordProperty(name + "_skipped", plan.diagnostics.message);
     return 0;
   }
   expectFollowed(name, plan, map);
