@@ -79,7 +79,7 @@ if(TARGET stp)
   stp_cli_test(plan_unknown_vertical_datum_is_a_usage_error 2 "--vertical-datum expects dem, egm96 or ellipsoid"
     plan ${_plan_query} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_bad --vertical-datum msl)
   stp_cli_test(plan_unknown_planner_is_a_usage_error 2
-    "--planner expects one of rrtstar, rrtstar-unseeded, rrtconnect, rrt, got 'prm'" plan ${_plan_query} --planner prm)
+    "--planner expects rrtstar, rrtstar-unseeded, rrtconnect or rrt, got 'prm'" plan ${_plan_query} --planner prm)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
   # An output path that cannot be written is refused before the DEM is even read (so before any

@@ -98,16 +98,10 @@ struct PlanArgs {
   std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
 };
 
-std::string plannerNames() {
-  std::string names;
-  for (const std::string& name : SafePlanner::availablePlanners())
-    names += (names.empty() ? "" : ", ") + name;
-  return names;
-}
-
-PlannerKind plannerFrom(const std::string& text) {
-  if (const auto kind = plannerKindFromName(text)) return *kind;
-  throw UsageError("--planner expects one of " + plannerNames() + ", got '" + text + "'");
+std::vector<std::pair<std::string, PlannerKind>> plannerChoices() {
+  std::vector<std::pair<std::string, PlannerKind>> choices;
+  for (const PlannerKind kind : kPlannerKinds) choices.emplace_back(toString(kind), kind);
+  return choices;
 }
 
 void declarePlanArgs(CLI::App& app, PlanArgs& a) {
@@ -123,8 +117,10 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
   addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
   addInteger(app, "iterations", r.budget.maxIterations, 0, 1LL << 40,
              "stop after N planner iterations (0: no limit); with --seed, repeatable");
-  addValue(app, "planner", "NAME", withDefault("one of " + plannerNames(), toString(r.options.planner)),
-           [&r](const std::string& text) { r.options.planner = plannerFrom(text); });
+  std::string planners;
+  for (const std::string& name : SafePlanner::availablePlanners())
+    planners += (planners.empty() ? "" : ", ") + name;
+  addChoice(app, "planner", r.options.planner, "NAME", "one of " + planners, plannerChoices());
   addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
   addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
   addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
