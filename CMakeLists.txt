@@ -23,6 +23,8 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(GDAL REQUIRED)
+# Header-only; the core's simulator (include/stp/sim) uses its vector types in its interface.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Header-only, used inside src/ only: the installed package does not need it.
 find_package(nlohmann_json 3 REQUIRED)
 if(STP_BUILD_CLI OR STP_BUILD_FUZZERS)
@@ -52,7 +54,8 @@ configure_file(include/stp/version.hpp.in "${PROJECT_BINARY_DIR}/include/stp/ver
 
 # The components, lowest first; each links only those before it (tests/layering checks the
 # includes). Every component is one library exported as safe_terrain_planner::<name>.
-#   core     grids, surfaces, Dubins geometry, paths, tracking, safety: the standard library only
+#   core     grids, surfaces, Dubins geometry, paths, tracking, safety, sim: the standard library
+#            and Eigen (header-only) only
 #   io       GeoTIFF, geodetic transforms and mission exports (GDAL and PROJ, linked privately)
 #   ompl     the OMPL state space, validity checkers, sampler, circle goal (OMPL in its headers)
 #   planner  the SafePlanner facade (OMPL private)
@@ -87,6 +90,7 @@ stp_add_component(core
   src/safety/PathAudit.cpp
   src/safety/MissionWaypoints.cpp
 )
+target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 
 stp_add_component(io
   src/io/GeoTiff.cpp
