@@ -11,6 +11,11 @@ stp_add_benchmark(grid)
 stp_add_benchmark(surfaces)
 stp_add_benchmark(planner)
 stp_add_benchmark(io)
+if(TARGET stp)
+  # surfaces_command times the tool itself, as a process.
+  target_compile_definitions(io_benchmark PRIVATE STP_BENCH_CLI="$<TARGET_FILE:stp>")
+  add_dependencies(io_benchmark stp)
+endif()
 
 stp_add_benchmark(dubins)
 # The word-search benchmark reaches the private kernels of src/dubins/detail.

@@ -14,6 +14,13 @@
 // cpu_ms = CPU time of the whole process per write (helper threads included), steadier than
 // wall-clock time on a shared machine; x_raw = write / writing the same bytes uncompressed with
 // fwrite (the I/O floor); MB = size of the six files.
+//
+// surfaces_command runs the tool itself, `stp surfaces DEM --out DIR`, as a process (wall-clock
+// time from spawning to exit), and gdal_startup runs `gdalinfo DEM`, GDAL's own tool describing the
+// same file: the start-up every GDAL program pays before its first pixel (loading GDAL's ~120
+// shared libraries, registering its drivers, PROJ's first CRS lookup). Counters of
+// surfaces_command: x_target = command / (2 compute + 0.1 s), the target as written, and x_gdal =
+// command / (2 compute + gdal_startup), the same with the start-up measured on this machine.
 
 #include <benchmark/benchmark.h>
 
@@ -28,6 +35,10 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
@@ -181,6 +192,68 @@ void surfacesWrite(benchmark::State& state, const std::string& name, const GeoTi
   state.counters["MB"] = bytes / 1e6;
 }
 
+/// Runs `argv` as a process with its output discarded; its wall-clock time [s], or a negative
+/// value when it cannot be started or does not exit with 0.
+double processSeconds(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  const auto start = Clock::now();
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1.0;
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
+  return secondsSince(start);
+}
+
+/// gdalinfo's best-of-3 wall-clock time on each DEM, shared by both process benchmarks.
+double gdalStartupSeconds(const std::string& name) {
+  static std::map<std::string, double> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  double best = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < 3; ++rep) best = std::min(best, processSeconds({"gdalinfo", demPaths.at(name)}));
+  return cache[name] = best;
+}
+
+void gdalStartup(benchmark::State& state, const std::string& name) {
+  if (gdalStartupSeconds(name) < 0.0) {
+    state.SkipWithError("gdalinfo (gdal-bin) did not run");
+    for (auto _ : state) {
+    }
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(processSeconds({"gdalinfo", demPaths.at(name)}));
+}
+
+void surfacesCommand(benchmark::State& state, const std::string& name) {
+  const Dataset& d = dataset(name);
+  if (skipWithoutDem(state, d, name)) return;
+  const std::vector<std::string> command = {STP_BENCH_CLI, "surfaces", demPaths.at(name), "--out",
+                                            (scratchFolder() / (name + "_command")).string()};
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const double run = processSeconds(command);
+    if (run < 0.0) {
+      state.SkipWithError("stp surfaces failed");
+      break;
+    }
+    seconds += run;
+  }
+  const double perRun = seconds / static_cast<double>(state.iterations());
+  state.counters["compute_ms"] = d.computeSeconds * 1e3;
+  state.counters["x_target"] = perRun / (2.0 * d.computeSeconds + 0.1);
+  if (const double startup = gdalStartupSeconds(name); startup > 0.0) {
+    state.counters["gdal_startup_ms"] = startup * 1e3;
+    state.counters["x_gdal"] = perRun / (2.0 * d.computeSeconds + startup);
+  }
+}
+
 void registerAll() {
   for (const auto& entry : demPaths) {
     const std::string name = entry.first;
@@ -211,6 +284,18 @@ void registerAll() {
           ->ComputeStatistics("min", minimum)
           ->UseRealTime();
     }
+#ifdef STP_BENCH_CLI
+    benchmark::RegisterBenchmark(("gdal_startup/" + name).c_str(),
+                                 [name](benchmark::State& s) { gdalStartup(s, name); })
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", minimum)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(("surfaces_command/" + name).c_str(),
+                                 [name](benchmark::State& s) { surfacesCommand(s, name); })
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", minimum)
+        ->UseRealTime();
+#endif
   }
 }
 
