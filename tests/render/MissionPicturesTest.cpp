@@ -236,6 +236,79 @@ TEST(AltitudeProfile, DrawsThePathBetweenTheSurfaces) {
   EXPECT_NEAR(pathRow - upperRow, lowerRow - pathRow, 3);
 }
 
+/// A flown track along the FlatWorld path: 60 s at 50 m/s, `offset` metres north of it and
+/// `above` metres above it.
+std::vector<FlownSample> flownAlongFlatPath(double offset, double above) {
+  std::vector<FlownSample> flight;
+  for (int i = 0; i <= 600; ++i) {
+    const double t = 0.1 * i;
+    flight.push_back({t, 500.0 + 50.0 * t, 2000.0 + offset, 585.0 + above, 585.0});
+  }
+  return flight;
+}
+
+TEST(MissionMap, DrawsTheFlownTrackWhereItWasFlownAndNamesItInTheLegend) {
+  const FlatWorld world;
+  const std::vector<FlownSample> flight = flownAlongFlatPath(300.0, 0.0);
+  MapContent content{&world.dem, &world.map, &world.path, std::nullopt, std::nullopt, &flight};
+  MapLayout layout;
+  const Image image = renderMissionMap(content, 400, 400, &layout);
+  const MapView view(world.dem.geometry(), 400, 400);
+  // Lines are antialiased: a pixel of the track is mostly its magenta.
+  const auto flown = [](Rgb p) { return p.r > 150 && p.g < 90 && p.b > 130; };
+  // Along the track (300 m north of the path) the flown colour is there; 150 m north it is not.
+  int onTrack = 0;
+  int between = 0;
+  for (double x = 1000.0; x <= 3000.0; x += 100.0) {
+    const int px = static_cast<int>(view.pixelX(x));
+    for (int dy = -1; dy <= 1; ++dy) {
+      onTrack += flown(image.at(px, static_cast<int>(view.pixelY(2300.0)) + dy));
+      between += flown(image.at(px, static_cast<int>(view.pixelY(2150.0)) + dy));
+    }
+  }
+  EXPECT_GE(onTrack, 21);
+  EXPECT_EQ(between, 0);
+  // The legend has a swatch of the track's colour.
+  int swatch = 0;
+  for (int y = layout.legend.y0; y < layout.legend.y1; ++y)
+    for (int x = layout.legend.x0; x < layout.legend.x1; ++x)
+      swatch += isColour(image.at(x, y), {230, 0, 200});
+  EXPECT_GT(swatch, 100);
+  // Without the track there is no flown colour at all.
+  content.flown = nullptr;
+  const Image plain = renderMissionMap(content, 400, 400);
+  int anywhere = 0;
+  for (int y = 0; y < plain.height(); ++y)
+    for (int x = 0; x < plain.width(); ++x) anywhere += flown(plain.at(x, y));
+  EXPECT_EQ(anywhere, 0);
+}
+
+TEST(FlightProfile, DrawsTheFlownAltitudeAboveThePlannedOneInsideTheBand) {
+  const FlatWorld world;
+  // Flown 20 m above the plan: D+ (620 m), flown (605 m), planned (585 m), D- (550 m), terrain.
+  const Image image = renderFlightProfile(world.dem, world.map, flownAlongFlatPath(0.0, 20.0), 600, 300);
+  ASSERT_EQ(image.width(), 600);
+  int upperRow = -1, flownRow = -1, plannedRow = -1, lowerRow = -1;
+  for (int column = 290; column < 310; ++column) {
+    for (int y = 0; y < image.height(); ++y) {
+      const Rgb p = image.at(column, y);
+      if (p.r > 200 && p.g < 40 && p.b > 170) flownRow = y;
+      if (p.b > 200 && p.r < 60 && p.g < 100) plannedRow = y;
+      if (p.r > 180 && p.g < 40 && p.b > 30 && p.b < 100) upperRow = y;
+      if (p.r > 220 && p.g > 120 && p.g < 160 && p.b < 40) lowerRow = y;
+    }
+  }
+  ASSERT_GE(upperRow, 0);
+  ASSERT_GE(flownRow, 0);
+  ASSERT_GE(plannedRow, 0);
+  ASSERT_GE(lowerRow, 0);
+  EXPECT_LT(upperRow, flownRow);
+  EXPECT_LT(flownRow, plannedRow);
+  EXPECT_LT(plannedRow, lowerRow);
+  // 15 m from D+ down to the flown track, 35 m from the plan down to D-.
+  EXPECT_NEAR(static_cast<double>(plannedRow - lowerRow) / (upperRow - flownRow), -35.0 / -15.0, 0.35);
+}
+
 TEST(BitmapFont, DrawsKnownGlyphsAndSkipsUnknownOnes) {
   Image image(40, 10);
   BitmapFont::draw(image, 0, 0, "1", {0, 0, 0});

@@ -23,6 +23,7 @@ constexpr Rgb kTerrainColour{150, 110, 70};
 constexpr Rgb kMinSurfaceColour{240, 140, 0};
 constexpr Rgb kMaxSurfaceColour{200, 0, 60};
 constexpr Rgb kPathColour{20, 60, 230};
+constexpr Rgb kFlownColour{230, 0, 200};
 
 std::string formatNumber(double value, int decimals = 0) {
   char buffer[32];
@@ -139,6 +140,7 @@ LegendContent legendContent(const MapContent& content) {
   if (content.map != nullptr) legend.lines.push_back("valid loiter centre");
   if (content.start) legend.lines.push_back("start loiter");
   if (content.goal) legend.lines.push_back("goal loiter");
+  if (content.flown != nullptr) legend.lines.push_back("flown track");
   legend.bar = content.path != nullptr && content.map != nullptr;
   return legend;
 }
@@ -172,8 +174,10 @@ void drawLegend(Image& image, const MapContent& content, const LegendContent& le
   const std::vector<std::string>& lines = legend.lines;
   int y = y0;
   for (const auto& l : lines) {
-    const Rgb swatch =
-        l == "valid loiter centre" ? kValidGreen : (l == "start loiter" ? kStartColour : kGoalColour);
+    const Rgb swatch = l == "valid loiter centre" ? kValidGreen
+                       : l == "start loiter"      ? kStartColour
+                       : l == "goal loiter"       ? kGoalColour
+                                                  : kFlownColour;
     for (int py = y; py < y + BitmapFont::textHeight(scale); ++py)
       for (int px = x0; px < x0 + 20; ++px) image.set(px, py, swatch);
     BitmapFont::draw(image, x0 + 28, y, l, kBlack, scale);
@@ -280,6 +284,13 @@ Image renderMissionMap(const MapContent& content, int maxPixels, int minPixels, 
       view.drawLine(a.x, a.y, b.x, b.y, colour, 3.0);
     }
   }
+  if (content.flown != nullptr) {
+    const std::vector<FlownSample>& flown = *content.flown;
+    for (std::size_t i = 1; i < flown.size(); ++i) {
+      view.drawLine(flown[i - 1].x, flown[i - 1].y, flown[i].x, flown[i].y, kFlownColour, 1.5);
+      keep.markDisk(view.pixelX(flown[i].x), view.pixelY(flown[i].y), 2.0);
+    }
+  }
   const PixelBox scaleBar = drawScaleBar(view);
   keep.markBox(scaleBar);
   const LegendContent legend = legendContent(content);
@@ -297,8 +308,20 @@ Image renderMissionMap(const MapContent& content, int maxPixels, int minPixels, 
   return image;
 }
 
-Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, const FlightPath& path, int width,
-                            int height) {
+namespace {
+
+/// One pixel column of a profile chart: the abscissa and the heights drawn over it (NaN where
+/// there is none).
+struct ProfileColumn {
+  double abscissa, z, reference, ground, lower, upper;
+};
+
+/// A profile chart (paper Fig. 10b): the band between D- and D+ shaded, the terrain filled, the
+/// curves of `columns` (one per pixel column of the plot, abscissa increasing), ticks, axis titles
+/// and a legend. `zLabel` names the main curve; the reference curve is drawn when `referenceLabel`
+/// is given.
+Image drawProfileChart(const std::vector<ProfileColumn>& data, int width, int height,
+                       const std::string& xTitle, const char* zLabel, const char* referenceLabel) {
   Image image(width, height);
   const int left = 90;
   const int right = 20;
@@ -306,38 +329,31 @@ Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, cons
   const int bottom = 60;
   const int plotWidth = width - left - right;
   const int plotHeight = height - top - bottom;
-  const auto columns = static_cast<std::size_t>(plotWidth);
-  struct Column {
-    double s, z, ground, lower, upper;
-  };
-  std::vector<Column> data(columns + 1);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   double lo = std::numeric_limits<double>::infinity();
   double hi = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i <= columns; ++i) {
-    const double s = path.length() * static_cast<double>(i) / static_cast<double>(columns);
-    const DubinsState p = path.stateAt(s);
-    data[i] = {s, p.z, dem.tryHeight(p.x, p.y).value_or(nan), map.tryMinSurface(p.x, p.y).value_or(nan),
-               map.tryMaxSurface(p.x, p.y).value_or(nan)};
-    for (const double v : {data[i].z, data[i].ground, data[i].upper}) {
+  for (const ProfileColumn& c : data) {
+    for (const double v : {c.z, c.reference, c.ground, c.upper}) {
       if (std::isfinite(v)) {
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
     }
   }
+  if (!std::isfinite(lo)) lo = hi = 0.0;
+  const double first = data.front().abscissa;
+  const double span = std::max(data.back().abscissa - first, 1e-9);
   // Some room below the lowest value so that flat terrain still shows as a filled band.
   const double margin = 0.08 * std::max(hi - lo, 10.0);
   const double yStep = niceTickStep(hi - lo + margin, 6);
   lo = std::floor((lo - margin) / yStep) * yStep;
   hi = std::ceil(hi / yStep) * yStep;
-  auto px = [&](double s) { return left + s / std::max(path.length(), 1e-9) * plotWidth; };
+  auto px = [&](double a) { return left + (a - first) / span * plotWidth; };
   auto py = [&](double z) { return top + (hi - z) / (hi - lo) * plotHeight; };
 
   // Band between D- and D+, terrain filled below the ground line.
-  for (std::size_t i = 0; i < columns; ++i) {
+  for (std::size_t i = 0; i + 1 < data.size(); ++i) {
     const int x = left + static_cast<int>(i);
-    const Column& c = data[i];
+    const ProfileColumn& c = data[i];
     if (std::isfinite(c.lower) && std::isfinite(c.upper))
       for (int y = static_cast<int>(py(c.upper)); y <= static_cast<int>(py(c.lower)); ++y)
         image.blend(x, y, {120, 200, 120}, 0.25);
@@ -346,7 +362,7 @@ Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, cons
         image.blend(x, y, kTerrainColour, 0.55);
   }
   // Grid lines and ticks.
-  const double xStep = niceTickStep(path.length(), 8);
+  const double xStep = niceTickStep(span, 8);
   for (double z = lo; z <= hi + 1e-9; z += yStep) {
     const double y = py(z);
     image.line(left, y, left + plotWidth, y, {215, 215, 215}, 1.0);
@@ -355,34 +371,34 @@ Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, cons
     BitmapFont::draw(image, left - 10 - BitmapFont::textWidth(label, 2), static_cast<int>(y) - 7, label,
                      kBlack, 2);
   }
-  for (double s = 0.0; s <= path.length() + 1e-9; s += xStep) {
-    const double x = px(s);
+  for (double a = first; a <= first + span + 1e-9; a += xStep) {
+    const double x = px(a);
     image.line(x, top, x, top + plotHeight, {215, 215, 215}, 1.0);
     image.line(x, top + plotHeight, x, top + plotHeight + 6, kBlack, 1.5);
-    const std::string label = formatNumber(s);
+    const std::string label = formatNumber(a - first);
     BitmapFont::draw(image, static_cast<int>(x) - BitmapFont::textWidth(label, 2) / 2, top + plotHeight + 10,
                      label, kBlack, 2);
   }
   // Curves.
-  auto curve = [&](double Column::*member, Rgb colour, double lineWidth, bool dashed) {
-    for (std::size_t i = 1; i <= columns; ++i) {
+  auto curve = [&](double ProfileColumn::*member, Rgb colour, double lineWidth, bool dashed) {
+    for (std::size_t i = 1; i < data.size(); ++i) {
       const double a = data[i - 1].*member;
       const double b = data[i].*member;
       if (!std::isfinite(a) || !std::isfinite(b)) continue;
       if (dashed && (i / 6) % 2 == 1) continue;
-      image.line(px(data[i - 1].s), py(a), px(data[i].s), py(b), colour, lineWidth);
+      image.line(px(data[i - 1].abscissa), py(a), px(data[i].abscissa), py(b), colour, lineWidth);
     }
   };
-  curve(&Column::ground, {110, 75, 40}, 1.5, false);
-  curve(&Column::lower, kMinSurfaceColour, 2.0, true);
-  curve(&Column::upper, kMaxSurfaceColour, 2.0, true);
-  curve(&Column::z, kPathColour, 3.0, false);
+  curve(&ProfileColumn::ground, {110, 75, 40}, 1.5, false);
+  curve(&ProfileColumn::lower, kMinSurfaceColour, 2.0, true);
+  curve(&ProfileColumn::upper, kMaxSurfaceColour, 2.0, true);
+  if (referenceLabel != nullptr) curve(&ProfileColumn::reference, kPathColour, 2.0, false);
+  curve(&ProfileColumn::z, referenceLabel != nullptr ? kFlownColour : kPathColour, 3.0, false);
   // Frame, axis titles, legend.
   image.line(left, top, left, top + plotHeight, kBlack, 1.5);
   image.line(left, top + plotHeight, left + plotWidth, top + plotHeight, kBlack, 1.5);
   image.line(left, top, left + plotWidth, top, kBlack, 1.0);
   image.line(left + plotWidth, top, left + plotWidth, top + plotHeight, kBlack, 1.0);
-  const std::string xTitle = "distance along path [m]";
   BitmapFont::draw(image, left + (plotWidth - BitmapFont::textWidth(xTitle, 2)) / 2, height - 22, xTitle,
                    kBlack, 2);
   BitmapFont::draw(image, 8, 12, "altitude [m, DEM heights]", kBlack, 2);
@@ -390,17 +406,70 @@ Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, cons
     const char* label;
     Rgb colour;
   };
-  const Entry entries[] = {{"path", kPathColour},
-                           {"D+", kMaxSurfaceColour},
-                           {"D-", kMinSurfaceColour},
-                           {"terrain", kTerrainColour}};
+  std::vector<Entry> entries;
+  if (referenceLabel != nullptr) {
+    entries = {{zLabel, kFlownColour}, {referenceLabel, kPathColour}};
+  } else {
+    entries = {{zLabel, kPathColour}};
+  }
+  entries.insert(entries.end(),
+                 {{"D+", kMaxSurfaceColour}, {"D-", kMinSurfaceColour}, {"terrain", kTerrainColour}});
   int x = left + plotWidth;
-  for (auto it = std::rbegin(entries); it != std::rend(entries); ++it) {
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
     x -= BitmapFont::textWidth(it->label, 2) + 36;
     image.line(x, 19, x + 24, 19, it->colour, 4.0);
     BitmapFont::draw(image, x + 30, 12, it->label, kBlack, 2);
   }
   return image;
+}
+
+/// The heights over (x, y): terrain, D-, D+ (NaN where unknown).
+void fillGround(ProfileColumn& column, const ElevationGrid& dem, const SafetyMap& map, double x, double y) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  column.ground = dem.tryHeight(x, y).value_or(nan);
+  column.lower = map.tryMinSurface(x, y).value_or(nan);
+  column.upper = map.tryMaxSurface(x, y).value_or(nan);
+}
+
+/// Plot columns for a chart `width` pixels wide (its margins are 110 px).
+std::size_t plotColumns(int width) { return static_cast<std::size_t>(std::max(width - 110, 2)); }
+
+}  // namespace
+
+Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, const FlightPath& path, int width,
+                            int height) {
+  const std::size_t columns = plotColumns(width);
+  std::vector<ProfileColumn> data(columns + 1);
+  for (std::size_t i = 0; i <= columns; ++i) {
+    const double s = path.length() * static_cast<double>(i) / static_cast<double>(columns);
+    const DubinsState p = path.stateAt(s);
+    data[i].abscissa = s;
+    data[i].z = p.z;
+    data[i].reference = std::numeric_limits<double>::quiet_NaN();
+    fillGround(data[i], dem, map, p.x, p.y);
+  }
+  return drawProfileChart(data, width, height, "distance along path [m]", "path", nullptr);
+}
+
+Image renderFlightProfile(const ElevationGrid& dem, const SafetyMap& map,
+                          const std::vector<FlownSample>& flight, int width, int height) {
+  if (flight.size() < 2) return drawProfileChart({{}, {}}, width, height, "time [s]", "flown", "planned");
+  const std::size_t columns = plotColumns(width);
+  std::vector<ProfileColumn> data(columns + 1);
+  const double t0 = flight.front().time;
+  const double duration = flight.back().time - t0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i <= columns; ++i) {
+    // The sample at or just before this column's time: every column shows a flown state.
+    const double t = t0 + duration * static_cast<double>(i) / static_cast<double>(columns);
+    while (k + 1 < flight.size() && flight[k + 1].time <= t) ++k;
+    const FlownSample& f = flight[k];
+    data[i].abscissa = t;
+    data[i].z = f.z;
+    data[i].reference = f.referenceZ;
+    fillGround(data[i], dem, map, f.x, f.y);
+  }
+  return drawProfileChart(data, width, height, "time [s]", "flown", "planned");
 }
 
 }  // namespace stp::render

@@ -15,6 +15,15 @@
 
 namespace stp::render {
 
+/// One state of a flown (simulated) track, for the flight pictures. Map frame [m], time [s].
+struct FlownSample {
+  double time = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+  double referenceZ = 0.0;  ///< the planned altitude the aircraft was tracking at that time
+};
+
 /// What a map shows; every part but the DEM is optional.
 struct MapContent {
   const ElevationGrid* dem = nullptr;  ///< required: the hillshade
@@ -22,6 +31,7 @@ struct MapContent {
   const FlightPath* path = nullptr;    ///< coloured by height above terrain over the band
   std::optional<Loiter> start;
   std::optional<Loiter> goal;
+  const std::vector<FlownSample>* flown = nullptr;  ///< a flown track, drawn thin over the path
 };
 
 /// A box of pixels [x0, x1) x [y0, y1).
@@ -60,6 +70,11 @@ PixelBox placeLegend(int imageWidth, int imageHeight, int width, int height,
 /// and the terrain below it, over the arc length, with axis ticks and a legend.
 Image renderAltitudeProfile(const ElevationGrid& dem, const SafetyMap& map, const FlightPath& path,
                             int width = 1000, int height = 440);
+
+/// The altitude of a flown track over time against D- and D+ under the aircraft (the unshrunk
+/// band) and the terrain, with the planned altitude it tracked.
+Image renderFlightProfile(const ElevationGrid& dem, const SafetyMap& map,
+                          const std::vector<FlownSample>& flight, int width = 1000, int height = 440);
 
 /// "Nice" tick spacing (1, 2 or 5 times a power of ten) for about `count` ticks over `span`.
 double niceTickStep(double span, int count);
