@@ -175,6 +175,11 @@ stp_add_test_module(ompl safe_terrain_planner::safe_terrain_planner
   ompl/BandStateSamplerTest.cpp
 )
 
+# The closed-loop flight simulator: guidance law, aircraft, wind, closed loop.
+stp_add_test_module(sim safe_terrain_planner::core
+  sim/PathGuidanceTest.cpp
+)
+
 # The follower flies planned paths over the demo and shared DEMs.
 stp_add_test_module(tracking safe_terrain_planner::safe_terrain_planner
   tracking/PathTrackerTest.cpp

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "stp/sim/Aircraft.hpp"
+#include "stp/tracking/PathTracker.hpp"
+
+namespace stp {
+
+/// Tuning of PathGuidance. Units: s, 1/s.
+struct PathGuidanceOptions {
+  /// P [s] > 0: period of the linearised cross-track response. 10 s is about three times the time
+  /// the 0.5 s roll response needs to settle (3 tau = 1.5 s) divided into the heading loop's
+  /// gain k = 4 pi zeta / P = 0.88 1/s, so the heading loop (time constant 1.1 s) stays a bit more
+  /// than twice slower than the roll loop it drives; faster periods let the roll lag shave off the
+  /// damping (the tests measure the overshoot), slower ones widen the errors in turns.
+  double period = 10.0;
+  /// zeta > 0: damping of the linearised cross-track response (0.7: a 5 % overshoot of an ideal
+  /// second-order response from an offset, which the roll lag raises a little).
+  double damping = 0.7;
+  /// k_h [1/s] > 0: climb-rate command per metre of altitude error. 1 / (4 tau_h) makes the
+  /// altitude loop critically damped on the aircraft's first-order climb-rate response (tau_h =
+  /// AircraftParameters::climbRateTimeConstant, 1 s by default: k_h = 0.25 1/s), the fastest
+  /// altitude correction that does not overshoot.
+  double altitudeGain = 0.25;
+};
+
+/// What PathGuidance computed, with the figures behind the command (for logs and tests).
+struct GuidanceOutput {
+  AircraftCommand command;        ///< bank [rad, + left] and climb rate saturated at the limits
+  double unsaturatedBank = 0.0;   ///< [rad] the bank the law asked for before the bank limit
+  double unsaturatedClimb = 0.0;  ///< [m/s] the climb rate asked for before the climb/sink limits
+  double trackErrorBound = 0.0;   ///< e_b [m]: offset beyond which the bearing is perpendicular
+  double bearing = 0.0;           ///< desired ground course [rad], map frame
+  double course = 0.0;            ///< ground course the guidance assumed [rad] (air + steady wind)
+  double groundSpeed = 0.0;       ///< [m/s] horizontal, air + steady wind
+  bool bankSaturated = false;     ///< |unsaturatedBank| > maxBank
+  bool climbSaturated = false;    ///< the climb-rate command was clipped
+};
+
+/// Guidance that flies PathTracker's reference r = [p, v, kappa] (paper Sec. VII-B): the lateral
+/// law of NPFG (Stastny & Siegwart, "Nonlinear Path Following Guidance Method for Fixed-Wing
+/// Unmanned Aerial Vehicles", 2019), the guidance the paper flew, and a vertical loop.
+///
+/// Why NPFG and not L1: NPFG's look-ahead is a track-error boundary proportional to the ground
+/// speed, so its cross-track response has the same period and damping at every ground speed (in
+/// an 8 m/s tailwind and headwind alike), its two parameters are that period and damping, and it
+/// is the tracker the paper's flights used (so its errors are comparable with the paper's).
+///
+/// Lateral law (frame of stp/Heading.hpp, course and heading from +x counter-clockwise). With
+/// e the cross-track error (+ left), chi_p the reference heading, v_g the ground velocity
+/// (horizontal air velocity + steady wind) and chi its course:
+///   e_b = zeta P |v_g|                                  track-error boundary
+///   e^ = min(|e| / e_b, 1),  theta = pi/2 (1 - (1 - e^)^2)     look-ahead: 0 on the path, pi/2 beyond e_b
+///   chi_b = chi_p - sign(e) theta                      the bearing: towards the path and along it
+///   chi_dot = k s(chi_b - chi) + kappa v_par / (1 - kappa_seg e),  k = 4 pi zeta / P
+/// with s(x) = sin x for |x| < pi/2, else sign(x) (turn the short way at the largest rate), v_par
+/// = max(0, v_g . t) the ground speed along the reference tangent t, kappa the blended curvature
+/// (the feed-forward that keeps the track in turns) and kappa_seg the segment's, which turns the
+/// ground speed into the reference point's speed (the denominator is kept >= 0.5). Near the path
+/// (theta ~ pi e / e_b) the cross-track error obeys e'' + k e' + (k pi |v_g| / e_b) e = 0, a
+/// second-order response of period P and damping zeta. The course rate becomes a bank through the
+/// steady wind's crab angle eta (heading minus course): a coordinated turn changes the course at
+/// chi_dot = psi_dot V_h cos(eta) / |v_g|, so
+///   tan(bank) = V psi_dot / g = V chi_dot |v_g| / (g V_h cos eta),
+/// V the airspeed and V_h its horizontal part, saturated at +-AircraftParameters::maxBank. On a
+/// circle of radius R flown on the path this is tan(bank) = |v_g|^2 / (g R cos eta), largest in
+/// the tailwind, (V + W)^2 / (g R): the wind-aware limits' turn radius.
+///
+/// Wind: the guidance knows the steady wind (its estimate) and nothing of the gusts, as an
+/// autopilot's wind estimator that filters over tens of seconds; gusts act as disturbances the
+/// feedback corrects. NPFG's bearing feasibility for wind at or above the airspeed is not handled:
+/// such a wind is refused.
+///
+/// Vertical loop: climb-rate command (air-relative, + up)
+///   h_dot = tan(gamma_p) v_par / (1 - kappa_seg e) - k_h (z - z_p) - w_z,
+/// the path's climb at the reference point's ground speed plus a proportional altitude correction,
+/// less the steady vertical wind, clipped to [-maxSinkRate(V), maxClimbRate(V)] at the aircraft's
+/// airspeed V. Airspeed command: AircraftParameters::airspeed.
+///
+/// Stateless: compute() is a pure function of its arguments (thread-safe).
+class PathGuidance {
+ public:
+  /// Throws InvalidArgumentError for invalid parameters (AircraftParameters::validate) or options
+  /// that are not finite and positive.
+  PathGuidance(const AircraftParameters& aircraft, const PathGuidanceOptions& options = {});
+
+  const AircraftParameters& aircraft() const { return aircraft_; }
+  const PathGuidanceOptions& options() const { return options_; }
+
+  /// The command for an aircraft in `state` given the tracker's `update` for its position and the
+  /// steady wind `wind` [m/s, map frame, z up]. Throws InvalidArgumentError for a non-finite
+  /// input, a non-positive airspeed, a climb rate of magnitude at or above the airspeed, or a
+  /// horizontal wind at or above the horizontal airspeed.
+  GuidanceOutput compute(const AircraftState& state, const TrackingUpdate& update,
+                         const Eigen::Vector3d& wind) const;
+
+ private:
+  AircraftParameters aircraft_;
+  PathGuidanceOptions options_;
+};
+
+}  // namespace stp
