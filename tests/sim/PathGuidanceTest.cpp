@@ -95,7 +95,7 @@ TEST(PathGuidance, AnOffsetTurnsTowardsThePathSymmetrically) {
   }
   // The bearing's look-ahead angle: theta = pi/2 (1 - (1 - e/e_b)^2), and perpendicular beyond e_b.
   const GuidanceOutput near = guidance.compute(flying(0.0), reference(0.0, 0.0, 0.0, 10.0), kStill);
-  const double eb = 0.7 * 10.0 * 15.0;
+  const double eb = 0.8 * 7.0 * 15.0;
   EXPECT_NEAR(near.trackErrorBound, eb, 1e-12);
   const double r = 1.0 - 10.0 / eb;
   EXPECT_NEAR(near.bearing, -0.5 * kPi * (1.0 - r * r), 1e-12);
@@ -120,7 +120,7 @@ TEST(PathGuidance, CourseErrorSetsTheBankThroughTheGain) {
 
 TEST(PathGuidance, FlyingAwayTurnsTheShortWayAtTheFullRate) {
   const PathGuidance guidance{AircraftParameters{}};
-  const double k = 4.0 * kPi * 0.7 / 10.0;
+  const double k = 4.0 * kPi * 0.8 / 7.0;
   const double fullRateBank = std::atan(15.0 * k / kGravity);
   // Heading 120 deg off a path along +x: turn right (back towards 0) at the full rate.
   const GuidanceOutput a = guidance.compute(flying(120.0 * kDeg), reference(0.0), kStill);

@@ -9,15 +9,17 @@ namespace stp {
 
 /// Tuning of PathGuidance. Units: s, 1/s.
 struct PathGuidanceOptions {
-  /// P [s] > 0: period of the linearised cross-track response. 10 s is about three times the time
-  /// the 0.5 s roll response needs to settle (3 tau = 1.5 s) divided into the heading loop's
-  /// gain k = 4 pi zeta / P = 0.88 1/s, so the heading loop (time constant 1.1 s) stays a bit more
-  /// than twice slower than the roll loop it drives; faster periods let the roll lag shave off the
-  /// damping (the tests measure the overshoot), slower ones widen the errors in turns.
-  double period = 10.0;
-  /// zeta > 0: damping of the linearised cross-track response (0.7: a 5 % overshoot of an ideal
-  /// second-order response from an offset, which the roll lag raises a little).
-  double damping = 0.7;
+  /// P [s] > 0: period of the linearised cross-track response. 7 s for a 15 m/s aircraft with a
+  /// 0.5 s roll time constant: its natural frequency 2 pi / P = 0.9 rad/s is below half the roll
+  /// loop's bandwidth (1 / 0.5 s = 2 rad/s), so the roll lag costs little damping (measured in the
+  /// closed loop: 3 % overshoot from 5-50 m offsets at zeta 0.8, against 11 % at P = 5 s), while
+  /// the errors in turns shrink with the period (P = 10 s, NPFG's usual default for larger
+  /// aircraft, leaves about 40 % more cross-track error on Dubins paths).
+  double period = 7.0;
+  /// zeta > 0: damping of the linearised cross-track response. 0.8: the roll lag lowers the
+  /// effective damping, and 0.8 keeps the measured overshoot near that of an ideal 0.7 response
+  /// (about 3 %) while settling as fast (5 % of the offset in about 6 s).
+  double damping = 0.8;
   /// k_h [1/s] > 0: climb-rate command per metre of altitude error. 1 / (4 tau_h) makes the
   /// altitude loop critically damped on the aircraft's first-order climb-rate response (tau_h =
   /// AircraftParameters::climbRateTimeConstant, 1 s by default: k_h = 0.25 1/s), the fastest
