@@ -175,17 +175,20 @@ stp_add_test_module(ompl safe_terrain_planner::safe_terrain_planner
   ompl/BandStateSamplerTest.cpp
 )
 
-# The closed-loop flight simulator: guidance law, aircraft, wind, closed loop.
-stp_add_test_module(sim safe_terrain_planner::core
-  sim/PathGuidanceTest.cpp
-)
-
 # The follower flies planned paths over the demo and shared DEMs.
 stp_add_test_module(tracking safe_terrain_planner::safe_terrain_planner
   tracking/PathTrackerTest.cpp
   tracking/FollowerTest.cpp
 )
 target_compile_definitions(tracking_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# The simulator against closed forms (aircraft, wind, the guidance law) and in closed loop: the
+# core alone.
+stp_add_test_module(sim safe_terrain_planner::core
+  sim/FixedWingModelTest.cpp
+  sim/WindModelTest.cpp
+  sim/PathGuidanceTest.cpp
+)
 
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/GeoTiffTest.cpp
