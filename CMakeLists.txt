@@ -92,6 +92,7 @@ stp_add_component(core
   src/sim/FixedWingModel.cpp
   src/sim/WindModel.cpp
   src/sim/PathGuidance.cpp
+  src/sim/FlightSimulation.cpp
 )
 target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 

@@ -188,6 +188,7 @@ stp_add_test_module(sim safe_terrain_planner::core
   sim/FixedWingModelTest.cpp
   sim/WindModelTest.cpp
   sim/PathGuidanceTest.cpp
+  sim/FlightSimulationTest.cpp
 )
 
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
