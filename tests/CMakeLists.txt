@@ -182,6 +182,15 @@ stp_add_test_module(tracking safe_terrain_planner::safe_terrain_planner
 )
 target_compile_definitions(tracking_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
+# The simulator against closed forms (aircraft, wind, the guidance law) and in closed loop: the
+# core alone.
+stp_add_test_module(sim safe_terrain_planner::core
+  sim/FixedWingModelTest.cpp
+  sim/WindModelTest.cpp
+  sim/PathGuidanceTest.cpp
+  sim/FlightSimulationTest.cpp
+)
+
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/GeoTiffTest.cpp
   io/GeodeticTransformTest.cpp
