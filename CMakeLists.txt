@@ -93,6 +93,7 @@ stp_add_component(core
   src/sim/WindModel.cpp
   src/sim/PathGuidance.cpp
   src/sim/FlightSimulation.cpp
+  src/sim/FlightBandAudit.cpp
 )
 target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 

@@ -189,6 +189,7 @@ stp_add_test_module(sim safe_terrain_planner::core
   sim/WindModelTest.cpp
   sim/PathGuidanceTest.cpp
   sim/FlightSimulationTest.cpp
+  sim/FlightBandAuditTest.cpp
 )
 
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
