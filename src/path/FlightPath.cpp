@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
@@ -18,9 +20,81 @@ constexpr double kArcLengthSlack = 1e-9;         // [m]
 // curvature blending). Dropping one moves the joins by less than this.
 constexpr double kNegligibleSegment = 1e-9;  // [m]
 
+// A path rebuilt from its segments (fromSegments) joins within ten times append()'s tolerance.
+constexpr double kRebuildPositionTolerance = 1e-5;  // [m]
+constexpr double kRebuildHeadingTolerance = 1e-8;   // [rad]
+
+bool finiteState(const DubinsState& s) {
+  return std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && std::isfinite(s.heading);
+}
+
+bool normalizedHeading(double heading) { return normalizeHeading(heading) == heading; }
+
+/// Empty when `b` lies within the rebuild tolerance of `a`, else how far it is.
+std::string gapBetween(const DubinsState& a, const DubinsState& b) {
+  const double gap =
+      std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+  const double turn = std::abs(normalizeHeading(a.heading - b.heading));
+  if (gap <= kRebuildPositionTolerance && turn <= kRebuildHeadingTolerance) return {};
+  std::ostringstream message;
+  message.precision(12);
+  message << gap << " m and " << turn << " rad";
+  return message.str();
+}
+
+[[noreturn]] void throwRebuild(const std::string& problem) {
+  throw InvalidArgumentError("FlightPath::fromSegments: " + problem);
+}
+
 }  // namespace
 
 FlightPath::FlightPath(const DubinsState& state) { append(DubinsPath(state)); }
+
+FlightPath FlightPath::fromSegments(const DubinsState& start, std::vector<DubinsSegment> segments,
+                                    const DubinsState& end) {
+  if (!finiteState(start) || !normalizedHeading(start.heading))
+    throwRebuild("the start state is not finite with a normalised heading");
+  if (!finiteState(end) || !normalizedHeading(end.heading))
+    throwRebuild("the end state is not finite with a normalised heading");
+  DubinsState cursor = start;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const DubinsSegment& segment = segments[i];
+    const std::string which = "segment " + std::to_string(i);
+    if (!finiteState(segment.start) || !normalizedHeading(segment.start.heading))
+      throwRebuild(which + ": the start state is not finite with a normalised heading");
+    if (!std::isfinite(segment.length) || segment.length < kNegligibleSegment)
+      throwRebuild(which + ": the length must be finite and at least 1e-9 m");
+    if (!std::isfinite(segment.curvature)) throwRebuild(which + ": the curvature is not finite");
+    if (!std::isfinite(segment.flightPathAngle) || !(std::abs(segment.flightPathAngle) < kPi / 2.0))
+      throwRebuild(which + ": the flight-path angle must be finite and below pi/2 in magnitude");
+    const bool kindMatches = segment.kind == DubinsSegmentKind::kStraight   ? segment.curvature == 0.0
+                             : segment.kind == DubinsSegmentKind::kLeftArc  ? segment.curvature > 0.0
+                             : segment.kind == DubinsSegmentKind::kRightArc ? segment.curvature < 0.0
+                                                                            : segment.curvature != 0.0;
+    if (!kindMatches) throwRebuild(which + ": the kind does not match the curvature");
+    const std::string gap = gapBetween(cursor, segment.start);
+    if (!gap.empty())
+      throwRebuild(which + " starts " + gap + " away from where " +
+                   (i == 0 ? std::string("the path starts") : "segment " + std::to_string(i - 1) + " ends"));
+    cursor = segment.stateAt(segment.length);
+  }
+  const std::string gap = gapBetween(cursor, end);
+  if (!gap.empty())
+    throwRebuild("the end state lies " + gap + " away from where " +
+                 (segments.empty() ? std::string("the path starts")
+                                   : "segment " + std::to_string(segments.size() - 1) + " ends"));
+
+  FlightPath path;
+  path.hasStart_ = true;
+  path.start_ = start;
+  path.end_ = end;
+  // The same sums, in the same order, as append() makes them.
+  path.starts_.reserve(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    path.starts_.push_back(i == 0 ? 0.0 : path.starts_.back() + segments[i - 1].length);
+  path.segments_ = std::move(segments);
+  return path;
+}
 
 void FlightPath::append(const DubinsPath& leg) {
   if (!hasStart_) {

@@ -22,6 +22,22 @@ class FlightPath {
   /// A zero-length path at `state`.
   explicit FlightPath(const DubinsState& state);
 
+  /// The path made of exactly `segments` (kept bit for bit, in order) from `start` to `end`: what
+  /// startState(), segments() and endState() of a FlightPath give, so a path written to a file is
+  /// rebuilt identically (append() would re-chain the states and leave out short segments). The
+  /// arc-length table is summed as append() sums it, so length() and segmentStart() are identical
+  /// too. Throws InvalidArgumentError naming the segment unless: every value is finite; headings
+  /// are normalised (normalizeHeading leaves them unchanged); every length is at least 1e-9 m (a
+  /// FlightPath holds no shorter one); every |flight-path angle| is below pi/2; the kind matches
+  /// the curvature (zero for a straight only, > 0 for a left arc, < 0 for a right arc); and each
+  /// segment starts within 1e-5 m and 1e-8 rad of where the previous one ends (the first at
+  /// `start`) and `end` is that close to where the last ends (or to `start` without segments).
+  /// The join tolerance is ten times what append() admits across one join of two legs (1e-6 m and
+  /// 1e-9 rad between a leg's declared end and its last segment, as much again between the path's
+  /// end and the next leg's start).
+  static FlightPath fromSegments(const DubinsState& start, std::vector<DubinsSegment> segments,
+                                 const DubinsState& end);
+
   /// Appends a leg. The first leg sets the start state; every later leg must start where the path
   /// ends (within 1e-6 m and 1e-9 rad). Throws InvalidArgumentError otherwise. Segments shorter
   /// than 1e-9 m (rounding remnants of Dubins words) are left out.
