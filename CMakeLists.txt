@@ -97,6 +97,7 @@ stp_add_component(io
   src/io/SafetyLayerFiles.cpp
   src/io/GeodeticTransform.cpp
   src/io/PathFiles.cpp
+  src/io/PathFile.cpp
   src/io/MavlinkMission.cpp
 )
 target_link_libraries(stp_io PUBLIC stp_core PRIVATE GDAL::GDAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -187,10 +187,13 @@ stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/GeodeticTransformTest.cpp
   io/MissionExportTest.cpp
   io/RealDemMissionTest.cpp
+  io/PathFileTest.cpp
 )
 # The io tests write hostile rasters with GDAL directly (tests/support/RasterFixtures.hpp) and read
 # the exports back with GDAL/OGR, as QGIS does.
 target_link_libraries(io_test PRIVATE GDAL::GDAL)
+# The path-file tests edit written files with nlohmann-json to make malformed ones.
+target_link_libraries(io_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The facade hides OMPL and GDAL: the umbrella header compiles with only the project's include
 # directories on the path.

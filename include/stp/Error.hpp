@@ -8,7 +8,8 @@ namespace stp {
 /// What went wrong at the API edge. Every code is raised by at least one test.
 enum class ErrorCode {
   kIo,                 ///< a file could not be opened, read or written
-  kUnsupportedFormat,  ///< the file opened but is not a raster we accept (driver, bands, type)
+  kUnsupportedFormat,  ///< the file opened but is not one we accept: a raster's driver, bands or type;
+                       ///< a path file's format, version or fields
   kGeoreference,       ///< missing, rotated, sheared, non-square or non-metric georeference
   kInvalidArgument,    ///< a parameter is out of its documented domain (NaN, negative radius, ...)
   kOffMap,             ///< a coordinate lies outside the grid
@@ -60,7 +61,7 @@ class IoError : public Error {
   explicit IoError(const std::string& message) : Error(ErrorCode::kIo, message) {}
 };
 
-/// A readable file that is not an elevation raster we accept.
+/// A readable file that is not an elevation raster (or a path file) we accept.
 class UnsupportedFormatError : public Error {
  public:
   explicit UnsupportedFormatError(const std::string& message)

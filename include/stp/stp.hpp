@@ -11,6 +11,7 @@
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/MissionExport.hpp"
+#include "stp/io/PathFile.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
 #include "stp/path/FlightPath.hpp"
 #include "stp/path/PathSamples.hpp"
