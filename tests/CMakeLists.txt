@@ -62,13 +62,19 @@ if(TARGET stp)
     surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --map-edge maybe)
 
   # stp plan --out: the files scripts rely on, the datum labels and refusals.
-  set(_plan_files "path.csv;path.geojson;path.kml;mission.plan;mission.waypoints;map.png;profile.png;summary.json")
+  set(_plan_files "path.json;path.csv;path.geojson;path.kml;mission.plan;mission.waypoints;map.png;profile.png;summary.json")
   set(_plan_query ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1 --snap)
   add_test(NAME cli.plan_out_writes_exactly_the_mission_files
     COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp> "-DARGS=plan;${_plan_query};--out;${CMAKE_CURRENT_BINARY_DIR}/plan_out"
             -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=status: +solved.*clearance: .* m above the terrain.*heights: +DEM heights"
             -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/plan_out "-DEXPECT_FILES=${_plan_files}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStpAndCheckFiles.cmake)
+  # The files of stp plan --out read back through the library: path.json is the planned path.
+  stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp)
+  add_dependencies(cli_test stp)
+  target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_test PRIVATE STP_EXE="$<TARGET_FILE:stp>"
+                                              STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   stp_cli_test(plan_json_summary_reports_the_clearance_and_time_to_first_path 0
     "time_to_first_solution_s.: [0-9].*min_height_above_terrain_m.: [0-9]" plan ${_plan_query} --json)
   stp_cli_test(plan_refuses_a_height_conversion_from_an_undeclared_datum 3 "does not declare"

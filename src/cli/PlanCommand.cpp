@@ -25,6 +25,7 @@
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/MissionExport.hpp"
+#include "stp/io/PathFile.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/MissionWaypoints.hpp"
 
@@ -104,6 +105,8 @@ std::vector<std::pair<std::string, PlannerKind>> plannerChoices() {
   return choices;
 }
 
+std::string outputFileNames();
+
 void declarePlanArgs(CLI::App& app, PlanArgs& a) {
   PlanRequest& r = a.request;
   addPositional(app, "DEM", r.dem, "elevation raster");
@@ -127,9 +130,7 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
   addNumber(app, "turn-radius", a.turnRadius, "M", "minimum turn radius (default: the loiter radius)");
   addDegrees(app, "climb-deg", r.limits.maxClimbAngle, "steepest climb");
   addDegrees(app, "descent-deg", r.limits.maxDescentAngle, "steepest descent");
-  addText(app, "out", r.output.dir, "DIR",
-          "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png profile.png "
-          "summary.json into DIR (created)");
+  addText(app, "out", r.output.dir, "DIR", "write " + outputFileNames() + " into DIR (created)");
   addNumber(app, "step", r.output.step, "M", "CSV / GeoJSON / KML sample spacing along the path");
   addNumber(app, "waypoint-tolerance", r.output.waypointTolerance, "M",
             "largest distance of the true path to the mission's chords");
@@ -353,39 +354,54 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
 
 // --- The files ------------------------------------------------------------------------------
 
-/// One file of `--out DIR` and what writes it to a path.
+/// One file of `--out DIR` and what writes it from the run to a path.
 struct OutputFile {
-  std::string name;
-  std::function<void(const std::string& path)> write;
+  const char* name;
+  void (*write)(const PlanRequest& request, const PlanRun& run, const std::string& path);
 };
 
 constexpr const char* kSummaryFile = "summary.json";
 
-/// The mission's files, in the order they are written and listed: none unless the run made a
-/// mission (a safe path and --out). summary.json follows them (writeOutputs).
-std::vector<OutputFile> missionFiles(const PlanRequest& request, const PlanRun& run) {
-  if (!run.mission) return {};
-  const double step = request.output.step;
-  // The writers run after this returns: they take `run` by reference, the rest by value.
-  return {
+/// The lossless record of the run's path, its loiters, limits, band and DEM.
+PlannedPathRecord pathRecord(const PlanRequest& request, const PlanRun& run) {
+  PlannedPathRecord record;
+  record.path = run.mission->path;
+  record.start = run.mission->start;
+  record.goal = run.mission->goal;
+  record.limits = run.mission->limits;
+  record.band = request.surfaces;
+  record.dem = PlannedDem::of(request.dem, run.dem.geometry(), run.transform->demCrsName());
+  return record;
+}
+
+/// The mission's files, in the order they are written and listed: written only when the run made
+/// a mission (a safe path and --out). summary.json follows them (writeOutputs).
+const std::vector<OutputFile>& missionFiles() {
+  static const std::vector<OutputFile> files{
+      {"path.json", [](const PlanRequest& request, const PlanRun& run,
+                       const std::string& path) { writePathFile(path, pathRecord(request, run)); }},
       {"path.csv",
-       [&run, step](const std::string& path) { writeTextFile(path, pathCsv(run.result.path, step)); }},
+       [](const PlanRequest& request, const PlanRun& run, const std::string& path) {
+         writeTextFile(path, pathCsv(run.result.path, request.output.step));
+       }},
       {"path.geojson",
-       [&run, step](const std::string& path) {
-         writeTextFile(path, pathGeoJson(*run.mission, *run.transform, step));
+       [](const PlanRequest& request, const PlanRun& run, const std::string& path) {
+         writeTextFile(path, pathGeoJson(*run.mission, *run.transform, request.output.step));
        }},
       {"path.kml",
-       [&run, step](const std::string& path) {
-         writeTextFile(path, pathKml(*run.mission, *run.transform, step));
+       [](const PlanRequest& request, const PlanRun& run, const std::string& path) {
+         writeTextFile(path, pathKml(*run.mission, *run.transform, request.output.step));
        }},
       {"mission.plan",
-       [&run](const std::string& path) { writeTextFile(path, qgcPlan(*run.mission, *run.transform)); }},
+       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
+         writeTextFile(path, qgcPlan(*run.mission, *run.transform));
+       }},
       {"mission.waypoints",
-       [&run](const std::string& path) {
+       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
          writeTextFile(path, mavlinkWaypointList(*run.mission, *run.transform));
        }},
       {"map.png",
-       [&run](const std::string& path) {
+       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
          render::MapContent content;
          content.dem = &run.dem;
          content.map = run.map.get();
@@ -395,24 +411,32 @@ std::vector<OutputFile> missionFiles(const PlanRequest& request, const PlanRun& 
          io::writePng(render::renderMissionMap(content), path);
        }},
       {"profile.png",
-       [&run](const std::string& path) {
+       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
          io::writePng(render::renderAltitudeProfile(run.dem, *run.map, run.result.path), path);
        }},
   };
+  return files;
+}
+
+/// Every file `--out DIR` can hold, as the help lists them.
+std::string outputFileNames() {
+  std::string names;
+  for (const OutputFile& file : missionFiles()) names += std::string(file.name) + " ";
+  return names + kSummaryFile;
 }
 
 /// Writes every file of the run into the output folder and returns their names, summary.json last.
 std::vector<std::string> writeOutputs(const PlanRequest& request, const PlanRun& run) {
-  const std::vector<OutputFile> files = missionFiles(request, run);
+  const std::vector<OutputFile> files = run.mission ? missionFiles() : std::vector<OutputFile>{};
   std::vector<std::string> names;
-  for (const OutputFile& file : files) names.push_back(file.name);
+  for (const OutputFile& file : files) names.emplace_back(file.name);
   names.push_back(kSummaryFile);
 
   const std::filesystem::path dir(request.output.dir);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw IoError("cannot create the output folder '" + dir.string() + "': " + error.message());
-  for (const OutputFile& file : files) file.write((dir / file.name).string());
+  for (const OutputFile& file : files) file.write(request, run, (dir / file.name).string());
   writeTextFile((dir / kSummaryFile).string(), summaryJson(request, run, names));
   return names;
 }

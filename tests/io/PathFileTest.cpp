@@ -17,6 +17,7 @@
 
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/io/GeoTiff.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "support/ExactPaths.hpp"
 #include "support/MixedPath.hpp"
@@ -178,6 +179,45 @@ TEST(PathFile, PlannedPathsOnSyntheticTerrainReadBackBitForBit) {
     EXPECT_TRUE(back.dem.sameGrid(g));
   }
   EXPECT_GE(solved, 2);
+}
+
+TEST(PathFile, PlansOnEverySharedDemReadBackBitForBit) {
+  STP_REQUIRE_SHARED_DEMS();
+  const DubinsAirplaneLimits limits{66.67, 8.6 * kPi / 180.0, 8.6 * kPi / 180.0};
+  for (const auto& file : test::sharedDems()) {
+    const ElevationGrid dem = readElevationGrid(file.string());
+    const auto map = std::make_shared<const SafetyMap>(dem, SurfaceParameters{});
+    const GridGeometry& g = map->geometry();
+    std::vector<std::pair<double, double>> centres;
+    for (std::ptrdiff_t row = 0; row < g.rows(); row += 13)
+      for (std::ptrdiff_t col = 0; col < g.cols(); col += 13)
+        if (map->validLoiterMask()(col, row) != 0)
+          centres.emplace_back(g.cellCentreX(col), g.cellCentreY(row));
+    ASSERT_GE(centres.size(), 2u) << file;
+    int solved = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const SafePlanner planner(map, limits, PlannerOptions{PlannerKind::kRrtStar, 7u + k});
+      const auto& a = centres[k * 5 % centres.size()];
+      const auto& b = centres[(k * 5 + centres.size() / 2) % centres.size()];
+      PlanBudget budget;
+      budget.seconds = 60.0;
+      budget.maxIterations = 200;
+      const Loiter start = planner.makeLoiter(a.first, a.second, LoiterDirection::kCounterClockwise);
+      const PlanResult result =
+          planner.plan(start, planner.makeLoiter(b.first, b.second, LoiterDirection::kClockwise), budget);
+      if (!result.solved()) continue;
+      ++solved;
+      PlannedPathRecord record;
+      record.path = result.path;
+      record.start = start;
+      record.goal = result.goal;
+      record.limits = limits;
+      record.dem = PlannedDem::of(file.string(), g, "CH1903 / LV03");
+      SCOPED_TRACE(file.string());
+      expectRoundTrip(record);
+    }
+    EXPECT_GE(solved, 1) << file;
+  }
 }
 
 TEST(PathFile, EveryFiniteDoubleReadsBackBitForBit) {
