@@ -17,7 +17,10 @@ namespace stp {
 /// The DEM a path was planned on: as given, and its grid, so a reader can tell whether a raster
 /// it opens is the same one.
 struct PlannedDem {
-  std::string file;  ///< the name the DEM was opened with (a path or a GDAL name), as given
+  /// The name the DEM was opened with (a path, relative to where the planner ran, or a GDAL
+  /// name), as given. Like every text of the project's JSON files, bytes that are not UTF-8 are
+  /// written as U+FFFD.
+  std::string file;
   std::ptrdiff_t cols = 0;
   std::ptrdiff_t rows = 0;
   double originX = 0.0;   ///< north-west corner [m] (GridGeometry's convention)
