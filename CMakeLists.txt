@@ -104,6 +104,7 @@ stp_add_component(io
   src/io/PathFiles.cpp
   src/io/PathFile.cpp
   src/io/MavlinkMission.cpp
+  src/io/FlightExport.cpp
 )
 target_link_libraries(stp_io PUBLIC stp_core PRIVATE GDAL::GDAL $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
@@ -147,6 +148,7 @@ if(STP_BUILD_CLI)
     src/cli/SynthCommand.cpp
     src/cli/RenderCommand.cpp
     src/cli/PlanCommand.cpp
+    src/cli/SimulateCommand.cpp
     src/cli/SurfacesCommand.cpp
   )
   target_include_directories(stp PRIVATE "${PROJECT_SOURCE_DIR}/src")  # io/Json.hpp

@@ -34,7 +34,7 @@ if(TARGET stp)
   set(_demo ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif)
   stp_cli_test(info_summarises_the_demo_dem 0 "500 x 500 cells.*CH1903\\+ / LV95" info ${_demo})
   stp_cli_test(info_json_is_machine_readable 0 "\"cols\": 500" info ${_demo} --json)
-  stp_cli_test(help_lists_the_commands 0 "info.*synth.*surfaces.*plan.*render" --help)
+  stp_cli_test(help_lists_the_commands 0 "info.*synth.*surfaces.*plan.*simulate.*render" --help)
   # The CLI's defaults are the library's (README "Defaults"): the help prints them.
   stp_cli_test(plan_help_shows_the_library_defaults 0
     "--budget SECONDS +planning time \\(default 5\\).*--seed N +random seed \\(default 1\\).*--climb-deg DEG +steepest climb \\(default 8.6\\).*--cruise-speed M/S .*\\(default 15\\)"
@@ -69,6 +69,40 @@ if(TARGET stp)
             -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=status: +solved.*clearance: .* m above the terrain.*heights: +DEM heights"
             -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/plan_out "-DEXPECT_FILES=${_plan_files}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStpAndCheckFiles.cmake)
+  set_tests_properties(cli.plan_out_writes_exactly_the_mission_files PROPERTIES FIXTURES_SETUP plan_out)
+
+  # stp simulate flies what stp plan wrote (path.json), as a user runs it.
+  set(_plan_out ${CMAKE_CURRENT_BINARY_DIR}/plan_out)
+  add_test(NAME cli.simulate_flies_the_plan_and_writes_the_flight_files
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp>
+            "-DARGS=simulate;${_plan_out};--out;${CMAKE_CURRENT_BINARY_DIR}/simulate_out"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=tracking: +cross-track <= .*stayed in the band all the way"
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_out
+            "-DEXPECT_FILES=flight.csv;flight.png;flight_profile.png"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStpAndCheckFiles.cmake)
+  stp_cli_test(simulate_json_reports_the_errors_and_the_band 0
+    "max_cross_track_on_path_m.: [0-9].*min_margin_to_min_surface_m.: [0-9].*stayed_in_band.: (true|false)"
+    simulate ${_plan_out}/path.json --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_json --wind-speed 4
+    --wind-from-deg 225 --gust-sigma 1 --seed 7 --json)
+  stp_cli_test(simulate_refuses_a_wind_at_the_airspeed 3 "must be below the airspeed"
+    simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --wind-speed 15)
+  stp_cli_test(simulate_refuses_a_negative_gust_sigma 2 "--gust-sigma must be >= 0"
+    simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --gust-sigma -1)
+  stp_cli_test(simulate_refuses_a_wind_that_is_not_a_number 2 "--wind-speed expects a finite number"
+    simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --wind-speed nan)
+  stp_cli_test(simulate_refuses_another_grid 3 "is not the grid .* was planned on"
+    simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --dem ${CMAKE_CURRENT_BINARY_DIR}/other_grid.tif)
+  set_tests_properties(cli.simulate_flies_the_plan_and_writes_the_flight_files
+    cli.simulate_json_reports_the_errors_and_the_band cli.simulate_refuses_a_wind_at_the_airspeed
+    cli.simulate_refuses_a_negative_gust_sigma cli.simulate_refuses_a_wind_that_is_not_a_number
+    cli.simulate_refuses_another_grid PROPERTIES FIXTURES_REQUIRED plan_out)
+  add_test(NAME cli.setup_other_grid COMMAND $<TARGET_FILE:stp> synth flat --cols 50 --rows 40
+    --out ${CMAKE_CURRENT_BINARY_DIR}/other_grid.tif)
+  set_tests_properties(cli.setup_other_grid PROPERTIES FIXTURES_SETUP other_grid)
+  set_tests_properties(cli.simulate_refuses_another_grid PROPERTIES FIXTURES_REQUIRED "plan_out;other_grid")
+  stp_cli_test(simulate_refuses_a_folder_without_a_path_file 3 "holds no path.json"
+    simulate ${CMAKE_CURRENT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+
   # The files of stp plan --out read back through the library: path.json is the planned path.
   stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp)
   add_dependencies(cli_test stp)

@@ -23,5 +23,6 @@ Command synthCommand();
 Command renderCommand();
 Command planCommand();
 Command surfacesCommand();
+Command simulateCommand();
 
 }  // namespace stp::cli

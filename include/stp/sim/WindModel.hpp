@@ -45,6 +45,20 @@ struct WindParameters {
   void validate() const;
 };
 
+/// A steady horizontal wind `steady` [m/s] (the air's velocity) with Dryden-like gusts of
+/// horizontal standard deviation `gustSigma` [m/s] and vertical gustSigma / 1.6 (the Dryden
+/// intensity ratio at the band's floor, see WindParameters), the default correlation times, and
+/// the gusts' `seed`. What `stp simulate --gust-sigma` and the flight benchmark fly.
+inline WindParameters steadyWindWithGusts(const Eigen::Vector2d& steady, double gustSigma,
+                                          std::uint64_t seed) {
+  WindParameters wind;
+  wind.horizontal = steady;
+  wind.horizontalGusts.sigma = gustSigma;
+  wind.verticalGusts.sigma = gustSigma / 1.6;
+  wind.seed = seed;
+  return wind;
+}
+
 /// The horizontal wind [m/s] of `speed` [m/s] (finite, >= 0) blowing TOWARDS `heading` [rad]
 /// (the project's heading: from +x, counter-clockwise; finite). Throws InvalidArgumentError.
 Eigen::Vector2d windBlowingTowards(double speed, double heading);
