@@ -24,6 +24,9 @@ void validate(const FlightSimulationOptions& options) {
   if (!std::isfinite(options.goalLoiterTurns) || options.goalLoiterTurns < 0.0)
     throw InvalidArgumentError("simulateFlight: goalLoiterTurns must be finite and >= 0, got " +
                                std::to_string(options.goalLoiterTurns));
+  if (!std::isfinite(options.curvaturePreview) || options.curvaturePreview < 0.0 ||
+      !std::isfinite(options.slopePreview) || options.slopePreview < 0.0)
+    throw InvalidArgumentError("simulateFlight: curvaturePreview and slopePreview must be finite and >= 0");
   if (!std::isfinite(options.maxDuration) || options.maxDuration < 0.0)
     throw InvalidArgumentError("simulateFlight: maxDuration [s] must be finite and >= 0, got " +
                                std::to_string(options.maxDuration));
@@ -92,12 +95,24 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
   FlightSummary& summary = log.summary;
   // One sample per step: about the reference's arc length over the airspeed, plus the start.
   log.samples.reserve(static_cast<std::size_t>(endArcLength / aircraft.airspeed / dt) + 2);
+  // The reference guidance gets: the one at p with the feed-forward values from ahead (options).
+  const double curvatureLead = options.curvaturePreview * aircraft.rollTimeConstant;
+  const double slopeLead = options.slopePreview * aircraft.climbRateTimeConstant;
+  auto previewed = [&](TrackingUpdate update) {
+    const double groundSpeed = FixedWingModel::groundVelocity(state, steady).head<2>().norm();
+    const double s = update.reference.arcLength;
+    if (curvatureLead > 0.0)
+      update.reference.curvature = tracker.blendedCurvatureAt(s + curvatureLead * groundSpeed);
+    if (slopeLead > 0.0)
+      update.reference.flightPathAngle = tracker.referenceAt(s + slopeLead * groundSpeed).flightPathAngle;
+    return update;
+  };
   GuidanceOutput held;
   bool pathEnded = false;
   for (std::size_t k = 0;; ++k) {
     const double time = static_cast<double>(k) * dt;
     const TrackingUpdate update = tracker.update(state.position.x(), state.position.y(), state.position.z());
-    if (k % options.stepsPerGuidanceUpdate == 0) held = guidance.compute(state, update, steady);
+    if (k % options.stepsPerGuidanceUpdate == 0) held = guidance.compute(state, previewed(update), steady);
 
     FlightSample sample;
     sample.time = time;

@@ -47,13 +47,16 @@ struct Convergence {
   double peak = 0.0;       // [m] max |cross-track error| over the flight
 };
 
-Convergence convergence(const FlightLog& log, double e0, double settleTime) {
+// Samples with the reference beyond `settleUntil` [m of arc length] are left out of `settled`
+// (the end of a path, where the turn onto the goal loiter begins).
+Convergence convergence(const FlightLog& log, double e0, double settleTime, double settleUntil = 1e300) {
   Convergence c;
   const double side = e0 > 0.0 ? 1.0 : -1.0;
   for (const FlightSample& s : log.samples) {
     c.overshoot = std::max(c.overshoot, -side * s.crossTrackError);
     c.peak = std::max(c.peak, std::fabs(s.crossTrackError));
-    if (s.time >= settleTime) c.settled = std::max(c.settled, std::fabs(s.crossTrackError));
+    if (s.time >= settleTime && s.arcLength <= settleUntil)
+      c.settled = std::max(c.settled, std::fabs(s.crossTrackError));
   }
   return c;
 }
@@ -71,7 +74,7 @@ TEST(FlightSimulation, ConvergesOntoAStraightLineFromOffsetsAndHeadingErrors) {
       options.initialState = stateAt(0.0, e0, headingError);
       const FlightLog log = simulateFlight(path, goal, AircraftParameters{}, WindParameters{}, options);
       ASSERT_TRUE(log.summary.completed);
-      const Convergence c = convergence(log, e0, 60.0);
+      const Convergence c = convergence(log, e0, 60.0, 2900.0);
       const std::string what = "e0 " + std::to_string(e0) + " heading error " + std::to_string(headingError);
       // Documented bound: 5 % of the initial offset (an ideal second-order response of damping
       // 0.8 overshoots by 1.5 %; the roll lag adds to it).
@@ -145,11 +148,14 @@ std::vector<FlightPath> dubinsPaths() {
 
 TEST(FlightSimulation, FliesDubinsPathsAndTheGoalLoiterInStillAir) {
   const AircraftParameters aircraft;
-  // A jump of the path's slope between legs (a descent at the limit followed by a climb at the
-  // limit) leaves the first-order climb-rate response behind by tau_h times the jump, which a
-  // climb at the aircraft's limit cannot win back until it ends: that is the vertical bound.
-  const double slopeJumpBound =
-      aircraft.climbRateTimeConstant * (aircraft.maxClimbRate(15.0) + aircraft.maxSinkRate(15.0)) + 0.5;
+  // A step of the path's slope (between legs, and onto the level loiter) leaves the first-order
+  // climb-rate response behind by up to tau_h times the step without preview, about a third of
+  // that with the default preview of one tau_h (FlightSimulationOptions). Documented bound: half
+  // of tau_h times the step, + 0.5 m; the largest step is a descent at the limit followed by a
+  // climb at the limit, the one onto the loiter a climb at the limit.
+  const double tau = aircraft.climbRateTimeConstant;
+  const double slopeJumpBound = 0.5 * tau * (aircraft.maxClimbRate(15.0) + aircraft.maxSinkRate(15.0)) + 0.5;
+  const double levelOffBound = 0.5 * tau * aircraft.maxClimbRate(15.0) + 0.5;
   const std::vector<FlightPath> paths = dubinsPaths();
   double maxCross = 0.0, maxVertical = 0.0, maxVerticalOneLeg = 0.0, maxLoiterCross = 0.0,
          maxLoiterVertical = 0.0;
@@ -167,10 +173,10 @@ TEST(FlightSimulation, FliesDubinsPathsAndTheGoalLoiterInStillAir) {
       const double expected = (path.length() + 3.0 * kTwoPi * goal.radius) / 15.0;
       EXPECT_NEAR(s.duration, expected, 0.02 * expected);
       EXPECT_LT(s.maxCrossTrackOnPath, 1.5) << i;
-      EXPECT_LT(s.maxVerticalOnPath, oneLeg ? 0.2 : slopeJumpBound) << i;
+      EXPECT_LT(s.maxVerticalOnPath, oneLeg ? levelOffBound : slopeJumpBound) << i;
       EXPECT_LT(s.maxCrossTrackOnLoiter, 1.5) << i;
-      EXPECT_LT(s.maxVerticalOnLoiter, slopeJumpBound) << i;  // the level-off onto the loiter
-      EXPECT_EQ(s.bankSaturatedSamples, 0u);                  // 19 deg for R 66.67 m at 15 m/s, below 35 deg
+      EXPECT_LT(s.maxVerticalOnLoiter, oneLeg ? levelOffBound : slopeJumpBound) << i;
+      EXPECT_EQ(s.bankSaturatedSamples, 0u);  // 19 deg for R 66.67 m at 15 m/s, below 35 deg
       maxCross = std::max(maxCross, s.maxCrossTrackOnPath);
       (oneLeg ? maxVerticalOneLeg : maxVertical) =
           std::max(oneLeg ? maxVerticalOneLeg : maxVertical, s.maxVerticalOnPath);
@@ -230,6 +236,84 @@ TEST(FlightSimulation, HoldsTheWindAwareCircleInSteadyWindFromEveryDirection) {
   }
 }
 
+TEST(FlightSimulation, FliesPathsPlannedWithWindAwareLimitsInSteadyWindFromEveryDirection) {
+  // Multi-leg Dubins paths planned for a wind bound W: turn radius f (V + W)^2 / (g tan(maxBank))
+  // and climb/descent gradient maxClimbRate / (V + W) (the climb rate at the largest ground
+  // speed), flown in W from 8 directions, both goal-loiter directions. At f = 1 the feed-forward
+  // needs all of maxBank in the tailwind parts of the turns, and the feedback that corrects the
+  // roll lag on the turns' entries is clipped: the errors grow several-fold. With f = 1.2 (bank
+  // 30.3 deg instead of 35 deg for the tailwind turn) they stay within two metres.
+  const AircraftParameters aircraft;
+  const double v = aircraft.airspeed;
+  for (double w : {0.0, 4.0, 8.0}) {
+    for (double factor : {1.0, 1.2}) {
+      const double radius = factor * (v + w) * (v + w) / (kGravity * std::tan(aircraft.maxBank));
+      const double gradient = std::atan(aircraft.maxClimbRate(v) / (v + w));
+      const DubinsAirplane airplane(DubinsAirplaneLimits{radius, gradient, gradient});
+      const std::vector<DubinsState> waypoints{{0.0, 0.0, kAltitude, 0.0},
+                                               {500.0, 0.0, kAltitude + 30.0, 0.0},
+                                               {700.0, 400.0, kAltitude + 30.0, kPi},
+                                               {200.0, 450.0, kAltitude - 40.0, -kPi / 2.0},
+                                               {250.0, 0.0, kAltitude + 60.0, 0.0}};
+      FlightPath path;
+      for (std::size_t i = 0; i + 1 < waypoints.size(); ++i)
+        path.append(airplane.solve(waypoints[i], waypoints[i + 1]).path);
+      FlightSimulationOptions options;
+      options.goalLoiterTurns = 2.0;
+      options.tracker.forwardWindow = 50.0;  // the still-air radius, 33 m, needs a shorter window
+      double maxCross = 0.0, maxVertical = 0.0;
+      std::size_t saturated = 0, samples = 0;
+      for (int i = 0; i < 8; ++i) {
+        WindParameters wind;
+        wind.horizontal = windBlowingTowards(w, i * kPi / 4.0);
+        for (LoiterDirection direction : {LoiterDirection::kCounterClockwise, LoiterDirection::kClockwise}) {
+          const Loiter goal = loiterAfter(path.endState(), radius, direction);
+          const FlightLog log = simulateFlight(path, goal, aircraft, wind, options);
+          ASSERT_TRUE(log.summary.completed);
+          const FlightSummary& s = log.summary;
+          maxCross = std::max({maxCross, s.maxCrossTrackOnPath, s.maxCrossTrackOnLoiter});
+          maxVertical = std::max({maxVertical, s.maxVerticalOnPath, s.maxVerticalOnLoiter});
+          saturated += s.bankSaturatedSamples;
+          samples += log.samples.size();
+        }
+      }
+      const double share = static_cast<double>(saturated) / static_cast<double>(samples);
+      const std::string what = "W " + std::to_string(w) + " factor " + std::to_string(factor);
+      if (factor == 1.0) {
+        EXPECT_LT(maxCross, 10.0) << what;
+      } else {
+        EXPECT_LT(maxCross, 2.0) << what;
+        EXPECT_LT(share, 0.03) << what;
+      }
+      EXPECT_LT(maxVertical, 2.75) << what;
+      const std::string name = "wind_aware_W" + std::to_string(static_cast<int>(w)) + "_radius" +
+                               std::to_string(static_cast<int>(factor * 100.0)) + "pct_";
+      test::recordFigure(name + "max_cross_track_m", maxCross);
+      test::recordFigure(name + "max_vertical_m", maxVertical);
+      test::recordFigure(name + "bank_saturated_share", share);
+    }
+  }
+}
+
+TEST(FlightSimulation, TheFeedForwardPreviewCutsTheLagAtSlopeSteps) {
+  // Without preview (the reference exactly at p) the climb rate lags each slope step by tau_h.
+  const FlightPath path = dubinsPaths().back();
+  const Loiter goal = loiterAfter(path.endState(), 66.67, LoiterDirection::kCounterClockwise);
+  FlightSimulationOptions plain;
+  plain.curvaturePreview = 0.0;
+  plain.slopePreview = 0.0;
+  const FlightLog without = simulateFlight(path, goal, AircraftParameters{}, WindParameters{}, plain);
+  const FlightLog with = simulateFlight(path, goal, AircraftParameters{}, WindParameters{});
+  ASSERT_TRUE(without.summary.completed);
+  ASSERT_TRUE(with.summary.completed);
+  EXPECT_LT(with.summary.maxVerticalOnPath, 0.5 * without.summary.maxVerticalOnPath);
+  EXPECT_LT(with.summary.maxCrossTrackOnPath, without.summary.maxCrossTrackOnPath);
+  test::recordFigure("no_preview_max_vertical_m", without.summary.maxVerticalOnPath);
+  test::recordFigure("no_preview_max_cross_track_m", without.summary.maxCrossTrackOnPath);
+  test::recordFigure("preview_max_vertical_m", with.summary.maxVerticalOnPath);
+  test::recordFigure("preview_max_cross_track_m", with.summary.maxCrossTrackOnPath);
+}
+
 TEST(FlightSimulation, TheGuidanceAtTenHertzWithTheCommandHeldFliesThePathToo) {
   const FlightPath path = dubinsPaths().back();
   const Loiter goal = loiterAfter(path.endState(), 66.67, LoiterDirection::kClockwise);
@@ -237,8 +321,8 @@ TEST(FlightSimulation, TheGuidanceAtTenHertzWithTheCommandHeldFliesThePathToo) {
   options.stepsPerGuidanceUpdate = 5;  // 10 Hz at 50 Hz
   const FlightLog log = simulateFlight(path, goal, AircraftParameters{}, WindParameters{}, options);
   ASSERT_TRUE(log.summary.completed);
-  EXPECT_LT(log.summary.maxCrossTrackOnPath, 2.0);
-  EXPECT_LT(log.summary.maxVerticalOnPath, 5.5);
+  EXPECT_LT(log.summary.maxCrossTrackOnPath, 1.5);
+  EXPECT_LT(log.summary.maxVerticalOnPath, 3.0);
   // The command changes only at the guidance instants.
   for (std::size_t k = 1; k < log.samples.size(); ++k) {
     if (k % 5 != 0) {
@@ -290,9 +374,10 @@ TEST(FlightSimulation, StartsInTrimOnThePathStartInSteadyWind) {
   const FlightLog log = simulateFlight(path, goal, AircraftParameters{}, wind, options);
   ASSERT_TRUE(log.summary.completed);
   EXPECT_NEAR(log.samples.front().heading, -std::asin(7.0 / 15.0), 1e-12);
-  // Until the curvature blend into the goal loiter begins (the last 10 m) nothing moves off the line.
+  // Until the curvature blend into the goal loiter begins (10 m before the end, and the preview
+  // before that) nothing moves off the line.
   for (const FlightSample& sample : log.samples) {
-    if (sample.arcLength < 1490.0) {
+    if (sample.arcLength < 1480.0) {
       ASSERT_LT(std::fabs(sample.crossTrackError), 1e-6) << sample.time;
     }
   }
@@ -311,6 +396,10 @@ TEST(FlightSimulation, RefusesBadInput) {
                InvalidArgumentError);
   options = FlightSimulationOptions{};
   options.stepsPerGuidanceUpdate = 0;
+  EXPECT_THROW(simulateFlight(path, goal, AircraftParameters{}, WindParameters{}, options),
+               InvalidArgumentError);
+  options = FlightSimulationOptions{};
+  options.slopePreview = -0.5;
   EXPECT_THROW(simulateFlight(path, goal, AircraftParameters{}, WindParameters{}, options),
                InvalidArgumentError);
   options = FlightSimulationOptions{};

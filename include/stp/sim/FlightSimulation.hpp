@@ -28,6 +28,20 @@ struct FlightSimulationOptions {
   /// 0 (the default): 2 * (that arc length) / (V - |steady wind|) + 60 s, twice the time the
   /// reference needs at the slowest ground speed.
   double maxDuration = 0.0;
+  /// Feed-forward preview, in units of the inner loop's time constant (>= 0; 0: the values at
+  /// the reference point p, as the paper's reference sends them). Guidance gets the reference at p
+  /// but with the blended curvature taken curvaturePreview * tau_phi * |v_g| further along the path
+  /// and the flight-path angle slopePreview * tau_h * |v_g| further, so the bank and the climb
+  /// rate, which lag their commands by about tau, arrive when the path needs them. The climb rate
+  /// follows a step of the path's slope (between legs) with a first-order lag: without preview
+  /// the altitude falls behind by tau_h times the step (4.5 m from -8.6 to +8.6 deg at 15 m/s),
+  /// which a climb at the aircraft's limit cannot win back; a preview of one tau_h cuts that to
+  /// about a third. The curvature blend already leads by half its length, so half a roll time
+  /// constant more is enough: measured on multi-leg Dubins paths at radii 1.1-1.3 times
+  /// (V + W)^2 / (g tan(maxBank)), W 0-8 m/s, it halves the cross-track error, where a whole tau_phi
+  /// overshoots the turns' entries.
+  double curvaturePreview = 0.5;
+  double slopePreview = 1.0;
   PathGuidanceOptions guidance;
   /// The reference's options; its airspeed is replaced by the aircraft's cruise airspeed.
   PathTrackerOptions tracker;
@@ -80,7 +94,8 @@ struct FlightLog {
 /// PathGuidance on a FixedWingModel of `aircraft` in the wind `wind` (WindModel: steady + seeded
 /// gusts; guidance knows the steady part only), integrating with a fixed step. Each step: the
 /// tracker's update at the true position (no sensor error), guidance's command (every
-/// stepsPerGuidanceUpdate steps, held in between), a log sample, one RK4 step of the aircraft in
+/// stepsPerGuidanceUpdate steps, held in between; with the feed-forward preview of the options),
+/// a log sample, one RK4 step of the aircraft in
 /// the wind sampled at the step's start, the wind advanced. Deterministic: the same inputs (and
 /// wind seed) give bit-identical logs.
 ///
@@ -91,8 +106,8 @@ struct FlightLog {
 /// start-up transient.
 ///
 /// Throws InvalidArgumentError for invalid aircraft parameters, wind parameters or options (step
-/// outside (0, 0.1], stepsPerGuidanceUpdate 0, negative or non-finite goalLoiterTurns or
-/// maxDuration), a path or loiter PathTracker refuses, a steady horizontal wind at or above the
+/// outside (0, 0.1], stepsPerGuidanceUpdate 0, negative or non-finite goalLoiterTurns,
+/// maxDuration or preview), a path or loiter PathTracker refuses, a steady horizontal wind at or above the
 /// airspeed, or an initial state FixedWingModel refuses.
 FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const AircraftParameters& aircraft,
                          const WindParameters& wind, const FlightSimulationOptions& options = {});
