@@ -32,11 +32,30 @@ void validate(const FlightSimulationOptions& options) {
                                std::to_string(options.maxDuration));
 }
 
+// How far ahead of the reference point guidance takes its feed-forward [s of flight].
+struct Preview {
+  double curvatureLead = 0.0;
+  double slopeLead = 0.0;
+};
+
+// The reference guidance gets: the one at p with the feed-forward values from ahead (options).
+TrackingUpdate previewed(const PathTracker& tracker, TrackingUpdate update, const AircraftState& state,
+                         const Eigen::Vector3d& steady, const Preview& preview) {
+  const double groundSpeed = FixedWingModel::groundVelocity(state, steady).head<2>().norm();
+  const double s = update.reference.arcLength;
+  if (preview.curvatureLead > 0.0)
+    update.reference.curvature = tracker.blendedCurvatureAt(s + preview.curvatureLead * groundSpeed);
+  if (preview.slopeLead > 0.0)
+    update.reference.flightPathAngle =
+        tracker.referenceAt(s + preview.slopeLead * groundSpeed).flightPathAngle;
+  return update;
+}
+
 // The default initial state (header): at the path's start, crabbed so the ground track runs
 // along the tangent, bank and climb rate at guidance's command. The crab depends on the
 // horizontal airspeed, which depends on the climb rate: a few fixed-point passes settle both.
 AircraftState trimmedStart(const PathTracker& tracker, const PathGuidance& guidance,
-                           const Eigen::Vector3d& steady) {
+                           const Eigen::Vector3d& steady, const Preview& preview) {
   const DubinsState start = tracker.path().startState();
   AircraftState state;
   state.position = Eigen::Vector3d(start.x, start.y, start.z);
@@ -52,7 +71,8 @@ AircraftState trimmedStart(const PathTracker& tracker, const PathGuidance& guida
   const TrackingUpdate update = tracker.track(start.x, start.y, start.z, 0.0);
   for (int pass = 0; pass < 3; ++pass) {
     crab();
-    const GuidanceOutput out = guidance.compute(state, update, steady);
+    const GuidanceOutput out =
+        guidance.compute(state, previewed(tracker, update, state, steady, preview), steady);
     state.bank = out.command.bank;
     state.climbRate = out.command.climbRate;
   }
@@ -78,8 +98,10 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
   const PathGuidance guidance(aircraft, options.guidance);
   const FixedWingModel model(aircraft);
 
+  const Preview preview{options.curvaturePreview * aircraft.rollTimeConstant,
+                        options.slopePreview * aircraft.climbRateTimeConstant};
   AircraftState state =
-      options.initialState ? *options.initialState : trimmedStart(tracker, guidance, steady);
+      options.initialState ? *options.initialState : trimmedStart(tracker, guidance, steady, preview);
   model.validateState(state);
 
   const double endArcLength = path.length() + options.goalLoiterTurns * kTwoPi * goal.radius;
@@ -95,24 +117,13 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
   FlightSummary& summary = log.summary;
   // One sample per step: about the reference's arc length over the airspeed, plus the start.
   log.samples.reserve(static_cast<std::size_t>(endArcLength / aircraft.airspeed / dt) + 2);
-  // The reference guidance gets: the one at p with the feed-forward values from ahead (options).
-  const double curvatureLead = options.curvaturePreview * aircraft.rollTimeConstant;
-  const double slopeLead = options.slopePreview * aircraft.climbRateTimeConstant;
-  auto previewed = [&](TrackingUpdate update) {
-    const double groundSpeed = FixedWingModel::groundVelocity(state, steady).head<2>().norm();
-    const double s = update.reference.arcLength;
-    if (curvatureLead > 0.0)
-      update.reference.curvature = tracker.blendedCurvatureAt(s + curvatureLead * groundSpeed);
-    if (slopeLead > 0.0)
-      update.reference.flightPathAngle = tracker.referenceAt(s + slopeLead * groundSpeed).flightPathAngle;
-    return update;
-  };
   GuidanceOutput held;
   bool pathEnded = false;
   for (std::size_t k = 0;; ++k) {
     const double time = static_cast<double>(k) * dt;
     const TrackingUpdate update = tracker.update(state.position.x(), state.position.y(), state.position.z());
-    if (k % options.stepsPerGuidanceUpdate == 0) held = guidance.compute(state, previewed(update), steady);
+    if (k % options.stepsPerGuidanceUpdate == 0)
+      held = guidance.compute(state, previewed(tracker, update, state, steady, preview), steady);
 
     FlightSample sample;
     sample.time = time;

@@ -35,11 +35,11 @@ struct FlightSimulationOptions {
   /// rate, which lag their commands by about tau, arrive when the path needs them. The climb rate
   /// follows a step of the path's slope (between legs) with a first-order lag: without preview
   /// the altitude falls behind by tau_h times the step (4.5 m from -8.6 to +8.6 deg at 15 m/s),
-  /// which a climb at the aircraft's limit cannot win back; a preview of one tau_h cuts that to
-  /// about a third. The curvature blend already leads by half its length, so half a roll time
-  /// constant more is enough: measured on multi-leg Dubins paths at radii 1.1-1.3 times
-  /// (V + W)^2 / (g tan(maxBank)), W 0-8 m/s, it halves the cross-track error, where a whole tau_phi
-  /// overshoots the turns' entries.
+  /// which a climb at the aircraft's limit cannot win back; with a preview of one tau_h the climb
+  /// starts early and the error is about e^-1 of that, split before and after the step. The
+  /// curvature blend (PathTrackerOptions::blendLength) already leads by half its length, so half a
+  /// roll time constant more is enough; a whole one turns in too early at the turns' entries.
+  /// FlightSimulationTest compares the errors with and without preview.
   double curvaturePreview = 0.5;
   double slopePreview = 1.0;
   PathGuidanceOptions guidance;

@@ -10,15 +10,15 @@ namespace stp {
 /// Tuning of PathGuidance. Units: s, 1/s.
 struct PathGuidanceOptions {
   /// P [s] > 0: period of the linearised cross-track response. 7 s for a 15 m/s aircraft with a
-  /// 0.5 s roll time constant: its natural frequency 2 pi / P = 0.9 rad/s is below half the roll
-  /// loop's bandwidth (1 / 0.5 s = 2 rad/s), so the roll lag costs little damping (measured in the
-  /// closed loop: 3 % overshoot from 5-50 m offsets at zeta 0.8, against 11 % at P = 5 s), while
-  /// the errors in turns shrink with the period (P = 10 s, NPFG's usual default for larger
-  /// aircraft, leaves about 40 % more cross-track error on Dubins paths).
+  /// 0.5 s roll time constant: its natural frequency 2 pi / P = 0.9 rad/s stays below half the
+  /// roll loop's bandwidth (1 / 0.5 s = 2 rad/s), so the roll lag costs little damping, while a
+  /// shorter period keeps the errors in turns smaller (they grow with P; NPFG's usual 10 s suits
+  /// larger, slower-rolling aircraft). Shorter periods close in on the roll bandwidth and
+  /// overshoot; FlightSimulationTest bounds the overshoot at these defaults.
   double period = 7.0;
-  /// zeta > 0: damping of the linearised cross-track response. 0.8: the roll lag lowers the
-  /// effective damping, and 0.8 keeps the measured overshoot near that of an ideal 0.7 response
-  /// (about 3 %) while settling as fast (5 % of the offset in about 6 s).
+  /// zeta > 0: damping of the linearised cross-track response. 0.8 rather than the ideal 0.7:
+  /// the roll lag lowers the effective damping, and 0.8 brings the closed loop's overshoot from an
+  /// offset back to that of an ideal 0.7 response (a few per cent) without slowing it.
   double damping = 0.8;
   /// k_h [1/s] > 0: climb-rate command per metre of altitude error. 1 / (4 tau_h) makes the
   /// altitude loop critically damped on the aircraft's first-order climb-rate response (tau_h =
