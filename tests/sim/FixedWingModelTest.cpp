@@ -3,14 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "stp/Heading.hpp"
 #include "stp/sim/WindModel.hpp"
+#include "support/Figures.hpp"
 
 namespace stp {
 namespace {
@@ -166,7 +170,7 @@ TEST(FixedWingModel, ConstantBankTurnInWindIsTheClosedFormTrochoid) {
   EXPECT_GT(wind.head<2>().norm() * period, 100.0);  // the drift measured is far above the tolerance
 }
 
-TEST(FixedWingModel, HugeCommandsReachTheLimitsExactlyAndNeverExceedThem) {
+TEST(FixedWingModel, HugeCommandsSettleOnTheLimitsAndNeverExceedThem) {
   const AircraftParameters p;
   const FixedWingModel model{p};
   const double v = 15.0;
@@ -337,6 +341,86 @@ TEST(FixedWingModel, SameSeedSameFlightBitForBitAndAnotherSeedAnother) {
   EXPECT_GT((a.back().position - c.back().position).norm(), 1.0);
 }
 
+TEST(FixedWingModel, GustsAreHeldOverEachStep) {
+  // Straight and level: each step moves the aircraft by (air velocity + the wind sampled at the
+  // step's start) * dt, to rounding, however much the gusts change from one sample to the next.
+  const FixedWingModel model{AircraftParameters{}};
+  WindParameters w;
+  w.horizontal = {2.0, -1.0};
+  w.horizontalGusts = {3.0, 0.2};
+  w.verticalGusts = {1.0, 0.1};
+  WindModel wind(w);
+  AircraftState s = levelState(2.5);
+  const double dt = 0.02;
+  double largestChange = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d sample = wind.velocity();
+    const AircraftState next = model.step(s, {0.0, 15.0, 0.0}, sample, dt);
+    const Eigen::Vector3d expected = s.position + (s.airVelocity() + sample) * dt;
+    ASSERT_LE((next.position - expected).cwiseAbs().maxCoeff(), 4.0 * kEps * s.position.cwiseAbs().maxCoeff())
+        << "step " << k;
+    wind.advance(dt);
+    largestChange = std::max(largestChange, (wind.velocity() - sample).norm());
+    s = next;
+  }
+  EXPECT_GT(largestChange, 0.5);  // the gusts moved a lot between samples
+}
+
+TEST(FixedWingModel, HardLimitsHoldOnEveryStepUnderRandomCommandsAndGusts) {
+  // Commands far outside the limits, held for 5 s each, in gusty wind: the state stays
+  // within the bank limit, the climb and sink limits at its airspeed, and the airspeed band.
+  const AircraftParameters p;
+  const FixedWingModel model{p};
+  WindParameters w;
+  w.horizontal = windComingFrom(8.0, 2.0);
+  w.horizontalGusts.sigma = 1.0;
+  w.verticalGusts.sigma = 1.0;
+  WindModel wind(w);
+  std::uint64_t bits = 12345;
+  auto uniform = [&bits](double lo, double hi) {  // a fixed LCG: the test's own, portable draws
+    bits = bits * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(bits >> 11) * 0x1.0p-53;
+  };
+  AircraftState s = levelState(0.0);
+  AircraftCommand command;
+  int atBankLimit = 0;
+  int atClimbLimit = 0;
+  for (int k = 0; k < 50000; ++k) {
+    if (k % 250 == 0) command = {uniform(-2.0, 2.0), uniform(5.0, 30.0), uniform(-10.0, 10.0)};
+    s = model.step(s, command, wind.velocity(), 0.02);
+    wind.advance(0.02);
+    ASSERT_LE(std::abs(s.bank), p.maxBank) << "step " << k;
+    ASSERT_LE(s.climbRate, p.maxClimbRate(s.airspeed)) << "step " << k;
+    ASSERT_GE(s.climbRate, -p.maxSinkRate(s.airspeed)) << "step " << k;
+    ASSERT_GE(s.airspeed, model.minAirspeed()) << "step " << k;
+    ASSERT_LE(s.airspeed, model.maxAirspeed()) << "step " << k;
+    ASSERT_GE(s.heading, -kPi);
+    ASSERT_LT(s.heading, kPi);
+    atBankLimit += std::abs(s.bank) > 0.99 * p.maxBank ? 1 : 0;
+    atClimbLimit += std::abs(s.climbRate) > 0.99 * p.maxClimbRate(s.airspeed) ? 1 : 0;
+  }
+  // The state spent much of the flight at its limits, so they were tested, not avoided.
+  EXPECT_GT(atBankLimit, 5000);
+  EXPECT_GT(atClimbLimit, 5000);
+  test::recordFigure("steps_at_the_bank_limit", atBankLimit);
+  test::recordFigure("steps_at_the_climb_limit", atClimbLimit);
+}
+
+TEST(AircraftState, AirVelocityHasTheAirspeedTheHeadingAndTheClimbRate) {
+  AircraftState s;
+  s.airspeed = 17.0;
+  s.heading = -2.2;
+  s.climbRate = -2.0;
+  const Eigen::Vector3d v = s.airVelocity();
+  EXPECT_NEAR(v.norm(), 17.0, 1e-12);
+  EXPECT_EQ(v.z(), -2.0);
+  EXPECT_NEAR(std::atan2(v.y(), v.x()), -2.2, 1e-12);
+  EXPECT_NEAR(s.flightPathAngle(), std::asin(-2.0 / 17.0), 1e-15);
+  EXPECT_NEAR(
+      (FixedWingModel::groundVelocity(s, {1.0, 2.0, 3.0}) - v - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 0.0,
+      1e-14);
+}
+
 template <class F>
 void expectInvalid(F&& call, const std::string& fragment) {
   try {
@@ -357,6 +441,24 @@ TEST(FixedWingModel, RefusesInvalidParametersStatesCommandsWindsAndSteps) {
   bad = AircraftParameters{};
   bad.rollTimeConstant = nan;
   expectInvalid([&] { FixedWingModel m(bad); }, "roll time constant");
+  // Each of the aircraft's parameters, through the model's constructor.
+  const std::vector<std::pair<std::function<void(AircraftParameters&)>, std::string>> parameterCases{
+      {[&](AircraftParameters& q) { q.airspeed = 0.0; }, "airspeed [m/s] must be finite and positive"},
+      {[&](AircraftParameters& q) { q.airspeed = inf; }, "airspeed [m/s] must be finite and positive"},
+      {[&](AircraftParameters& q) { q.maxBank = 0.0; }, "bank limit [rad] must lie in (0, pi/2)"},
+      {[&](AircraftParameters& q) { q.maxClimbAngle = kPi / 2.0; },
+       "climb angle [rad] must lie in (0, pi/2)"},
+      {[&](AircraftParameters& q) { q.maxDescentAngle = -0.1; }, "descent angle [rad] must lie in (0, pi/2)"},
+      {[&](AircraftParameters& q) { q.rollTimeConstant = 0.0; },
+       "roll time constant [s] must be finite and positive"},
+      {[&](AircraftParameters& q) { q.airspeedTimeConstant = -1.0; }, "airspeed time constant [s]"},
+      {[&](AircraftParameters& q) { q.climbRateTimeConstant = nan; }, "climb-rate time constant [s]"},
+  };
+  for (const auto& [change, fragment] : parameterCases) {
+    AircraftParameters q;
+    change(q);
+    expectInvalid([&] { FixedWingModel m(q); }, fragment);
+  }
   const AircraftParameters p;
   expectInvalid([&] { FixedWingModel m(p, 0.0, 20.0); },
                 "minimum airspeed [m/s] must be finite and positive, got 0");
