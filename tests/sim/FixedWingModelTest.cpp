@@ -96,7 +96,10 @@ TEST(FixedWingModel, SteadyCoordinatedTurnInStillAirHasTheClosedFormRadiusAndPer
     const std::vector<AircraftState> states =
         fly(model, start, {bank, v, 0.0}, Eigen::Vector3d::Zero(), dt, steps);
 
-    const auto [centre, fitted] = fitCircle(states, start.position.head<2>());
+    // Not a structured binding: C++17 lambdas cannot capture one.
+    const std::pair<Eigen::Vector2d, double> circle = fitCircle(states, start.position.head<2>());
+    const Eigen::Vector2d centre = circle.first;
+    const double fitted = circle.second;
     EXPECT_NEAR(fitted, radius, 1e-6) << "bank " << bank;
     // A left turn (+ bank) circles a centre to the left of the initial heading.
     const double side = bank > 0.0 ? 1.0 : -1.0;

@@ -11,18 +11,16 @@ namespace stp {
 /// responses to saturated commands. State and command: AircraftState, AircraftCommand (map frame
 /// of stp/Heading.hpp; m, s, rad; bank + left). With w the wind (the air's velocity, WindModel):
 ///     position'  = airVelocity() + w
-///     heading'   = g tan(bank) / airspeed                       (coordinated turn, + left)
-///     bank'      = (sat(bank_cmd) - bank) / tau_phi             sat: clamp to +-maxBank
-///     airspeed'  = (sat(V_cmd) - airspeed) / tau_V              sat: clamp to [minAirspeed, maxAirspeed]
-///     climbRate' = (sat(climb_cmd) - climbRate) / tau_h         sat: clamp to
-///                                                               [-maxSinkRate(airspeed),
-///                                                               maxClimbRate(airspeed)]
-/// The climb limits follow the airspeed (the aircraft's angles at its airspeed).
+///     heading'   = g tan(bank) / airspeed                (coordinated turn, + left)
+///     bank'      = (sat(bank_cmd) - bank) / tau_phi      sat: clamp to +-maxBank
+///     airspeed'  = (sat(V_cmd) - airspeed) / tau_V       sat: clamp to [minAirspeed(), maxAirspeed()]
+///     climbRate' = (sat(climb_cmd) - climbRate) / tau_h  sat: clamp to [-maxSinkRate(V), maxClimbRate(V)]
+/// with V the airspeed: the climb limits follow it (the aircraft's angles at its airspeed).
 ///
-/// Airspeed band: guidance flies the cruise airspeed V (AircraftParameters::airspeed); commands are
-/// clamped to [0.8 V, 1.3 V] by default (12 .. 19.5 m/s for 15 m/s): 0.8 V keeps the usual 1.2
-/// stall-speed margin of a small survey aircraft cruising at 1.5 times its stall speed, 1.3 V is
-/// about the top speed of such an aircraft. A model built with an explicit band uses that one.
+/// Airspeed band: guidance flies the cruise airspeed V_c (AircraftParameters::airspeed); commands are
+/// clamped to [0.8 V_c, 1.3 V_c] by default (12 .. 19.5 m/s for 15 m/s): 0.8 V_c keeps the usual 1.2
+/// stall-speed margin of a small survey aircraft cruising at 1.5 times its stall speed, and 1.3 V_c
+/// is about the top speed of such an aircraft. A model built with an explicit band uses that one.
 ///
 /// Integration: one classic fixed-step RK4 step per call, the step dt chosen by the caller (the
 /// simulator runs at 50 Hz or faster). The command and the wind are held over the step (a
