@@ -33,6 +33,12 @@ namespace stp {
 /// the limit (its last increments, offset * z, round away about 1 / (2 z) ulps short of it: 1e-14
 /// at 50 Hz). The clamp removes rounding and the lag of the climb rate behind a limit that falls
 /// with the airspeed.
+///
+/// A simulator's loop, at dt = 0.02 s:
+///     const FixedWingModel aircraft(AircraftParameters{});
+///     WindModel wind(windParameters);
+///     state = aircraft.step(state, guidanceCommand, wind.velocity(), dt);  // the wind held over dt
+///     wind.advance(dt);
 class FixedWingModel {
  public:
   /// Default airspeed band, as ratios of the cruise airspeed (see the class comment).
