@@ -17,9 +17,10 @@ namespace stp {
 /// How simulateFlight flies. Units: s.
 struct FlightSimulationOptions {
   double step = 0.02;  ///< integration step dt [s], in (0, 0.1]: 50 Hz by default
-  /// The tracker and the guidance run every this many steps (>= 1) and the command is held in
-  /// between. 1 (the default): at the integration rate, as a flight controller's guidance runs on
-  /// the latest reference; 5 at 50 Hz: the paper's 10 Hz reference with the command held.
+  /// Guidance runs every this many steps (>= 1), on that step's reference, and its command is
+  /// held in between (the tracker measures every step, for the log). 1 (the default): at the
+  /// integration rate, as a flight controller's guidance runs on the latest reference; 5 at
+  /// 50 Hz: the paper's 10 Hz reference with the command held.
   std::size_t stepsPerGuidanceUpdate = 1;
   /// Turns [>= 0] flown on the goal loiter after the path: the flight ends when the reference's
   /// arc length reaches path length + turns * 2 pi R.
@@ -106,8 +107,10 @@ struct FlightLog {
 /// start-up transient.
 ///
 /// Throws InvalidArgumentError for invalid aircraft parameters, wind parameters or options (step
-/// outside (0, 0.1], stepsPerGuidanceUpdate 0, negative or non-finite goalLoiterTurns,
-/// maxDuration or preview), a path or loiter PathTracker refuses, a steady horizontal wind at or above the
+/// outside (0, 0.1] or above the aircraft's smallest time constant, stepsPerGuidanceUpdate 0,
+/// negative or non-finite goalLoiterTurns, maxDuration or preview), a path, loiter or tracker
+/// options PathTracker refuses (its windows must be shorter than pi times the smallest turn
+/// radius: shorten forwardWindow for radii below 35 m), a steady horizontal wind at or above the
 /// airspeed, or an initial state FixedWingModel refuses.
 FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const AircraftParameters& aircraft,
                          const WindParameters& wind, const FlightSimulationOptions& options = {});
