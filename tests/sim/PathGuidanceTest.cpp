@@ -103,6 +103,28 @@ TEST(PathGuidance, AnOffsetTurnsTowardsThePathSymmetrically) {
   EXPECT_NEAR(far.bearing, -kPi / 2.0, 1e-12);
 }
 
+TEST(PathGuidance, OffTheCircleTheFeedForwardFollowsTheReferencePointsSpeed) {
+  // e metres inside a left turn of radius R the reference point moves at v R / (R - e): the
+  // feed-forward course rate is kappa v / (1 - kappa e), added to the bearing term k sin(-theta).
+  const PathGuidance guidance{AircraftParameters{}};
+  const double kappa = 1.0 / 80.0;
+  const double k = 4.0 * kPi * 0.8 / 7.0;
+  const double eb = 0.8 * 7.0 * 15.0;
+  for (double e : {5.0, -5.0, 30.0, -60.0}) {
+    const GuidanceOutput out = guidance.compute(flying(0.0), reference(0.0, kappa, 0.0, e), kStill);
+    const double r = 1.0 - std::fabs(e) / eb;
+    const double theta = std::copysign(0.5 * kPi * (1.0 - r * r), e);
+    const double courseRate = k * std::sin(-theta) + kappa * 15.0 / (1.0 - kappa * e);
+    EXPECT_NEAR(out.unsaturatedBank, std::atan(15.0 * courseRate / kGravity), 1e-12) << e;
+  }
+  // More than half the radius inside, the factor is held at 2.
+  const double e = 60.0;
+  const GuidanceOutput deep = guidance.compute(flying(0.0), reference(0.0, kappa, 0.0, e), kStill);
+  const double r = 1.0 - e / eb;
+  const double courseRate = k * std::sin(-0.5 * kPi * (1.0 - r * r)) + 2.0 * kappa * 15.0;
+  EXPECT_NEAR(deep.unsaturatedBank, std::atan(15.0 * courseRate / kGravity), 1e-12);
+}
+
 TEST(PathGuidance, CourseErrorSetsTheBankThroughTheGain) {
   // On the path with a course error c: chi_dot = k sin(-c), k = 4 pi zeta / P; bank = atan(V chi_dot / g).
   PathGuidanceOptions options;
