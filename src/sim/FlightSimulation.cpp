@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "stp/Error.hpp"
@@ -122,8 +123,14 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
   for (std::size_t k = 0;; ++k) {
     const double time = static_cast<double>(k) * dt;
     const TrackingUpdate update = tracker.update(state.position.x(), state.position.y(), state.position.z());
-    if (k % options.stepsPerGuidanceUpdate == 0)
-      held = guidance.compute(state, previewed(tracker, update, state, steady, preview), steady);
+    const Eigen::Vector3d windHere = windModel.velocity();
+    if (k % options.stepsPerGuidanceUpdate == 0) {
+      const std::optional<Eigen::Vector3d> measured =
+          options.measuredGroundVelocity
+              ? std::optional<Eigen::Vector3d>(FixedWingModel::groundVelocity(state, windHere))
+              : std::nullopt;
+      held = guidance.compute(state, previewed(tracker, update, state, steady, preview), steady, measured);
+    }
 
     FlightSample sample;
     sample.time = time;
@@ -143,7 +150,7 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
     sample.climbRate = state.climbRate;
     sample.climbRateCommand = held.command.climbRate;
     sample.climbSaturated = held.climbSaturated;
-    sample.wind = windModel.velocity();
+    sample.wind = windHere;
     log.samples.push_back(sample);
 
     const double crossTrack = std::fabs(sample.crossTrackError);

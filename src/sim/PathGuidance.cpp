@@ -13,6 +13,10 @@ namespace {
 // The reference point's speed is v_par / (1 - kappa_seg e); inside a turn by more than half its
 // radius that factor is held at 2 (the bearing is then mostly across the path anyway).
 constexpr double kMinOffsetFactor = 0.5;
+// A measured ground velocity is used when it is plausible for a wind below the airspeed: at least
+// half the slowest steady ground speed, and less than 84 deg (cos 0.1) off the air velocity.
+constexpr double kMinMeasuredSpeedShare = 0.5;
+constexpr double kMinCosCrab = 0.1;
 
 void requireFinite(double value, const char* what) {
   if (!std::isfinite(value))
@@ -45,7 +49,8 @@ PathGuidance::PathGuidance(const AircraftParameters& aircraft, const PathGuidanc
 }
 
 GuidanceOutput PathGuidance::compute(const AircraftState& state, const TrackingUpdate& update,
-                                     const Eigen::Vector3d& wind) const {
+                                     const Eigen::Vector3d& wind,
+                                     const std::optional<Eigen::Vector3d>& groundVelocity) const {
   for (int i = 0; i < 3; ++i) {
     requireFinite(state.position[i], "aircraft position");
     requireFinite(wind[i], "wind");
@@ -76,8 +81,16 @@ GuidanceOutput PathGuidance::compute(const AircraftState& state, const TrackingU
                                " m/s (path following needs wind < airspeed)");
 
   GuidanceOutput out;
-  const Eigen::Vector2d ground = airHorizontal + windHorizontal;
-  const double groundSpeed = ground.norm();  // > 0: the wind is below the airspeed
+  Eigen::Vector2d ground = airHorizontal + windHorizontal;  // the estimate: > 0 as |w| < V_h
+  if (groundVelocity) {
+    for (int i = 0; i < 3; ++i) requireFinite((*groundVelocity)[i], "ground velocity");
+    const Eigen::Vector2d measured = groundVelocity->head<2>();
+    const double measuredSpeed = measured.norm();
+    if (measuredSpeed >= kMinMeasuredSpeedShare * (horizontalAirspeed - windHorizontal.norm()) &&
+        airHorizontal.dot(measured) >= kMinCosCrab * horizontalAirspeed * measuredSpeed)
+      ground = measured;
+  }
+  const double groundSpeed = ground.norm();
   out.groundSpeed = groundSpeed;
   out.course = std::atan2(ground.y(), ground.x());
 
@@ -96,7 +109,7 @@ GuidanceOutput PathGuidance::compute(const AircraftState& state, const TrackingU
   const double shaped =
       std::fabs(courseError) < 0.5 * kPi ? std::sin(courseError) : std::copysign(1.0, courseError);
   const double courseRate = gain * shaped + ref.curvature * referenceSpeed;
-  const double cosCrab = airHorizontal.dot(ground) / (horizontalAirspeed * groundSpeed);  // > 0 as |w| < V_h
+  const double cosCrab = airHorizontal.dot(ground) / (horizontalAirspeed * groundSpeed);  // >= 0.1
   const double tanBank =
       state.airspeed * courseRate * groundSpeed / (kGravity * horizontalAirspeed * cosCrab);
   out.unsaturatedBank = std::atan(tanBank);

@@ -357,10 +357,19 @@ TEST(FlightSimulation, LogsEveryStepAndIsDeterministicPerSeed) {
   ASSERT_GT(n, 100u);
   EXPECT_NE(a.samples[100].wind, c.samples[100].wind);
   EXPECT_NE(a.samples[n - 1].position, c.samples[n - 1].position);
-  // Gusts are unknown to guidance: the flight still holds the path to a few metres.
-  EXPECT_LT(a.summary.maxCrossTrackOnPath, 10.0);
+  // Gusts are unknown to guidance, but the measured ground velocity carries their drift: the path
+  // (turns of 19 deg of bank, well inside the limit) is held to a couple of metres. Without the
+  // measurement the drift shows only through the position, and the error is several times larger.
+  EXPECT_LT(a.summary.maxCrossTrackOnPath, 2.0);
+  EXPECT_LT(a.summary.maxVerticalOnPath, 3.0);
+  options.measuredGroundVelocity = false;
+  wind.seed = 7;
+  const FlightLog estimated = simulateFlight(path, goal, AircraftParameters{}, wind, options);
+  EXPECT_LT(2.0 * a.summary.maxCrossTrackOnPath, estimated.summary.maxCrossTrackOnPath);
   test::recordFigure("gusts_1ms_wind_4ms_max_cross_track_m", a.summary.maxCrossTrackOnPath);
   test::recordFigure("gusts_1ms_wind_4ms_max_vertical_m", a.summary.maxVerticalOnPath);
+  test::recordFigure("gusts_1ms_wind_4ms_estimated_velocity_max_cross_track_m",
+                     estimated.summary.maxCrossTrackOnPath);
 }
 
 TEST(FlightSimulation, StartsInTrimOnThePathStartInSteadyWind) {

@@ -140,6 +140,31 @@ TEST(PathGuidance, CourseErrorSetsTheBankThroughTheGain) {
   }
 }
 
+TEST(PathGuidance, AMeasuredGroundVelocityCarriesTheGustsDrift) {
+  // Wings level on the path, the air still as far as guidance knows, but a 2 m/s gust to the left
+  // shows in the measured ground velocity: the course error -atan(2 / 15) is corrected at once.
+  const PathGuidance guidance{AircraftParameters{}};
+  const Eigen::Vector3d measured(15.0, 2.0, 0.0);
+  const GuidanceOutput out = guidance.compute(flying(0.0), reference(0.0), kStill, measured);
+  const double k = 4.0 * kPi * 0.8 / 7.0;
+  const double vg = measured.head<2>().norm();
+  const double courseRate = k * std::sin(-std::atan2(2.0, 15.0));
+  const double cosCrab = 15.0 / vg;
+  EXPECT_NEAR(out.groundSpeed, vg, 1e-12);
+  EXPECT_NEAR(out.unsaturatedBank, std::atan(15.0 * courseRate * vg / (kGravity * 15.0 * cosCrab)), 1e-12);
+  // A measurement no wind below the airspeed explains (almost at rest, or across the air
+  // velocity) is not used: the steady estimate stands in, here wings level.
+  for (const Eigen::Vector3d& implausible :
+       {Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(0.1, 14.0, 0.0)}) {
+    const GuidanceOutput fallback = guidance.compute(flying(0.0), reference(0.0), kStill, implausible);
+    EXPECT_NEAR(fallback.command.bank, 0.0, 1e-12);
+    EXPECT_NEAR(fallback.groundSpeed, 15.0, 1e-12);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(guidance.compute(flying(0.0), reference(0.0), kStill, Eigen::Vector3d(nan, 0.0, 0.0)),
+               InvalidArgumentError);
+}
+
 TEST(PathGuidance, FlyingAwayTurnsTheShortWayAtTheFullRate) {
   const PathGuidance guidance{AircraftParameters{}};
   const double k = 4.0 * kPi * 0.8 / 7.0;
@@ -171,7 +196,7 @@ TEST(PathGuidance, VerticalLoopIsFeedForwardPlusAltitudeGain) {
   // 3 m above it: minus k_h * 3; in a 4 m/s headwind the ground speed is 11 m/s.
   const GuidanceOutput above =
       guidance.compute(flying(0.0), reference(0.0, 0.0, gamma, 0.0, 3.0), Eigen::Vector3d(-4.0, 0.0, 0.0));
-  EXPECT_NEAR(above.command.climbRate, std::tan(gamma) * 11.0 - 0.25 * 3.0, 1e-12);
+  EXPECT_NEAR(above.command.climbRate, std::tan(gamma) * 11.0 - 0.5 * 3.0, 1e-12);
   // A steady updraft is flown out: the air-relative command is lower by it.
   const GuidanceOutput up = guidance.compute(flying(0.0), reference(0.0), Eigen::Vector3d(0.0, 0.0, 0.5));
   EXPECT_NEAR(up.command.climbRate, -0.5, 1e-12);
@@ -182,7 +207,7 @@ TEST(PathGuidance, ClimbRateIsSaturatedAtTheAircraftsRates) {
   const PathGuidance guidance(aircraft);
   const GuidanceOutput low = guidance.compute(flying(0.0), reference(0.0, 0.0, 0.0, 0.0, -40.0), kStill);
   EXPECT_TRUE(low.climbSaturated);
-  EXPECT_NEAR(low.unsaturatedClimb, 10.0, 1e-12);
+  EXPECT_NEAR(low.unsaturatedClimb, 20.0, 1e-12);
   EXPECT_DOUBLE_EQ(low.command.climbRate, aircraft.maxClimbRate(15.0));
   const GuidanceOutput high =
       guidance.compute(flying(0.0, 13.0), reference(0.0, 0.0, 0.0, 0.0, 40.0), kStill);

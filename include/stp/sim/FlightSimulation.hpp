@@ -42,6 +42,9 @@ struct FlightSimulationOptions {
   /// roll time constant more is enough; a whole one turns in too early at the turns' entries.
   /// FlightSimulationTest compares the errors with and without preview.
   double curvaturePreview = 0.5;
+  /// Guidance measures the ground velocity (as an autopilot's GNSS does, gusts included) and uses
+  /// it for the course and ground speed; false: it uses the air velocity plus the steady wind.
+  bool measuredGroundVelocity = true;
   double slopePreview = 1.0;
   PathGuidanceOptions guidance;
   /// The reference's options; its airspeed is replaced by the aircraft's cruise airspeed.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "stp/sim/Aircraft.hpp"
 #include "stp/tracking/PathTracker.hpp"
@@ -20,11 +21,13 @@ struct PathGuidanceOptions {
   /// the roll lag lowers the effective damping, and 0.8 brings the closed loop's overshoot from an
   /// offset back to that of an ideal 0.7 response (a few per cent) without slowing it.
   double damping = 0.8;
-  /// k_h [1/s] > 0: climb-rate command per metre of altitude error. 1 / (4 tau_h) makes the
-  /// altitude loop critically damped on the aircraft's first-order climb-rate response (tau_h =
-  /// AircraftParameters::climbRateTimeConstant, 1 s by default: k_h = 0.25 1/s), the fastest
-  /// altitude correction that does not overshoot.
-  double altitudeGain = 0.25;
+  /// k_h [1/s] > 0: climb-rate command per metre of altitude error. With the aircraft's
+  /// first-order climb-rate response (tau_h = AircraftParameters::climbRateTimeConstant) the
+  /// altitude loop is s^2 tau_h + s + k_h = 0, of damping 1 / (2 sqrt(k_h tau_h)); 1 / (2 tau_h)
+  /// (0.5 1/s for the default 1 s) gives damping 0.71, the usual compromise: a 4 % overshoot,
+  /// and half the error of the critically damped 1 / (4 tau_h) against a slow vertical gust
+  /// (that error is w_z / k_h), which the guidance does not know.
+  double altitudeGain = 0.5;
 };
 
 /// What PathGuidance computed, with the figures behind the command (for logs and tests).
@@ -50,8 +53,8 @@ struct GuidanceOutput {
 /// is the tracker the paper's flights used (so its errors are comparable with the paper's).
 ///
 /// Lateral law (frame of stp/Heading.hpp, course and heading from +x counter-clockwise). With
-/// e the cross-track error (+ left), chi_p the reference heading, v_g the ground velocity
-/// (horizontal air velocity + steady wind) and chi its course:
+/// e the cross-track error (+ left), chi_p the reference heading, v_g the horizontal ground
+/// velocity (measured, or the air velocity + the steady wind; see compute) and chi its course:
 ///   e_b = zeta P |v_g|                                  track-error boundary
 ///   e^ = min(|e| / e_b, 1),  theta = pi/2 (1 - (1 - e^)^2)     look-ahead: 0 on the path, pi/2 beyond e_b
 ///   chi_b = chi_p - sign(e) theta                      the bearing: towards the path and along it
@@ -69,10 +72,11 @@ struct GuidanceOutput {
 /// circle of radius R flown on the path this is tan(bank) = |v_g|^2 / (g R cos eta), largest in
 /// the tailwind, (V + W)^2 / (g R): the wind-aware limits' turn radius.
 ///
-/// Wind: the guidance knows the steady wind (its estimate) and nothing of the gusts, as an
-/// autopilot's wind estimator that filters over tens of seconds; gusts act as disturbances the
-/// feedback corrects. NPFG's bearing feasibility for wind at or above the airspeed is not handled:
-/// such a wind is refused.
+/// Wind: the guidance knows the steady wind (its estimate, as an autopilot's wind estimator that
+/// filters over tens of seconds) and nothing of the gusts, which act as disturbances the feedback
+/// corrects: through the position, and at once through the measured ground velocity when one is
+/// given. NPFG's bearing feasibility for wind at or above the airspeed is not handled: such a
+/// steady wind is refused.
 ///
 /// Vertical loop: climb-rate command (air-relative, + up)
 ///   h_dot = tan(gamma_p) v_par / (1 - kappa_seg e) - k_h (z - z_p) - w_z,
@@ -90,12 +94,18 @@ class PathGuidance {
   const AircraftParameters& aircraft() const { return aircraft_; }
   const PathGuidanceOptions& options() const { return options_; }
 
-  /// The command for an aircraft in `state` given the tracker's `update` for its position and the
-  /// steady wind `wind` [m/s, map frame, z up]. Throws InvalidArgumentError for a non-finite
-  /// input, a non-positive airspeed, a climb rate of magnitude at or above the airspeed, or a
+  /// The command for an aircraft in `state` given the tracker's `update` for its position, the
+  /// steady wind `wind` [m/s, map frame, z up] and, when given, the measured `groundVelocity`
+  /// [m/s, map frame] (GNSS): then v_g and chi are the measured ones, which carry the gusts, so
+  /// the feedback sees the drift a gust causes at once rather than only through the position;
+  /// without it (or when the measurement is implausible for a wind below the airspeed: slower
+  /// than half the slowest steady ground speed, or more than 84 deg off the air velocity) v_g is
+  /// the air velocity plus the steady wind. Throws InvalidArgumentError for a non-finite input, a
+  /// non-positive airspeed, a climb rate of magnitude at or above the airspeed, or a steady
   /// horizontal wind at or above the horizontal airspeed.
   GuidanceOutput compute(const AircraftState& state, const TrackingUpdate& update,
-                         const Eigen::Vector3d& wind) const;
+                         const Eigen::Vector3d& wind,
+                         const std::optional<Eigen::Vector3d>& groundVelocity = std::nullopt) const;
 
  private:
   AircraftParameters aircraft_;
