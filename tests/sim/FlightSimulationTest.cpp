@@ -393,6 +393,19 @@ TEST(FlightSimulation, StartsInTrimOnThePathStartInSteadyWind) {
   EXPECT_NEAR(log.summary.duration, 1500.0 / (15.0 * std::cos(std::asin(7.0 / 15.0)) - 3.0), 0.05);
 }
 
+TEST(FlightSimulation, StopsAtTheLongestFlightTimeAndSaysItDidNotComplete) {
+  const FlightPath path = straightPath(1500.0);
+  const Loiter goal = loiterAfter(path.endState(), 80.0, LoiterDirection::kClockwise);
+  FlightSimulationOptions options;
+  options.maxDuration = 10.0;
+  const FlightLog log = simulateFlight(path, goal, AircraftParameters{}, WindParameters{}, options);
+  EXPECT_FALSE(log.summary.completed);
+  EXPECT_NEAR(log.summary.duration, 10.0, 1e-9);
+  EXPECT_EQ(log.samples.size(), 501u);                       // 0, 0.02, ..., 10 s
+  EXPECT_EQ(log.summary.pathEndTime, log.summary.duration);  // the path's end was never reached
+  EXPECT_NEAR(log.samples.back().arcLength, 150.0, 1e-6);    // 10 s at 15 m/s
+}
+
 TEST(FlightSimulation, RefusesBadInput) {
   const FlightPath path = straightPath(500.0);
   const Loiter goal = loiterAfter(path.endState(), 80.0, LoiterDirection::kClockwise);
