@@ -109,7 +109,8 @@ GuidanceOutput PathGuidance::compute(const AircraftState& state, const TrackingU
   const double shaped =
       std::fabs(courseError) < 0.5 * kPi ? std::sin(courseError) : std::copysign(1.0, courseError);
   const double courseRate = gain * shaped + ref.curvature * referenceSpeed;
-  const double cosCrab = airHorizontal.dot(ground) / (horizontalAirspeed * groundSpeed);  // >= 0.1
+  // cos(eta) > 0: the estimate as the wind is below the airspeed, a measurement by the check above.
+  const double cosCrab = airHorizontal.dot(ground) / (horizontalAirspeed * groundSpeed);
   const double tanBank =
       state.airspeed * courseRate * groundSpeed / (kGravity * horizontalAirspeed * cosCrab);
   out.unsaturatedBank = std::atan(tanBank);
