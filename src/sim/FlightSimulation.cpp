@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "stp/Error.hpp"
@@ -24,16 +25,38 @@ void validate(const FlightSimulationOptions& options) {
   if (!std::isfinite(options.goalLoiterTurns) || options.goalLoiterTurns < 0.0)
     throw InvalidArgumentError("simulateFlight: goalLoiterTurns must be finite and >= 0, got " +
                                std::to_string(options.goalLoiterTurns));
+  if (!std::isfinite(options.curvaturePreview) || options.curvaturePreview < 0.0 ||
+      !std::isfinite(options.slopePreview) || options.slopePreview < 0.0)
+    throw InvalidArgumentError("simulateFlight: curvaturePreview and slopePreview must be finite and >= 0");
   if (!std::isfinite(options.maxDuration) || options.maxDuration < 0.0)
     throw InvalidArgumentError("simulateFlight: maxDuration [s] must be finite and >= 0, got " +
                                std::to_string(options.maxDuration));
+}
+
+// How far ahead of the reference point guidance takes its feed-forward [s of flight].
+struct Preview {
+  double curvatureLead = 0.0;
+  double slopeLead = 0.0;
+};
+
+// The reference guidance gets: the one at p with the feed-forward values from ahead (options).
+TrackingUpdate previewed(const PathTracker& tracker, TrackingUpdate update, const AircraftState& state,
+                         const Eigen::Vector3d& steady, const Preview& preview) {
+  const double groundSpeed = FixedWingModel::groundVelocity(state, steady).head<2>().norm();
+  const double s = update.reference.arcLength;
+  if (preview.curvatureLead > 0.0)
+    update.reference.curvature = tracker.blendedCurvatureAt(s + preview.curvatureLead * groundSpeed);
+  if (preview.slopeLead > 0.0)
+    update.reference.flightPathAngle =
+        tracker.referenceAt(s + preview.slopeLead * groundSpeed).flightPathAngle;
+  return update;
 }
 
 // The default initial state (header): at the path's start, crabbed so the ground track runs
 // along the tangent, bank and climb rate at guidance's command. The crab depends on the
 // horizontal airspeed, which depends on the climb rate: a few fixed-point passes settle both.
 AircraftState trimmedStart(const PathTracker& tracker, const PathGuidance& guidance,
-                           const Eigen::Vector3d& steady) {
+                           const Eigen::Vector3d& steady, const Preview& preview) {
   const DubinsState start = tracker.path().startState();
   AircraftState state;
   state.position = Eigen::Vector3d(start.x, start.y, start.z);
@@ -49,7 +72,8 @@ AircraftState trimmedStart(const PathTracker& tracker, const PathGuidance& guida
   const TrackingUpdate update = tracker.track(start.x, start.y, start.z, 0.0);
   for (int pass = 0; pass < 3; ++pass) {
     crab();
-    const GuidanceOutput out = guidance.compute(state, update, steady);
+    const GuidanceOutput out =
+        guidance.compute(state, previewed(tracker, update, state, steady, preview), steady);
     state.bank = out.command.bank;
     state.climbRate = out.command.climbRate;
   }
@@ -75,8 +99,10 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
   const PathGuidance guidance(aircraft, options.guidance);
   const FixedWingModel model(aircraft);
 
+  const Preview preview{options.curvaturePreview * aircraft.rollTimeConstant,
+                        options.slopePreview * aircraft.climbRateTimeConstant};
   AircraftState state =
-      options.initialState ? *options.initialState : trimmedStart(tracker, guidance, steady);
+      options.initialState ? *options.initialState : trimmedStart(tracker, guidance, steady, preview);
   model.validateState(state);
 
   const double endArcLength = path.length() + options.goalLoiterTurns * kTwoPi * goal.radius;
@@ -97,7 +123,14 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
   for (std::size_t k = 0;; ++k) {
     const double time = static_cast<double>(k) * dt;
     const TrackingUpdate update = tracker.update(state.position.x(), state.position.y(), state.position.z());
-    if (k % options.stepsPerGuidanceUpdate == 0) held = guidance.compute(state, update, steady);
+    const Eigen::Vector3d windHere = windModel.velocity();
+    if (k % options.stepsPerGuidanceUpdate == 0) {
+      const std::optional<Eigen::Vector3d> measured =
+          options.measuredGroundVelocity
+              ? std::optional<Eigen::Vector3d>(FixedWingModel::groundVelocity(state, windHere))
+              : std::nullopt;
+      held = guidance.compute(state, previewed(tracker, update, state, steady, preview), steady, measured);
+    }
 
     FlightSample sample;
     sample.time = time;
@@ -117,7 +150,7 @@ FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const Aircr
     sample.climbRate = state.climbRate;
     sample.climbRateCommand = held.command.climbRate;
     sample.climbSaturated = held.climbSaturated;
-    sample.wind = windModel.velocity();
+    sample.wind = windHere;
     log.samples.push_back(sample);
 
     const double crossTrack = std::fabs(sample.crossTrackError);

@@ -17,9 +17,10 @@ namespace stp {
 /// How simulateFlight flies. Units: s.
 struct FlightSimulationOptions {
   double step = 0.02;  ///< integration step dt [s], in (0, 0.1]: 50 Hz by default
-  /// The tracker and the guidance run every this many steps (>= 1) and the command is held in
-  /// between. 1 (the default): at the integration rate, as a flight controller's guidance runs on
-  /// the latest reference; 5 at 50 Hz: the paper's 10 Hz reference with the command held.
+  /// Guidance runs every this many steps (>= 1), on that step's reference, and its command is
+  /// held in between (the tracker measures every step, for the log). 1 (the default): at the
+  /// integration rate, as a flight controller's guidance runs on the latest reference; 5 at
+  /// 50 Hz: the paper's 10 Hz reference with the command held.
   std::size_t stepsPerGuidanceUpdate = 1;
   /// Turns [>= 0] flown on the goal loiter after the path: the flight ends when the reference's
   /// arc length reaches path length + turns * 2 pi R.
@@ -28,6 +29,23 @@ struct FlightSimulationOptions {
   /// 0 (the default): 2 * (that arc length) / (V - |steady wind|) + 60 s, twice the time the
   /// reference needs at the slowest ground speed.
   double maxDuration = 0.0;
+  /// Feed-forward preview, in units of the inner loop's time constant (>= 0; 0: the values at
+  /// the reference point p, as the paper's reference sends them). Guidance gets the reference at p
+  /// but with the blended curvature taken curvaturePreview * tau_phi * |v_g| further along the path
+  /// and the flight-path angle slopePreview * tau_h * |v_g| further, so the bank and the climb
+  /// rate, which lag their commands by about tau, arrive when the path needs them. The climb rate
+  /// follows a step of the path's slope (between legs) with a first-order lag: without preview
+  /// the altitude falls behind by tau_h times the step (4.5 m from -8.6 to +8.6 deg at 15 m/s),
+  /// which a climb at the aircraft's limit cannot win back; with a preview of one tau_h the climb
+  /// starts early and the error is about e^-1 of that, split before and after the step. The
+  /// curvature blend (PathTrackerOptions::blendLength) already leads by half its length, so half a
+  /// roll time constant more is enough; a whole one turns in too early at the turns' entries.
+  /// FlightSimulationTest compares the errors with and without preview.
+  double curvaturePreview = 0.5;
+  /// Guidance measures the ground velocity (as an autopilot's GNSS does, gusts included) and uses
+  /// it for the course and ground speed; false: it uses the air velocity plus the steady wind.
+  bool measuredGroundVelocity = true;
+  double slopePreview = 1.0;
   PathGuidanceOptions guidance;
   /// The reference's options; its airspeed is replaced by the aircraft's cruise airspeed.
   PathTrackerOptions tracker;
@@ -80,7 +98,8 @@ struct FlightLog {
 /// PathGuidance on a FixedWingModel of `aircraft` in the wind `wind` (WindModel: steady + seeded
 /// gusts; guidance knows the steady part only), integrating with a fixed step. Each step: the
 /// tracker's update at the true position (no sensor error), guidance's command (every
-/// stepsPerGuidanceUpdate steps, held in between), a log sample, one RK4 step of the aircraft in
+/// stepsPerGuidanceUpdate steps, held in between; with the feed-forward preview of the options),
+/// a log sample, one RK4 step of the aircraft in
 /// the wind sampled at the step's start, the wind advanced. Deterministic: the same inputs (and
 /// wind seed) give bit-identical logs.
 ///
@@ -91,8 +110,10 @@ struct FlightLog {
 /// start-up transient.
 ///
 /// Throws InvalidArgumentError for invalid aircraft parameters, wind parameters or options (step
-/// outside (0, 0.1], stepsPerGuidanceUpdate 0, negative or non-finite goalLoiterTurns or
-/// maxDuration), a path or loiter PathTracker refuses, a steady horizontal wind at or above the
+/// outside (0, 0.1] or above the aircraft's smallest time constant, stepsPerGuidanceUpdate 0,
+/// negative or non-finite goalLoiterTurns, maxDuration or preview), a path, loiter or tracker
+/// options PathTracker refuses (its windows must be shorter than pi times the smallest turn
+/// radius: shorten forwardWindow for radii below 35 m), a steady horizontal wind at or above the
 /// airspeed, or an initial state FixedWingModel refuses.
 FlightLog simulateFlight(const FlightPath& path, const Loiter& goal, const AircraftParameters& aircraft,
                          const WindParameters& wind, const FlightSimulationOptions& options = {});
