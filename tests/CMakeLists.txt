@@ -182,6 +182,10 @@ stp_add_test_module(tracking safe_terrain_planner::safe_terrain_planner
 )
 target_compile_definitions(tracking_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
+stp_add_test_module(sim safe_terrain_planner::core
+  sim/WindAwareLimitsTest.cpp
+)
+
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/GeoTiffTest.cpp
   io/GeodeticTransformTest.cpp
