@@ -140,6 +140,7 @@ stp_add_test_module(planner safe_terrain_planner::safe_terrain_planner
   planner/PathShortcutTest.cpp
   planner/BandCorridorTest.cpp
   planner/SolutionKeeperTest.cpp
+  planner/TrackingMarginTest.cpp
 )
 # PathShortcutTest, BandCorridorTest and SolutionKeeperTest reach private headers of src/planner.
 target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
@@ -197,11 +198,14 @@ stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
 target_link_libraries(io_test PRIVATE GDAL::GDAL)
 
 # The facade hides OMPL and GDAL: the umbrella header compiles with only the project's include
-# directories on the path.
+# directories and the core's public Eigen (header-only) on the path.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp "#include <stp/stp.hpp>\nint main() { return 0; }\n")
 add_test(NAME package.umbrella_header_needs_no_ompl_or_gdal
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
-                 -I${PROJECT_BINARY_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp)
+                 -I${PROJECT_BINARY_DIR}/include
+                 "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+                 ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp
+         COMMAND_EXPAND_LISTS)
 # The components' includes run one way (core <- io, core <- ompl <- planner <- cli), and the check
 # itself refuses each kind of violation.
 add_test(NAME package.includes_run_down_the_components

@@ -42,6 +42,54 @@ void validateOptions(const PlannerOptions& o) {
   if (o.circleStates == 0 || o.circleStates > 4096) {
     throw InvalidArgumentError("circle states per direction must be in [1, 4096]");
   }
+  if (!std::isfinite(o.trackingMargin) || o.trackingMargin < 0.0) {
+    throw InvalidArgumentError("tracking margin must be finite and >= 0 [m], got " +
+                               fixedDecimals(o.trackingMargin, 2));
+  }
+}
+
+/// The band the planner plans in: `map` shrunk by the options' tracking margin (the map itself,
+/// shared, without one). Validates the options first.
+std::shared_ptr<const SafetyMap> planningMapOf(const std::shared_ptr<const SafetyMap>& map,
+                                               const PlannerOptions& options) {
+  if (!map) throw InvalidArgumentError("SafePlanner: no safety map given");
+  validateOptions(options);
+  if (options.trackingMargin == 0.0) return map;
+  return std::make_shared<const SafetyMap>(map->shrunkBy(options.trackingMargin));
+}
+
+/// The wind-aware limits of the options' envelope, after checking that `limits` and the map's
+/// loiter radius are at least as conservative.
+std::optional<WindAwareLimits> windAwareLimitsOf(const PlannerOptions& options,
+                                                 const DubinsAirplaneLimits& limits, const SafetyMap& map) {
+  if (!options.windEnvelope) return std::nullopt;
+  const WindAwareLimits derived = deriveWindAwareLimits(*options.windEnvelope);
+  const std::string wind =
+      " for a wind bound of " + fixedDecimals(options.windEnvelope->maxWindSpeed, 2) + " m/s";
+  if (!(limits.turnRadius >= derived.limits.turnRadius)) {
+    throw InvalidArgumentError("turn radius " + fixedDecimals(limits.turnRadius, 2) +
+                               " m is below the wind-aware minimum " +
+                               fixedDecimals(derived.limits.turnRadius, 2) + " m" + wind);
+  }
+  if (!(limits.maxClimbAngle <= derived.limits.maxClimbAngle)) {
+    throw InvalidArgumentError("climb angle " + fixedDecimals(limits.maxClimbAngle * 180.0 / kPi, 3) +
+                               " deg is above the wind-aware limit " +
+                               fixedDecimals(derived.limits.maxClimbAngle * 180.0 / kPi, 3) + " deg" + wind);
+  }
+  if (!(limits.maxDescentAngle <= derived.limits.maxDescentAngle)) {
+    throw InvalidArgumentError("descent angle " + fixedDecimals(limits.maxDescentAngle * 180.0 / kPi, 3) +
+                               " deg is above the wind-aware limit " +
+                               fixedDecimals(derived.limits.maxDescentAngle * 180.0 / kPi, 3) + " deg" +
+                               wind);
+  }
+  const double loiterRadius = map.parameters().loiterRadius;
+  if (!(loiterRadius >= derived.loiterRadius)) {
+    throw InvalidArgumentError("the map's loiter radius " + fixedDecimals(loiterRadius, 2) +
+                               " m is below the wind-aware minimum " +
+                               fixedDecimals(derived.loiterRadius, 2) + " m" + wind +
+                               " (build the map with the derived loiter radius)");
+  }
+  return derived;
 }
 
 void validateBudget(const PlanBudget& b) {
@@ -53,20 +101,22 @@ void validateBudget(const PlanBudget& b) {
 }  // namespace
 
 class SafePlanner::Impl {
-  // Declared first: the band is built before everything that reads it.
-  std::shared_ptr<const TerrainBand> band_;
+  // Declared first: the maps and the band are built before everything that reads them.
+  std::shared_ptr<const SafetyMap> map_;     // as given: the audit's band
+  std::shared_ptr<const TerrainBand> band_;  // the planning band, shrunk by the tracking margin
   std::shared_ptr<const BandCells> cells_;
   PositionBox box_;
   detail::CoarseBand coarse_;
 
  public:
   Impl(std::shared_ptr<const SafetyMap> map, const DubinsAirplaneLimits& limits, PlannerOptions options)
-      : band_(std::make_shared<TerrainBand>(std::move(map))),
+      : map_(std::move(map)),
+        band_(std::make_shared<TerrainBand>(planningMapOf(map_, options))),
         cells_(std::make_shared<BandCells>(band_)),
         coarse_(band_->map(), kCorridorBlockTurnRadii * limits.turnRadius),
         airplane_(limits),
-        options_(std::move(options)) {
-    validateOptions(options_);
+        options_(std::move(options)),
+        windAware_(windAwareLimitsOf(options_, limits, *map_)) {
     const double loiterRadius = band_->map().parameters().loiterRadius;
     if (limits.turnRadius > loiterRadius * (1.0 + 1e-12)) {
       throw InvalidArgumentError("turn radius " + fixedDecimals(limits.turnRadius, 2) +
@@ -80,14 +130,31 @@ class SafePlanner::Impl {
     std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
   }
 
-  const SafetyMap& map() const { return band_->map(); }
+  const SafetyMap& map() const { return *map_; }
+  const SafetyMap& planningMap() const { return band_->map(); }
 
   Loiter makeLoiter(double x, double y, LoiterDirection direction) const {
-    return placeLoiter(map(), x, y, direction);
+    if (options_.trackingMargin == 0.0) return placeLoiter(planningMap(), x, y, direction);
+    try {
+      return placeLoiter(planningMap(), x, y, direction);
+    } catch (const LoiterPlacementError& e) {
+      throw LoiterPlacementError(e.what() + marginNote(), e.reason(), e.nearestValid());
+    }
   }
 
   /// Why a loiter cannot be a start or goal, or nullopt when it can.
-  std::optional<std::string> loiterProblem(const Loiter& l) const { return stp::loiterProblem(*band_, l); }
+  std::optional<std::string> loiterProblem(const Loiter& l) const {
+    auto problem = stp::loiterProblem(*band_, l);
+    if (problem) *problem += marginNote();
+    return problem;
+  }
+
+  /// What a refusal says about the band it was made in: empty without a tracking margin.
+  std::string marginNote() const {
+    if (options_.trackingMargin == 0.0) return {};
+    return " (in the band shrunk by the tracking margin of " + fixedDecimals(options_.trackingMargin, 2) +
+           " m)";
+  }
 
   PlanResult planFromLoiter(const Loiter& start, const Loiter& goal, const PlanBudget& budget,
                             const PlanCallbacks& callbacks) const {
@@ -121,7 +188,8 @@ class SafePlanner::Impl {
     detail::describeQueryGeometry(result.diagnostics, start.x, start.y, start.z, goal, airplane_.limits());
     if (!std::isfinite(start.heading) || !band_->contains(start.x, start.y, start.z)) {
       result.status = PlanStatus::kInvalidStart;
-      result.diagnostics.message = "the start state is not strictly inside the band between D- and D+";
+      result.diagnostics.message =
+          "the start state is not strictly inside the band between D- and D+" + marginNote();
       return result;
     }
     if (const auto problem = loiterProblem(goal)) {
@@ -134,14 +202,15 @@ class SafePlanner::Impl {
 
   DubinsAirplane airplane_;
   PlannerOptions options_;
+  std::optional<WindAwareLimits> windAware_;
 
  private:
   PositionBox planningBox() const {
-    const Bounds b = map().geometry().bounds();
+    const Bounds b = planningMap().geometry().bounds();
     double lo = std::numeric_limits<double>::infinity();
     double hi = -std::numeric_limits<double>::infinity();
-    const FloatGrid& lower = map().minSurfaceLayer();
-    const FloatGrid& upper = map().maxSurfaceLayer();
+    const FloatGrid& lower = planningMap().minSurfaceLayer();
+    const FloatGrid& upper = planningMap().maxSurfaceLayer();
     for (std::size_t i = 0; i < lower.size(); ++i) {
       if (!std::isnan(lower.data()[i])) lo = std::min(lo, static_cast<double>(lower.data()[i]));
       if (!std::isnan(upper.data()[i])) hi = std::max(hi, static_cast<double>(upper.data()[i]));
@@ -231,6 +300,8 @@ SafePlanner::SafePlanner(SafePlanner&&) noexcept = default;
 SafePlanner& SafePlanner::operator=(SafePlanner&&) noexcept = default;
 
 const SafetyMap& SafePlanner::map() const { return impl_->map(); }
+const SafetyMap& SafePlanner::planningMap() const { return impl_->planningMap(); }
+const std::optional<WindAwareLimits>& SafePlanner::windAwareLimits() const { return impl_->windAware_; }
 const DubinsAirplaneLimits& SafePlanner::limits() const { return impl_->airplane_.limits(); }
 const PlannerOptions& SafePlanner::options() const { return impl_->options_; }
 

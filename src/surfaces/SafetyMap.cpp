@@ -42,13 +42,19 @@ SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& paramete
   loiterCeiling_ = detail::loiterSurface(maxSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
                                          detail::Reduction::kMin, workspace);
   loiterAltitude_ = std::move(workspace.layer);
+  updateLoiterCentres();
+}
+
+void SafetyMap::updateLoiterCentres() {
   std::fill(loiterAltitude_.data(), loiterAltitude_.data() + loiterAltitude_.size(),
             std::numeric_limits<float>::quiet_NaN());
   const float* floor = loiterFloor_.data();
   const float* ceiling = loiterCeiling_.data();
   float* altitude = loiterAltitude_.data();
   std::uint8_t* valid = valid_.data();
+  validCount_ = 0;
   for (std::size_t i = 0; i < valid_.size(); ++i) {
+    valid[i] = 0;
     // Eq. valid_position; NaN compares false, so unknown layers are never valid.
     if (ceiling[i] > floor[i]) {
       valid[i] = 1;
@@ -58,6 +64,39 @@ SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& paramete
           static_cast<float>(0.5 * (static_cast<double>(floor[i]) + static_cast<double>(ceiling[i])));
     }
   }
+}
+
+namespace {
+
+/// Adds `offset` [m] to every known value, rounding each result towards `towards` (+-infinity) so
+/// that the stored float is never on the wrong side of the exact sum.
+void shift(FloatGrid& layer, double offset, float towards) {
+  float* v = layer.data();
+  for (std::size_t i = 0; i < layer.size(); ++i) {
+    if (std::isnan(v[i])) continue;
+    const double exact = static_cast<double>(v[i]) + offset;
+    float stored = static_cast<float>(exact);
+    if (towards > 0.0f ? static_cast<double>(stored) < exact : static_cast<double>(stored) > exact)
+      stored = std::nextafter(stored, towards);
+    v[i] = stored;
+  }
+}
+
+}  // namespace
+
+SafetyMap SafetyMap::shrunkBy(double margin) const {
+  if (!std::isfinite(margin) || margin < 0.0) {
+    throw InvalidArgumentError("vertical margin [m] must be finite and >= 0, got " + std::to_string(margin));
+  }
+  SafetyMap shrunk(*this);
+  if (margin == 0.0) return shrunk;
+  constexpr float kUp = std::numeric_limits<float>::infinity();
+  shift(shrunk.minSurface_, margin, kUp);
+  shift(shrunk.maxSurface_, -margin, -kUp);
+  shift(shrunk.loiterFloor_, margin, kUp);
+  shift(shrunk.loiterCeiling_, -margin, -kUp);
+  shrunk.updateLoiterCentres();
+  return shrunk;
 }
 
 bool SafetyMap::isValidLoiterCentre(double x, double y) const {

@@ -12,6 +12,7 @@
 #include "stp/Heading.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
+#include "stp/surfaces/HorizontalOffset.hpp"
 #include "support/TestData.hpp"
 
 namespace stp {
@@ -226,6 +227,87 @@ TEST(SafetyMap, RejectsBadParameters) {
       with([](SurfaceParameters& p) { p.threads = 0; }),
   };
   for (const auto& p : bad) EXPECT_THROW(SafetyMap(dem, p), InvalidArgumentError);
+}
+
+TEST(SafetyMap, ShrunkByAMarginShiftsEveryLayerInwardsAndRecomputesTheLoiterCentres) {
+  const ElevationGrid dem = makeTerrain(test::localGeometry(120, 110, 10.0), AlpineTerrain{3});
+  const SafetyMap map(dem, SurfaceParameters{});
+  const double m = 20.3;
+  const SafetyMap shrunk = map.shrunkBy(m);
+  auto check = [](const FloatGrid& original, const FloatGrid& shifted, double offset, const char* what) {
+    for (std::size_t i = 0; i < original.size(); ++i) {
+      const double o = original.data()[i];
+      const double v = shifted.data()[i];
+      if (std::isnan(o)) {
+        ASSERT_TRUE(std::isnan(v)) << what << " cell " << i;
+        continue;
+      }
+      // Never less conservative than the exact shift, and within one float step of it.
+      const double step = std::abs(std::nextafter(static_cast<float>(v), 0.0f) - static_cast<float>(v));
+      if (offset > 0.0) {
+        ASSERT_GE(v, o + offset) << what << " cell " << i;
+        ASSERT_LE(v, o + offset + step) << what << " cell " << i;
+      } else {
+        ASSERT_LE(v, o + offset) << what << " cell " << i;
+        ASSERT_GE(v, o + offset - step) << what << " cell " << i;
+      }
+    }
+  };
+  check(map.minSurfaceLayer(), shrunk.minSurfaceLayer(), m, "D-");
+  check(map.maxSurfaceLayer(), shrunk.maxSurfaceLayer(), -m, "D+");
+  check(map.loiterFloorLayer(), shrunk.loiterFloorLayer(), m, "H-");
+  check(map.loiterCeilingLayer(), shrunk.loiterCeilingLayer(), -m, "H+");
+  // The shifted H- / H+ are exactly the loiter surfaces of the shifted D- / D+.
+  const SurfaceParameters& p = map.parameters();
+  const FloatGrid floor =
+      computeLoiterFloor(shrunk.minSurfaceLayer(), p.loiterRadius, p.mapEdge, p.loiterTest);
+  const FloatGrid ceiling =
+      computeLoiterCeiling(shrunk.maxSurfaceLayer(), p.loiterRadius, p.mapEdge, p.loiterTest);
+  std::size_t valid = 0;
+  for (std::size_t i = 0; i < floor.size(); ++i) {
+    const float h = shrunk.loiterFloorLayer().data()[i];
+    const float c = shrunk.loiterCeilingLayer().data()[i];
+    ASSERT_TRUE(std::isnan(h) ? std::isnan(floor.data()[i]) : h == floor.data()[i]) << "cell " << i;
+    ASSERT_TRUE(std::isnan(c) ? std::isnan(ceiling.data()[i]) : c == ceiling.data()[i]) << "cell " << i;
+    const bool fits = c > h;
+    ASSERT_EQ(shrunk.validLoiterMask().data()[i] != 0, fits) << "cell " << i;
+    if (fits) {
+      ++valid;
+      const float a = shrunk.loiterAltitudeLayer().data()[i];
+      ASSERT_GT(a, h);
+      ASSERT_LT(a, c);
+    } else {
+      ASSERT_TRUE(std::isnan(shrunk.loiterAltitudeLayer().data()[i]));
+    }
+  }
+  EXPECT_EQ(shrunk.validLoiterCount(), valid);
+  EXPECT_LT(valid, map.validLoiterCount());  // steep terrain: some centres no longer fit
+  EXPECT_GT(valid, 0u);
+
+  // No margin: the same layers bit for bit.
+  const SafetyMap same = map.shrunkBy(0.0);
+  for (std::size_t i = 0; i < map.minSurfaceLayer().size(); ++i) {
+    const float a = map.minSurfaceLayer().data()[i];
+    const float b = same.minSurfaceLayer().data()[i];
+    ASSERT_TRUE(std::isnan(a) ? std::isnan(b) : a == b);
+  }
+  EXPECT_EQ(same.validLoiterCount(), map.validLoiterCount());
+}
+
+TEST(SafetyMap, AMarginOfHalfTheLoiterBandLeavesNoLoiterCentre) {
+  // Flat ground: every valid centre has the same loiter band H+ - H-.
+  const SafetyMap map(makeTerrain(test::localGeometry(60, 60, 10.0), FlatTerrain{1000.0}),
+                      SurfaceParameters{});
+  const GridGeometry& g = map.geometry();
+  const auto centre = map.validLoiterCellAt(g.centreX(), g.centreY());
+  ASSERT_TRUE(centre);
+  const double width = static_cast<double>(map.loiterCeilingLayer()(centre->col, centre->row)) -
+                       static_cast<double>(map.loiterFloorLayer()(centre->col, centre->row));
+  EXPECT_EQ(map.shrunkBy(0.5 * width - 0.01).validLoiterCount(), map.validLoiterCount());
+  EXPECT_EQ(map.shrunkBy(0.5 * width).validLoiterCount(), 0u);
+  for (const double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW((void)map.shrunkBy(bad), InvalidArgumentError) << bad;
+  }
 }
 
 TEST(SafetyMap, RefusesStencilsBeyondTheBudget) {

@@ -15,6 +15,7 @@
 #include "stp/planner/PlannerKind.hpp"
 #include "stp/safety/Loiter.hpp"
 #include "stp/safety/LoiterPlacement.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 /// The one header autopilot and ground-station code includes to plan: no OMPL, no GDAL.
@@ -32,6 +33,16 @@ struct PlannerOptions {
   /// The Dubins airplane construction for medium altitude changes that RRT* measures edges with
   /// (stp/dubins/README.md): the optimal one (default) or the paper's sub-optimal one.
   MediumAltitudeMode mediumAltitude = MediumAltitudeMode::kOptimal;
+  /// M [m], >= 0: the vertical tracking margin. Paths are planned and certified in the band shrunk
+  /// by M, D- + M < z < D+ - M (SafetyMap::shrunkBy), and start and goal loiters must be valid in
+  /// it (their loiter altitude range H- + M .. H+ - M non-empty), so an aircraft that strays up to
+  /// M above or below the path stays in the band. PlanResult's audit still measures against the
+  /// unshrunk band: its margins are then at least M, and what exceeds M is to spare. 0: none.
+  double trackingMargin = 0.0;
+  /// When set, the aircraft and the steady wind bound every path must be flyable in: the planner
+  /// derives the wind-aware limits (deriveWindAwareLimits) and refuses Dubins limits or a map
+  /// loiter radius less conservative than them (take both from the derived limits).
+  std::optional<WindEnvelope> windEnvelope = std::nullopt;
 };
 
 /// What a planning query may spend.
@@ -68,7 +79,8 @@ struct PlanCallbacks {
 /// the Dubins airplane limits. Every returned path begins on the start circle, ends on the goal
 /// circle, stays strictly inside the band along its whole length (certified, see BandCertifier)
 /// and has passed an independent audit; the goal circle itself is safe, so the aircraft can
-/// circle there indefinitely (and replan meanwhile).
+/// circle there indefinitely (and replan meanwhile). With a tracking margin M the band planned in
+/// is the one shrunk by M (PlannerOptions::trackingMargin); the audit measures against map()'s.
 ///
 /// plan() is const and may run concurrently on several threads over one planner or over several
 /// planners that share one map: the map is read-only after construction and every query builds its
@@ -77,22 +89,31 @@ struct PlanCallbacks {
 /// OMPL's console log level to LOG_NONE (call ompl::msg::setLogLevel afterwards to change it).
 class SafePlanner {
  public:
-  /// Throws InvalidArgumentError for a null map, bad limits (see DubinsAirplane), bad options,
-  /// or a turn radius larger than the map's loiter radius (the loiter could not be flown).
+  /// Throws InvalidArgumentError for a null map, bad limits (see DubinsAirplane), bad options
+  /// (a negative or non-finite tracking margin, a wind envelope deriveWindAwareLimits refuses),
+  /// a turn radius larger than the map's loiter radius (the loiter could not be flown), or, with
+  /// a wind envelope, limits or a map loiter radius less conservative than the derived ones.
   SafePlanner(std::shared_ptr<const SafetyMap> map, const DubinsAirplaneLimits& limits,
               PlannerOptions options = {});
   ~SafePlanner();
   SafePlanner(SafePlanner&&) noexcept;
   SafePlanner& operator=(SafePlanner&&) noexcept;
 
+  /// The map as given: its band is the one the audit measures against.
   const SafetyMap& map() const;
+  /// The band paths are planned and certified in: map() shrunk by the tracking margin (map() itself
+  /// when the margin is 0).
+  const SafetyMap& planningMap() const;
   const DubinsAirplaneLimits& limits() const;
   const PlannerOptions& options() const;
+  /// The limits derived from options().windEnvelope (nullopt without one).
+  const std::optional<WindAwareLimits>& windAwareLimits() const;
 
-  /// stp::placeLoiter on this planner's map: the safe loiter about the cell centre containing
-  /// (x, y) [m], at the automatic loiter altitude (H+ + H-) / 2. Throws LoiterPlacementError (off
-  /// the map, unknown terrain nearby, band too narrow; with the nearest valid centre) and
-  /// InvalidArgumentError for non-finite input.
+  /// stp::placeLoiter on planningMap(): the safe loiter about the cell centre containing (x, y)
+  /// [m], at the automatic loiter altitude (H+ + H-) / 2 of the shrunk band. Throws
+  /// LoiterPlacementError (off the map, unknown terrain nearby, band too narrow, with the tracking
+  /// margin when there is one; with the nearest valid centre) and InvalidArgumentError for
+  /// non-finite input.
   Loiter makeLoiter(double x, double y, LoiterDirection direction) const;
 
   /// Plans from a start loiter (built by makeLoiter) to a goal loiter (either direction may be
@@ -100,7 +121,7 @@ class SafePlanner {
   [[nodiscard]] PlanResult plan(const Loiter& start, const Loiter& goal, const PlanBudget& budget = {},
                                 const PlanCallbacks& callbacks = {}) const;
 
-  /// Replanning from a state part-way along a flown path (it must be inside the band).
+  /// Replanning from a state part-way along a flown path (it must be inside the planning band).
   [[nodiscard]] PlanResult plan(const DubinsState& start, const Loiter& goal, const PlanBudget& budget = {},
                                 const PlanCallbacks& callbacks = {}) const;
 

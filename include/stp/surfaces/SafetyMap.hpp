@@ -80,8 +80,17 @@ class SafetyMap {
   double minSurface(double x, double y) const;
   double maxSurface(double x, double y) const;
 
+  /// The same map with its band shrunk vertically by `margin` [m] (a tracking margin): D- + M,
+  /// D+ - M, H- + M and H+ - M, each stored value rounded towards the inside of the band so that
+  /// it is never less conservative than the exact shift; the valid loiter mask (H+ - M > H- + M)
+  /// and the loiter altitudes (their midpoint, as in the constructor) follow from the shifted
+  /// layers. The parameters are this map's. NaN stays NaN. Costs a copy of the layers.
+  /// Throws InvalidArgumentError for a negative or non-finite margin.
+  SafetyMap shrunkBy(double margin) const;
+
  private:
   double surfaceOrThrow(const FloatGrid& layer, double x, double y, const char* what) const;
+  void updateLoiterCentres();
 
   SurfaceParameters parameters_;
   FloatGrid minSurface_;
