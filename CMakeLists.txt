@@ -89,6 +89,7 @@ stp_add_component(core
   src/safety/LoiterPlacement.cpp
   src/safety/PathAudit.cpp
   src/safety/MissionWaypoints.cpp
+  src/sim/WindAwareLimits.cpp
 )
 target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 

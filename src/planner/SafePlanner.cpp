@@ -138,7 +138,11 @@ class SafePlanner::Impl {
     try {
       return placeLoiter(planningMap(), x, y, direction);
     } catch (const LoiterPlacementError& e) {
-      throw LoiterPlacementError(e.what() + marginNote(), e.reason(), e.nearestValid());
+      // what() begins with the code, which the new error adds again.
+      std::string message = e.what();
+      const std::string code = std::string(toString(e.code())) + ": ";
+      if (message.rfind(code, 0) == 0) message.erase(0, code.size());
+      throw LoiterPlacementError(message + marginNote(), e.reason(), e.nearestValid());
     }
   }
 

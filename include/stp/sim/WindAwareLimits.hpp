@@ -1,10 +1,5 @@
 #pragma once
 
-#include <algorithm>
-#include <cmath>
-#include <string>
-
-#include "stp/Error.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/sim/Aircraft.hpp"
 
@@ -83,38 +78,6 @@ struct WindAwareLimits {
 /// non-positive airspeed), a negative or non-finite wind bound, or a wind bound at or above the
 /// airspeed (or above V cos(gamma_a), where the aircraft could not make ground against it in its
 /// steepest climb or descent).
-inline WindAwareLimits deriveWindAwareLimits(const WindEnvelope& envelope) {
-  const AircraftParameters& a = envelope.aircraft;
-  a.validate();
-  const double v = a.airspeed;
-  const double w = envelope.maxWindSpeed;
-  if (!std::isfinite(w) || w < 0.0) {
-    throw InvalidArgumentError("wind bound [m/s] must be finite and >= 0, got " + std::to_string(w));
-  }
-  if (w >= v) {
-    throw InvalidArgumentError("wind bound " + std::to_string(w) + " m/s must be below the airspeed " +
-                               std::to_string(v) + " m/s: the aircraft could not hold a track against it");
-  }
-  const double steepest = std::max(a.maxClimbAngle, a.maxDescentAngle);
-  const double c = std::cos(steepest);
-  if (w >= v * c) {
-    throw InvalidArgumentError(
-        "wind bound " + std::to_string(w) +
-        " m/s must be below the horizontal airspeed in the steepest climb or descent, " +
-        std::to_string(v * c) + " m/s: the aircraft could not hold a track against it");
-  }
-  WindAwareLimits result;
-  result.envelope = envelope;
-  // The level tailwind turn is the worst case once W < V cos(gamma_a) (see WindAwareLimits).
-  result.limits.turnRadius = (v + w) * (v + w) / (kGravity * std::tan(a.maxBank));
-  // At W = 0 exactly the aircraft's angles, not their rounded image through atan2.
-  auto groundAngle = [v, w](double airAngle) {
-    return w == 0.0 ? airAngle : std::atan2(v * std::sin(airAngle), v * std::cos(airAngle) + w);
-  };
-  result.limits.maxClimbAngle = groundAngle(a.maxClimbAngle);
-  result.limits.maxDescentAngle = groundAngle(a.maxDescentAngle);
-  result.loiterRadius = result.limits.turnRadius;
-  return result;
-}
+WindAwareLimits deriveWindAwareLimits(const WindEnvelope& envelope);
 
 }  // namespace stp
