@@ -80,6 +80,34 @@ if(TARGET stp)
     plan ${_plan_query} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_bad --vertical-datum msl)
   stp_cli_test(plan_unknown_planner_is_a_usage_error 2
     "--planner expects rrtstar, rrtstar-unseeded, rrtconnect or rrt, got 'prm'" plan ${_plan_query} --planner prm)
+  # Wind-aware limits and the tracking margin: derived, used and reported; bad values refused.
+  stp_cli_test(plan_derives_and_reports_the_wind_aware_limits_and_keeps_the_tracking_margin 0
+    "limits: +turn radius 77.04 m, climb 5.61 deg, descent 5.61 deg, loiter radius 77.04 m.*wind-aware: +airspeed 15.00 m/s, bank <= 35.00 deg.*wind <= 8.00 m/s.*tracking: +planned in the band shrunk by 10.0 m.*margin: +>= [1-9][0-9]+[.][0-9] m above D-, >= [1-9][0-9]+[.][0-9] m below D[+]"
+    plan ${_plan_query} --airspeed 15 --max-bank-deg 35 --wind-max 8 --tracking-margin 10)
+  stp_cli_test(plan_json_reports_the_wind_aware_limits 0
+    "start.: [{][^}]*radius.: 77.038[^}]*[}].*tracking_margin_m.: 10.0.*wind_aware_limits.: [{][^}]*max_wind_mps.: 8.0[^}]*turn_radius_m.: 77.038"
+    plan ${_plan_query} --wind-max 8 --tracking-margin 10 --json)
+  stp_cli_test(plan_takes_a_more_conservative_turn_radius_and_loiter_radius 0
+    "limits: +turn radius 90.00 m, climb 5.61 deg, descent 5.61 deg, loiter radius 100.00 m.*minimum radius 77.04 m"
+    plan ${_plan_query} --wind-max 8 --turn-radius 90 --loiter-radius 100)
+  stp_cli_test(plan_refuses_a_turn_radius_below_the_wind_aware_minimum 3
+    "--turn-radius 60.00 m is below the wind-aware minimum 77.04 m" plan ${_plan_query} --wind-max 8 --turn-radius 60)
+  stp_cli_test(plan_refuses_a_loiter_radius_below_the_wind_aware_minimum 3
+    "--loiter-radius 70.00 m is below the wind-aware minimum 77.04 m" plan ${_plan_query} --wind-max 8 --loiter-radius 70)
+  stp_cli_test(plan_wind_at_the_airspeed_is_a_bad_input 3 "wind bound 12.00 m/s must be below the airspeed 12.00 m/s"
+    plan ${_plan_query} --airspeed 12 --wind-max 12)
+  stp_cli_test(plan_bank_of_90_degrees_is_a_bad_input 3 "bank limit .* must lie in [(]0, pi/2[)]"
+    plan ${_plan_query} --max-bank-deg 90)
+  stp_cli_test(plan_nan_wind_is_a_usage_error 2 "--wind-max expects a finite number, got 'nan'"
+    plan ${_plan_query} --wind-max nan)
+  stp_cli_test(plan_negative_tracking_margin_is_a_bad_input 3 "--tracking-margin must be >= 0 m, got -1"
+    plan ${_plan_query} --tracking-margin -1)
+  stp_cli_test(plan_tracking_margin_wider_than_the_loiter_band_is_refused 3
+    "does not fit in the band.*in the band shrunk by the tracking margin of 40.00 m" plan ${_plan_query} --tracking-margin 40)
+  add_test(NAME cli.plan_without_wind_options_reports_as_before
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp> "-DARGS=plan;${_plan_query};--json" -DEXPECT_EXIT=0
+            "-DEXPECT_OUTPUT=radius.: 66.67" "-DREJECT_OUTPUT=wind|tracking|turn_radius"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStp.cmake)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
   # An output path that cannot be written is refused before the DEM is even read (so before any

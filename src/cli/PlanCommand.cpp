@@ -1,6 +1,7 @@
 // stp plan: the request from the command line, the planning run and what it measured, the files
 // it writes, and the report.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -27,6 +28,7 @@
 #include "stp/io/MissionExport.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/MissionWaypoints.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 
 namespace stp::cli {
 namespace {
@@ -83,6 +85,9 @@ struct PlanRequest {
   SurfaceParameters surfaces;
   DubinsAirplaneLimits limits;  ///< turnRadius: the loiter radius unless --turn-radius
   PlannerOptions options;
+  /// With --airspeed, --max-bank-deg or --wind-max: the limits derived for them, which `limits`
+  /// and `surfaces.loiterRadius` then follow (see planRequest).
+  std::optional<WindAwareLimits> windAware;
   PlanBudget budget;
   OutputRequest output;
   bool progress = false;
@@ -96,6 +101,12 @@ struct PlanArgs {
   std::optional<CentreArg> start;
   std::optional<CentreArg> goal;
   std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
+  std::optional<double> airspeed;    ///< [m/s]
+  std::optional<double> maxBank;     ///< [rad]
+  std::optional<double> windMax;     ///< [m/s]
+  // Whether these were given: the wind-aware limits decide them otherwise.
+  const CLI::Option* loiterRadiusOption = nullptr;
+  const CLI::Option* cruiseSpeedOption = nullptr;
 };
 
 std::vector<std::pair<std::string, PlannerKind>> plannerChoices() {
@@ -123,10 +134,23 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
   addChoice(app, "planner", r.options.planner, "NAME", "one of " + planners, plannerChoices());
   addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
   addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
-  addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
+  a.loiterRadiusOption =
+      addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
   addNumber(app, "turn-radius", a.turnRadius, "M", "minimum turn radius (default: the loiter radius)");
   addDegrees(app, "climb-deg", r.limits.maxClimbAngle, "steepest climb");
   addDegrees(app, "descent-deg", r.limits.maxDescentAngle, "steepest descent");
+  // Any of the three asks for wind-aware limits; the others then take the aircraft defaults.
+  const AircraftParameters aircraft;
+  addNumber(app, "airspeed", a.airspeed, "M/S",
+            "wind-aware limits: airspeed (default " + formatNumber(aircraft.airspeed) +
+                "); derives the turn radius, loiter radius and ground climb/descent angles (from "
+                "--climb-deg/--descent-deg as air-relative angles) flyable in any wind up to --wind-max");
+  addDegrees(app, "max-bank-deg", a.maxBank,
+             "wind-aware limits: bank limit (default " + formatNumber(aircraft.maxBank * 180.0 / kPi) + ")");
+  addNumber(app, "wind-max", a.windMax, "M/S",
+            "wind-aware limits: steady wind bound from any direction (default 0)");
+  addNumber(app, "tracking-margin", r.options.trackingMargin, "M",
+            "plan in the band shrunk by M above D- and below D+; audit against the whole band");
   addText(app, "out", r.output.dir, "DIR",
           "write path.csv path.geojson path.kml mission.plan mission.waypoints map.png profile.png "
           "summary.json into DIR (created)");
@@ -140,9 +164,52 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
              {"ellipsoid", HeightReference::kEllipsoid}});
   addText(app, "dem-vertical-crs", r.output.demVerticalCrs, "DEF",
           "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
-  addNumber(app, "cruise-speed", r.output.cruiseSpeed, "M/S", "cruise speed written into mission.plan");
+  a.cruiseSpeedOption = addNumber(app, "cruise-speed", r.output.cruiseSpeed, "M/S",
+                                  "cruise speed written into mission.plan (--airspeed when given)");
   addFlag(app, "progress", r.progress, "show progress on stderr even when it is not a terminal");
   addFlag(app, "json", r.json, "print a machine-readable JSON summary");
+}
+
+/// The wind-aware limits of --airspeed, --max-bank-deg and --wind-max (with the aircraft's
+/// air-relative --climb-deg / --descent-deg) into the request: the derived turn radius, climb and
+/// descent angles and loiter radius. An explicit --turn-radius or --loiter-radius below the derived
+/// one is refused (InvalidArgumentError); a larger one is used as given. Without --loiter-radius the
+/// loiter radius is the larger of the derived one and the turn radius; without --cruise-speed the
+/// mission's cruise speed is the airspeed.
+void applyWindAwareLimits(const PlanArgs& a, PlanRequest& r) {
+  WindEnvelope envelope;
+  envelope.aircraft.airspeed = a.airspeed.value_or(envelope.aircraft.airspeed);
+  envelope.aircraft.maxBank = a.maxBank.value_or(envelope.aircraft.maxBank);
+  envelope.aircraft.maxClimbAngle = r.limits.maxClimbAngle;
+  envelope.aircraft.maxDescentAngle = r.limits.maxDescentAngle;
+  envelope.maxWindSpeed = a.windMax.value_or(0.0);
+  const WindAwareLimits derived = deriveWindAwareLimits(envelope);
+  auto atLeast = [&derived](double value, double minimum, const char* flag) {
+    if (!(value >= minimum)) {
+      std::ostringstream message;
+      message << std::fixed << std::setprecision(2) << flag << " " << value
+              << " m is below the wind-aware minimum " << minimum << " m for an airspeed of "
+              << derived.envelope.aircraft.airspeed << " m/s, a bank limit of "
+              << derived.envelope.aircraft.maxBank * 180.0 / kPi << " deg and wind up to "
+              << derived.envelope.maxWindSpeed << " m/s";
+      throw InvalidArgumentError(message.str());
+    }
+  };
+  r.limits.turnRadius = derived.limits.turnRadius;
+  if (a.turnRadius) {
+    atLeast(*a.turnRadius, derived.limits.turnRadius, "--turn-radius");
+    r.limits.turnRadius = *a.turnRadius;
+  }
+  r.limits.maxClimbAngle = derived.limits.maxClimbAngle;
+  r.limits.maxDescentAngle = derived.limits.maxDescentAngle;
+  if (a.loiterRadiusOption->count() > 0) {
+    atLeast(r.surfaces.loiterRadius, derived.loiterRadius, "--loiter-radius");
+  } else {
+    r.surfaces.loiterRadius = std::max(derived.loiterRadius, r.limits.turnRadius);
+  }
+  if (a.cruiseSpeedOption->count() == 0) r.output.cruiseSpeed = derived.envelope.aircraft.airspeed;
+  r.options.windEnvelope = envelope;
+  r.windAware = derived;
 }
 
 /// The request from a parsed command line; UsageError when it is incomplete or out of range.
@@ -152,6 +219,11 @@ PlanRequest planRequest(const PlanArgs& a) {
   r.start = *a.start;
   r.goal = *a.goal;
   r.limits.turnRadius = a.turnRadius.value_or(r.surfaces.loiterRadius);
+  if (!(r.options.trackingMargin >= 0.0)) {
+    throw InvalidArgumentError("--tracking-margin must be >= 0 m, got " +
+                               formatNumber(r.options.trackingMargin));
+  }
+  if (a.airspeed || a.maxBank || a.windMax) applyWindAwareLimits(a, r);
   if (!(r.output.step > 0.0)) throw UsageError("--step must be positive");
   if (!(r.output.waypointTolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
   if (!(r.output.cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
@@ -284,6 +356,23 @@ std::string summaryJson(const PlanRequest& request, const PlanRun& run,
     json["min_margin_to_min_surface_m"] = result.audit.minLowerMargin;
     json["min_margin_to_max_surface_m"] = result.audit.minUpperMargin;
   }
+  if (request.options.trackingMargin > 0.0) json["tracking_margin_m"] = request.options.trackingMargin;
+  if (request.windAware) {
+    const WindAwareLimits& w = *request.windAware;
+    const AircraftParameters& aircraft = w.envelope.aircraft;
+    json["wind_aware_limits"] = {{"airspeed_mps", aircraft.airspeed},
+                                 {"max_bank_deg", aircraft.maxBank * 180.0 / kPi},
+                                 {"air_climb_deg", aircraft.maxClimbAngle * 180.0 / kPi},
+                                 {"air_descent_deg", aircraft.maxDescentAngle * 180.0 / kPi},
+                                 {"max_wind_mps", w.envelope.maxWindSpeed},
+                                 {"max_ground_speed_mps", w.maxGroundSpeed()},
+                                 {"turn_radius_m", w.limits.turnRadius},
+                                 {"max_climb_deg", w.limits.maxClimbAngle * 180.0 / kPi},
+                                 {"max_descent_deg", w.limits.maxDescentAngle * 180.0 / kPi},
+                                 {"loiter_radius_m", w.loiterRadius}};
+    json["turn_radius_m"] = request.limits.turnRadius;
+    json["loiter_radius_m"] = request.surfaces.loiterRadius;
+  }
   if (run.clearance) {
     json["min_height_above_terrain_m"] = run.clearance->min;
     json["max_height_above_terrain_m"] = run.clearance->max;
@@ -325,6 +414,26 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
   out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "
       << result.goal.altitude << " m, " << toString(result.goal.direction) << "\n";
   out << "status:       " << toString(result.status) << " (" << result.diagnostics.message << ")\n";
+  if (request.windAware) {
+    const WindAwareLimits& w = *request.windAware;
+    const AircraftParameters& aircraft = w.envelope.aircraft;
+    out << std::setprecision(2) << "limits:       turn radius " << request.limits.turnRadius << " m, climb "
+        << request.limits.maxClimbAngle * 180.0 / kPi << " deg, descent "
+        << request.limits.maxDescentAngle * 180.0 / kPi << " deg, loiter radius "
+        << request.surfaces.loiterRadius << " m\n";
+    out << "wind-aware:   airspeed " << aircraft.airspeed
+        << " m/s, bank <= " << aircraft.maxBank * 180.0 / kPi << " deg, air climb "
+        << aircraft.maxClimbAngle * 180.0 / kPi << " deg, air descent "
+        << aircraft.maxDescentAngle * 180.0 / kPi << " deg\n";
+    out << "              wind <= " << w.envelope.maxWindSpeed
+        << " m/s from any direction (ground speed <= " << w.maxGroundSpeed() << " m/s): minimum radius "
+        << w.limits.turnRadius << " m\n"
+        << std::setprecision(1);
+  }
+  if (request.options.trackingMargin > 0.0) {
+    out << "tracking:     planned in the band shrunk by " << request.options.trackingMargin
+        << " m; the margins below are to the unshrunk band\n";
+  }
   if (result.solved()) {
     out << "length:       " << result.length << " m\n";
     out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)
