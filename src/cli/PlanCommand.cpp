@@ -480,6 +480,8 @@ PlannedPathRecord pathRecord(const PlanRequest& request, const PlanRun& run) {
   record.limits = run.mission->limits;
   record.band = request.surfaces;
   record.dem = PlannedDem::of(request.dem, run.dem.geometry(), run.transform->demCrsName());
+  record.trackingMargin = request.options.trackingMargin;
+  record.windEnvelope = request.options.windEnvelope;
   return record;
 }
 

@@ -36,7 +36,12 @@ struct SimulateArgs {
   std::string plan;                ///< a folder of `stp plan --out`, or a path.json file
   std::optional<std::string> dem;  ///< default: the DEM the path file names
   std::optional<std::string> out;  ///< default: the folder of the path file
-  AircraftParameters aircraft;
+  /// The aircraft: the one path.json's wind envelope names, else AircraftParameters' defaults;
+  /// each given option replaces its part.
+  std::optional<double> airspeed;
+  std::optional<double> maxBank;
+  std::optional<double> maxClimbAngle;
+  std::optional<double> maxDescentAngle;
   double windSpeed = 0.0;  ///< [m/s]
   double windFrom = 0.0;   ///< compass bearing the wind comes from [rad]
   double gustSigma = 0.0;  ///< [m/s], horizontal
@@ -62,6 +67,7 @@ std::filesystem::path pathFileOf(const std::string& plan) {
 /// Everything one simulation read, flew and measured.
 struct SimulationRun {
   PlannedPathRecord record;
+  AircraftParameters aircraft;
   std::string demFile;
   std::optional<ElevationGrid> dem;
   std::unique_ptr<SafetyMap> band;  ///< the unshrunk band the path was planned in
@@ -73,6 +79,16 @@ struct SimulationRun {
 SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pathFile) {
   SimulationRun run;
   run.record = readPathFile(pathFile.string());
+  run.aircraft = run.record.windEnvelope ? run.record.windEnvelope->aircraft : AircraftParameters{};
+  run.aircraft.airspeed = args.airspeed.value_or(run.aircraft.airspeed);
+  run.aircraft.maxBank = args.maxBank.value_or(run.aircraft.maxBank);
+  run.aircraft.maxClimbAngle = args.maxClimbAngle.value_or(run.aircraft.maxClimbAngle);
+  run.aircraft.maxDescentAngle = args.maxDescentAngle.value_or(run.aircraft.maxDescentAngle);
+  run.aircraft.validate();
+  if (args.windSpeed >= run.aircraft.airspeed)
+    throw InvalidArgumentError("--wind-speed " + std::to_string(args.windSpeed) +
+                               " m/s must be below the airspeed " + std::to_string(run.aircraft.airspeed) +
+                               " m/s: the aircraft could not hold its track against it");
   run.demFile = args.dem.value_or(run.record.dem.file);
   run.dem = readElevationGrid(run.demFile);
   if (!run.record.dem.sameGrid(run.dem->geometry()))
@@ -86,7 +102,7 @@ SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pa
   FlightSimulationOptions options;
   options.step = 1.0 / args.rate;
   options.goalLoiterTurns = args.loiterTurns;
-  run.log = simulateFlight(run.record.path, run.record.goal, args.aircraft, run.wind, options);
+  run.log = simulateFlight(run.record.path, run.record.goal, run.aircraft, run.wind, options);
   run.report = auditFlightInBand(*run.band, run.log.samples);
   return run;
 }
@@ -111,8 +127,9 @@ util::Json summaryJson(const SimulateArgs& args, const SimulationRun& run, const
   json["path_file"] = pathFileOf(args.plan).string();
   json["dem"] = run.demFile;
   json["path_length_m"] = run.record.path.length();
-  json["airspeed_mps"] = args.aircraft.airspeed;
-  json["max_bank_deg"] = args.aircraft.maxBank * 180.0 / kPi;
+  json["airspeed_mps"] = run.aircraft.airspeed;
+  json["max_bank_deg"] = run.aircraft.maxBank * 180.0 / kPi;
+  json["tracking_margin_m"] = run.record.trackingMargin;
   json["wind_speed_mps"] = args.windSpeed;
   json["wind_from_deg"] = args.windFrom * 180.0 / kPi;
   json["gust_sigma_mps"] = args.gustSigma;
@@ -162,8 +179,11 @@ std::string reportText(const SimulateArgs& args, const SimulationRun& run, const
   out << std::fixed << std::setprecision(1);
   out << "path:         " << run.record.path.length() << " m, then " << args.loiterTurns
       << " turns of the goal loiter\n";
-  out << "aircraft:     " << args.aircraft.airspeed << " m/s, bank <= " << args.aircraft.maxBank * 180.0 / kPi
+  out << "aircraft:     " << run.aircraft.airspeed << " m/s, bank <= " << run.aircraft.maxBank * 180.0 / kPi
       << " deg\n";
+  if (run.record.trackingMargin > 0.0)
+    out << "planned:      with a tracking margin of " << run.record.trackingMargin
+        << " m (the band below is the whole band)\n";
   out << "wind:         " << args.windSpeed << " m/s from " << args.windFrom * 180.0 / kPi
       << " deg, gusts sigma " << args.gustSigma << " m/s, seed " << args.seed << "\n";
   out << "flight:       " << s.duration << " s at " << args.rate << " Hz"
@@ -217,11 +237,6 @@ int runSimulate(const SimulateArgs& args) {
   if (!(args.gustSigma >= 0.0)) throw UsageError("--gust-sigma must be >= 0");
   if (!(args.loiterTurns >= 0.0)) throw UsageError("--loiter-turns must be >= 0");
   if (!(args.rate >= 10.0 && args.rate <= 1000.0)) throw UsageError("--rate must lie in [10, 1000] Hz");
-  args.aircraft.validate();
-  if (args.windSpeed >= args.aircraft.airspeed)
-    throw InvalidArgumentError("--wind-speed " + std::to_string(args.windSpeed) +
-                               " m/s must be below the airspeed " + std::to_string(args.aircraft.airspeed) +
-                               " m/s: the aircraft could not hold its track against it");
   const std::filesystem::path pathFile = pathFileOf(args.plan);
   const std::string outDir =
       args.out.value_or(pathFile.parent_path().empty() ? std::string(".") : pathFile.parent_path().string());
@@ -239,11 +254,19 @@ std::function<int()> declareSimulate(CLI::App& app) {
   addText(app, "dem", a->dem, "DEM", "the DEM the path was planned on (default: the one path.json names)");
   addText(app, "out", a->out, "DIR",
           "write flight.csv flight.png flight_profile.png into DIR (default: the folder of path.json)");
-  addNumber(app, "airspeed", a->aircraft.airspeed, "M/S", "the aircraft's cruise airspeed");
-  addDegrees(app, "max-bank-deg", a->aircraft.maxBank, "the aircraft's bank limit");
-  addDegrees(app, "climb-deg", a->aircraft.maxClimbAngle, "the aircraft's steepest climb (air-relative)");
-  addDegrees(app, "descent-deg", a->aircraft.maxDescentAngle,
-             "the aircraft's steepest descent (air-relative)");
+  // The aircraft's defaults: the one the path was planned for (path.json), else the library's.
+  const AircraftParameters aircraft;
+  const std::string fallback = " (default: path.json's wind envelope, else ";
+  addNumber(app, "airspeed", a->airspeed, "M/S",
+            "the aircraft's cruise airspeed" + fallback + formatNumber(aircraft.airspeed) + ")");
+  addDegrees(app, "max-bank-deg", a->maxBank,
+             "the aircraft's bank limit" + fallback + formatNumber(aircraft.maxBank * 180.0 / kPi) + ")");
+  addDegrees(app, "climb-deg", a->maxClimbAngle,
+             "the aircraft's steepest climb, air-relative" + fallback +
+                 formatNumber(aircraft.maxClimbAngle * 180.0 / kPi) + ")");
+  addDegrees(app, "descent-deg", a->maxDescentAngle,
+             "the aircraft's steepest descent, air-relative" + fallback +
+                 formatNumber(aircraft.maxDescentAngle * 180.0 / kPi) + ")");
   addNumber(app, "wind-speed", a->windSpeed, "M/S", "steady wind speed");
   addDegrees(app, "wind-from-deg", a->windFrom, "compass direction the wind comes from (0 north, 90 east)");
   addNumber(app, "gust-sigma", a->gustSigma, "M/S",

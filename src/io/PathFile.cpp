@@ -77,6 +77,15 @@ std::optional<Problem> recordProblem(const PlannedPathRecord& r) {
     return Problem{"band", messageOf(e)};
   }
   if (!positive(r.limits.turnRadius)) return Problem{"limits.turn_radius", "must be positive"};
+  if (!(std::isfinite(r.trackingMargin) && r.trackingMargin >= 0.0))
+    return Problem{"planning.tracking_margin", "must be finite and >= 0"};
+  if (r.windEnvelope) {
+    try {
+      (void)deriveWindAwareLimits(*r.windEnvelope);
+    } catch (const Error& e) {
+      return Problem{"planning.wind_envelope", messageOf(e)};
+    }
+  }
   for (const auto& [angle, field] : {std::pair{r.limits.maxClimbAngle, "limits.max_climb_angle"},
                                      std::pair{r.limits.maxDescentAngle, "limits.max_descent_angle"}}) {
     if (!(angle > 0.0 && angle < kPi / 2.0)) return Problem{field, "must lie in (0, pi/2) rad"};
@@ -121,6 +130,23 @@ Json loiterJson(const Loiter& l, const std::string& field) {
           {"altitude", finite(l.altitude, field + ".altitude")},
           {"radius", finite(l.radius, field + ".radius")},
           {"direction", toString(l.direction)}};
+}
+
+/// How the path was planned beyond its limits: the tracking margin and the wind envelope (null
+/// for still-air limits).
+Json planningJson(const PlannedPathRecord& r) {
+  Json envelope = nullptr;
+  if (r.windEnvelope) {
+    const std::string field = "planning.wind_envelope";
+    const AircraftParameters& a = r.windEnvelope->aircraft;
+    envelope = {{"airspeed", finite(a.airspeed, field + ".airspeed")},
+                {"max_bank", finite(a.maxBank, field + ".max_bank")},
+                {"max_climb_angle", finite(a.maxClimbAngle, field + ".max_climb_angle")},
+                {"max_descent_angle", finite(a.maxDescentAngle, field + ".max_descent_angle")},
+                {"max_wind_speed", finite(r.windEnvelope->maxWindSpeed, field + ".max_wind_speed")}};
+  }
+  return {{"tracking_margin", finite(r.trackingMargin, "planning.tracking_margin")},
+          {"wind_envelope", std::move(envelope)}};
 }
 
 // --- Reading ----------------------------------------------------------------------------------
@@ -303,6 +329,7 @@ std::string pathJson(const PlannedPathRecord& record) {
              {{"turn_radius", finite(limits.turnRadius, "limits.turn_radius")},
               {"max_climb_angle", finite(limits.maxClimbAngle, "limits.max_climb_angle")},
               {"max_descent_angle", finite(limits.maxDescentAngle, "limits.max_descent_angle")}}},
+            {"planning", planningJson(record)},
             {"start_loiter", loiterJson(record.start, "start_loiter")},
             {"goal_loiter", loiterJson(record.goal, "goal_loiter")},
             {"path",
@@ -334,8 +361,9 @@ PlannedPathRecord parsePathJson(const std::string& text, const std::string& sour
   if (version != kPathFileVersion)
     reader.fail("version", std::to_string(version) + " is not supported (this reader reads version " +
                                std::to_string(kPathFileVersion) + ")");
-  reader.object(root, "",
-                {"format", "version", "dem", "band", "limits", "start_loiter", "goal_loiter", "path"});
+  reader.object(
+      root, "",
+      {"format", "version", "dem", "band", "limits", "planning", "start_loiter", "goal_loiter", "path"});
 
   PlannedPathRecord record;
   const Json& dem = reader.object(root.at("dem"), "dem",
@@ -363,6 +391,22 @@ PlannedPathRecord parsePathJson(const std::string& text, const std::string& sour
   record.limits.turnRadius = reader.number(limits, "limits", "turn_radius");
   record.limits.maxClimbAngle = reader.number(limits, "limits", "max_climb_angle");
   record.limits.maxDescentAngle = reader.number(limits, "limits", "max_descent_angle");
+
+  const Json& planning = reader.object(root.at("planning"), "planning", {"tracking_margin", "wind_envelope"});
+  record.trackingMargin = reader.number(planning, "planning", "tracking_margin");
+  if (!planning.at("wind_envelope").is_null()) {
+    const std::string field = "planning.wind_envelope";
+    const Json& w =
+        reader.object(planning.at("wind_envelope"), field,
+                      {"airspeed", "max_bank", "max_climb_angle", "max_descent_angle", "max_wind_speed"});
+    WindEnvelope envelope;
+    envelope.aircraft.airspeed = reader.number(w, field, "airspeed");
+    envelope.aircraft.maxBank = reader.number(w, field, "max_bank");
+    envelope.aircraft.maxClimbAngle = reader.number(w, field, "max_climb_angle");
+    envelope.aircraft.maxDescentAngle = reader.number(w, field, "max_descent_angle");
+    envelope.maxWindSpeed = reader.number(w, field, "max_wind_speed");
+    record.windEnvelope = envelope;
+  }
 
   record.start = reader.loiter(root.at("start_loiter"), "start_loiter");
   record.goal = reader.loiter(root.at("goal_loiter"), "goal_loiter");

@@ -70,6 +70,17 @@ void expectSameRecord(const PlannedPathRecord& a, const PlannedPathRecord& b) {
   test::expectSameBits(a.dem.originX, b.dem.originX, "origin x");
   test::expectSameBits(a.dem.originY, b.dem.originY, "origin y");
   test::expectSameBits(a.dem.cellSize, b.dem.cellSize, "cell size");
+  test::expectSameBits(a.trackingMargin, b.trackingMargin, "tracking margin");
+  ASSERT_EQ(a.windEnvelope.has_value(), b.windEnvelope.has_value());
+  if (a.windEnvelope) {
+    const AircraftParameters& x = a.windEnvelope->aircraft;
+    const AircraftParameters& y = b.windEnvelope->aircraft;
+    test::expectSameBits(x.airspeed, y.airspeed, "envelope airspeed");
+    test::expectSameBits(x.maxBank, y.maxBank, "envelope bank");
+    test::expectSameBits(x.maxClimbAngle, y.maxClimbAngle, "envelope climb angle");
+    test::expectSameBits(x.maxDescentAngle, y.maxDescentAngle, "envelope descent angle");
+    test::expectSameBits(a.windEnvelope->maxWindSpeed, b.windEnvelope->maxWindSpeed, "envelope wind");
+  }
 }
 
 /// Written, read back, and written again: the same record and the same bytes.
@@ -323,6 +334,42 @@ Refusal refusalAfter(const std::function<void(Json&)>& change) {
     EXPECT_NE(r_.message.find("'plan/path.json': "), std::string::npos) << r_.message; \
     EXPECT_NE(r_.message.find(expectedMessage), std::string::npos) << r_.message;      \
   } while (false)
+
+TEST(PathFile, TheTrackingMarginAndTheWindEnvelopeReadBackBitForBit) {
+  PlannedPathRecord record = recordOf(test::mixedPath(2601000.0, 1199000.0, 1500.0));
+  record.trackingMargin = 7.25;
+  WindEnvelope envelope;
+  envelope.aircraft.airspeed = 16.5;
+  envelope.aircraft.maxBank = 0.61;
+  envelope.aircraft.maxClimbAngle = 0.13;
+  envelope.aircraft.maxDescentAngle = 0.17;
+  envelope.maxWindSpeed = 8.0 / 3.0;
+  record.windEnvelope = envelope;
+  expectRoundTrip(record);
+  // Without an envelope the field is null, and reads back as none.
+  record.windEnvelope.reset();
+  const Json json = Json::parse(pathJson(record));
+  EXPECT_TRUE(json.at("planning").at("wind_envelope").is_null());
+  expectRoundTrip(record);
+}
+
+TEST(PathFile, AnImpossibleTrackingMarginOrWindEnvelopeIsRefused) {
+  EXPECT_REFUSED(refusalAfter([](Json& j) { j["planning"]["tracking_margin"] = -1.0; }),
+                 "planning.tracking_margin: must be finite and >= 0");
+  EXPECT_REFUSED(refusalAfter([](Json& j) { j["planning"].erase("tracking_margin"); }),
+                 "planning.tracking_margin: missing");
+  const Json envelope = {{"airspeed", 15.0},
+                         {"max_bank", 0.61},
+                         {"max_climb_angle", 0.15},
+                         {"max_descent_angle", 0.15},
+                         {"max_wind_speed", 15.0}};
+  EXPECT_REFUSED(refusalAfter([&](Json& j) { j["planning"]["wind_envelope"] = envelope; }),
+                 "planning.wind_envelope: wind bound");
+  // The writer refuses what the reader would.
+  PlannedPathRecord record = recordOf(test::mixedPath(2601000.0, 1199000.0, 1500.0));
+  record.trackingMargin = -0.5;
+  EXPECT_THROW((void)pathJson(record), InvalidArgumentError);
+}
 
 TEST(PathFile, UnchangedTextIsAccepted) {
   const Refusal r = refusalAfter([](Json&) {});

@@ -1,12 +1,14 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/grid/GridGeometry.hpp"
 #include "stp/path/FlightPath.hpp"
 #include "stp/safety/Loiter.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 /// The lossless record of a planned path (`path.json`): what a simulator or a later tool needs to
@@ -53,6 +55,13 @@ struct PlannedPathRecord {
   /// model, loiter test); `threads` is not recorded (the layers do not depend on it).
   SurfaceParameters band;
   PlannedDem dem;
+  /// M [m] >= 0: the vertical tracking margin the path was planned with
+  /// (PlannerOptions::trackingMargin); `band` is the unshrunk band.
+  double trackingMargin = 0.0;
+  /// The aircraft and wind bound the limits were derived from (PlannerOptions::windEnvelope), if
+  /// any. Of the aircraft, the airspeed, bank limit and climb and descent angles are recorded (the
+  /// time constants take their defaults when read back).
+  std::optional<WindEnvelope> windEnvelope;
 };
 
 /// The format name and version `path.json` carries; readers refuse any other.
