@@ -105,6 +105,7 @@ struct PlanArgs {
   std::optional<double> airspeed;    ///< [m/s]
   std::optional<double> maxBank;     ///< [rad]
   std::optional<double> windMax;     ///< [m/s]
+  std::optional<double> controlReserve;
   // Whether these were given: the wind-aware limits decide them otherwise.
   const CLI::Option* loiterRadiusOption = nullptr;
   const CLI::Option* cruiseSpeedOption = nullptr;
@@ -152,6 +153,9 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
              "wind-aware limits: bank limit (default " + formatNumber(aircraft.maxBank * 180.0 / kPi) + ")");
   addNumber(app, "wind-max", a.windMax, "M/S",
             "wind-aware limits: steady wind bound from any direction (default 0)");
+  addNumber(app, "control-reserve", a.controlReserve, "R",
+            "wind-aware limits: share in [0, 1) of the bank (tan) and climb rate left to guidance (default " +
+                formatNumber(WindEnvelope{}.controlReserve) + ")");
   addNumber(app, "tracking-margin", r.options.trackingMargin, "M",
             "plan in the band shrunk by M above D- and below D+; audit against the whole band");
   addText(app, "out", r.output.dir, "DIR", "write " + outputFileNames() + " into DIR (created)");
@@ -184,6 +188,7 @@ void applyWindAwareLimits(const PlanArgs& a, PlanRequest& r) {
   envelope.aircraft.maxClimbAngle = r.limits.maxClimbAngle;
   envelope.aircraft.maxDescentAngle = r.limits.maxDescentAngle;
   envelope.maxWindSpeed = a.windMax.value_or(0.0);
+  envelope.controlReserve = a.controlReserve.value_or(envelope.controlReserve);
   const WindAwareLimits derived = deriveWindAwareLimits(envelope);
   auto atLeast = [&derived](double value, double minimum, const char* flag) {
     if (!(value >= minimum)) {
@@ -224,7 +229,7 @@ PlanRequest planRequest(const PlanArgs& a) {
     throw InvalidArgumentError("--tracking-margin must be >= 0 m, got " +
                                formatNumber(r.options.trackingMargin));
   }
-  if (a.airspeed || a.maxBank || a.windMax) applyWindAwareLimits(a, r);
+  if (a.airspeed || a.maxBank || a.windMax || a.controlReserve) applyWindAwareLimits(a, r);
   if (!(r.output.step > 0.0)) throw UsageError("--step must be positive");
   if (!(r.output.waypointTolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
   if (!(r.output.cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
@@ -366,6 +371,7 @@ std::string summaryJson(const PlanRequest& request, const PlanRun& run,
                                  {"air_climb_deg", aircraft.maxClimbAngle * 180.0 / kPi},
                                  {"air_descent_deg", aircraft.maxDescentAngle * 180.0 / kPi},
                                  {"max_wind_mps", w.envelope.maxWindSpeed},
+                                 {"control_reserve", w.envelope.controlReserve},
                                  {"max_ground_speed_mps", w.maxGroundSpeed()},
                                  {"turn_radius_m", w.limits.turnRadius},
                                  {"max_climb_deg", w.limits.maxClimbAngle * 180.0 / kPi},
@@ -427,8 +433,9 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
         << aircraft.maxClimbAngle * 180.0 / kPi << " deg, air descent "
         << aircraft.maxDescentAngle * 180.0 / kPi << " deg\n";
     out << "              wind <= " << w.envelope.maxWindSpeed
-        << " m/s from any direction (ground speed <= " << w.maxGroundSpeed() << " m/s): minimum radius "
-        << w.limits.turnRadius << " m\n"
+        << " m/s from any direction (ground speed <= " << w.maxGroundSpeed() << " m/s), "
+        << 100.0 * w.envelope.controlReserve
+        << " % of the bank and climb rate kept for guidance: minimum radius " << w.limits.turnRadius << " m\n"
         << std::setprecision(1);
   }
   if (request.options.trackingMargin > 0.0) {

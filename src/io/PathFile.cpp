@@ -143,7 +143,8 @@ Json planningJson(const PlannedPathRecord& r) {
                 {"max_bank", finite(a.maxBank, field + ".max_bank")},
                 {"max_climb_angle", finite(a.maxClimbAngle, field + ".max_climb_angle")},
                 {"max_descent_angle", finite(a.maxDescentAngle, field + ".max_descent_angle")},
-                {"max_wind_speed", finite(r.windEnvelope->maxWindSpeed, field + ".max_wind_speed")}};
+                {"max_wind_speed", finite(r.windEnvelope->maxWindSpeed, field + ".max_wind_speed")},
+                {"control_reserve", finite(r.windEnvelope->controlReserve, field + ".control_reserve")}};
   }
   return {{"tracking_margin", finite(r.trackingMargin, "planning.tracking_margin")},
           {"wind_envelope", std::move(envelope)}};
@@ -396,15 +397,16 @@ PlannedPathRecord parsePathJson(const std::string& text, const std::string& sour
   record.trackingMargin = reader.number(planning, "planning", "tracking_margin");
   if (!planning.at("wind_envelope").is_null()) {
     const std::string field = "planning.wind_envelope";
-    const Json& w =
-        reader.object(planning.at("wind_envelope"), field,
-                      {"airspeed", "max_bank", "max_climb_angle", "max_descent_angle", "max_wind_speed"});
+    const Json& w = reader.object(planning.at("wind_envelope"), field,
+                                  {"airspeed", "max_bank", "max_climb_angle", "max_descent_angle",
+                                   "max_wind_speed", "control_reserve"});
     WindEnvelope envelope;
     envelope.aircraft.airspeed = reader.number(w, field, "airspeed");
     envelope.aircraft.maxBank = reader.number(w, field, "max_bank");
     envelope.aircraft.maxClimbAngle = reader.number(w, field, "max_climb_angle");
     envelope.aircraft.maxDescentAngle = reader.number(w, field, "max_descent_angle");
     envelope.maxWindSpeed = reader.number(w, field, "max_wind_speed");
+    envelope.controlReserve = reader.number(w, field, "control_reserve");
     record.windEnvelope = envelope;
   }
 

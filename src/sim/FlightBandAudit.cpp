@@ -42,6 +42,7 @@ FlightBandReport auditFlightInBand(const SafetyMap& map, const std::vector<Fligh
     }
     if (!outside) continue;
     ++report.samplesOutside;
+    if (sample.onGoalLoiter) ++report.samplesOutsideOnLoiter;
     if (!report.firstExit) report.firstExit = BandExit{sample.time, p, sample.onGoalLoiter, *outside};
   }
   return report;

@@ -11,9 +11,22 @@ namespace stp {
 
 using detail::fixedDecimals;
 
+AircraftParameters WindEnvelope::plannedAircraft() const {
+  if (!(controlReserve >= 0.0 && controlReserve < 1.0)) {
+    throw InvalidArgumentError("control reserve must lie in [0, 1), got " + fixedDecimals(controlReserve, 3));
+  }
+  aircraft.validate();
+  if (controlReserve == 0.0) return aircraft;  // exactly the aircraft, not a rounded image
+  const double keep = 1.0 - controlReserve;
+  AircraftParameters planned = aircraft;
+  planned.maxBank = std::atan(keep * std::tan(aircraft.maxBank));
+  planned.maxClimbAngle = std::asin(keep * std::sin(aircraft.maxClimbAngle));
+  planned.maxDescentAngle = std::asin(keep * std::sin(aircraft.maxDescentAngle));
+  return planned;
+}
+
 WindAwareLimits deriveWindAwareLimits(const WindEnvelope& envelope) {
-  const AircraftParameters& a = envelope.aircraft;
-  a.validate();
+  const AircraftParameters a = envelope.plannedAircraft();
   const double v = a.airspeed;
   const double w = envelope.maxWindSpeed;
   if (!std::isfinite(w) || w < 0.0) {

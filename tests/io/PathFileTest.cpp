@@ -80,6 +80,7 @@ void expectSameRecord(const PlannedPathRecord& a, const PlannedPathRecord& b) {
     test::expectSameBits(x.maxClimbAngle, y.maxClimbAngle, "envelope climb angle");
     test::expectSameBits(x.maxDescentAngle, y.maxDescentAngle, "envelope descent angle");
     test::expectSameBits(a.windEnvelope->maxWindSpeed, b.windEnvelope->maxWindSpeed, "envelope wind");
+    test::expectSameBits(a.windEnvelope->controlReserve, b.windEnvelope->controlReserve, "envelope reserve");
   }
 }
 
@@ -344,6 +345,7 @@ TEST(PathFile, TheTrackingMarginAndTheWindEnvelopeReadBackBitForBit) {
   envelope.aircraft.maxClimbAngle = 0.13;
   envelope.aircraft.maxDescentAngle = 0.17;
   envelope.maxWindSpeed = 8.0 / 3.0;
+  envelope.controlReserve = 0.15;
   record.windEnvelope = envelope;
   expectRoundTrip(record);
   // Without an envelope the field is null, and reads back as none.
@@ -358,11 +360,8 @@ TEST(PathFile, AnImpossibleTrackingMarginOrWindEnvelopeIsRefused) {
                  "planning.tracking_margin: must be finite and >= 0");
   EXPECT_REFUSED(refusalAfter([](Json& j) { j["planning"].erase("tracking_margin"); }),
                  "planning.tracking_margin: missing");
-  const Json envelope = {{"airspeed", 15.0},
-                         {"max_bank", 0.61},
-                         {"max_climb_angle", 0.15},
-                         {"max_descent_angle", 0.15},
-                         {"max_wind_speed", 15.0}};
+  const Json envelope = {{"airspeed", 15.0},          {"max_bank", 0.61},       {"max_climb_angle", 0.15},
+                         {"max_descent_angle", 0.15}, {"max_wind_speed", 15.0}, {"control_reserve", 0.0}};
   EXPECT_REFUSED(refusalAfter([&](Json& j) { j["planning"]["wind_envelope"] = envelope; }),
                  "planning.wind_envelope: wind bound");
   // The writer refuses what the reader would.

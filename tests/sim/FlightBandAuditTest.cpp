@@ -59,6 +59,9 @@ TEST(FlightBandAudit, FindsTheFirstExitAndTheDeepestExcursion) {
   const FlightBandReport report = auditFlightInBand(world.map, flight);
   EXPECT_FALSE(report.stayedInBand());
   EXPECT_EQ(report.samplesOutside, 3u);
+  EXPECT_EQ(report.samplesOutsideOnLoiter, 2u);
+  EXPECT_FALSE(report.stayedInBandOnPath());
+  EXPECT_FALSE(report.stayedInBandOnLoiter());
   ASSERT_TRUE(report.firstExit.has_value());
   EXPECT_EQ(report.firstExit->time, 1.0);
   EXPECT_EQ(report.firstExit->side, BandExit::Side::kBelow);
@@ -75,6 +78,8 @@ TEST(FlightBandAudit, TerrainTheMapDoesNotKnowIsOutside) {
                                             sampleAt(1.0, -500.0, 2000.0, 585.0)};  // off the map
   const FlightBandReport report = auditFlightInBand(world.map, flight);
   EXPECT_EQ(report.samplesOutside, 1u);
+  EXPECT_FALSE(report.stayedInBandOnPath());
+  EXPECT_TRUE(report.stayedInBandOnLoiter());
   ASSERT_TRUE(report.firstExit.has_value());
   EXPECT_EQ(report.firstExit->side, BandExit::Side::kUnknownTerrain);
   // The margins cover the samples over known terrain; none was flown on the goal loiter.

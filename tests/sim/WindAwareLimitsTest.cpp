@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kDeg = kPi / 180.0;
 
-WindEnvelope envelope(double wind, const AircraftParameters& aircraft = {}) { return {aircraft, wind}; }
+WindEnvelope envelope(double wind, const AircraftParameters& aircraft = {}) { return {aircraft, wind, 0.0}; }
 
 /// Horizontal ground speed along the unit track direction (tx, ty) of an aircraft whose horizontal
 /// air speed is vh, in the horizontal wind (wx, wy): the positive root of |u t - w| = vh.
@@ -149,6 +149,34 @@ TEST(WindAwareLimits, TheSteepestClimbNeedsAtMostTheClimbRateAndItsTurnsAtMostTh
       }
     }
     EXPECT_NEAR(worstRate, a.maxClimbRate(a.airspeed), 1e-6) << "tight in a tailwind, W = " << w;
+  }
+}
+
+TEST(WindAwareLimits, AControlReserveLeavesThatShareOfTheBankAndClimbRateUnused) {
+  WindEnvelope e = envelope(8.0);
+  e.controlReserve = 0.25;
+  const WindAwareLimits reserved = deriveWindAwareLimits(e);
+  const AircraftParameters a;
+  // R = (V + W)^2 / (g 0.75 tan(35 deg)): 4/3 of the kinematic radius.
+  EXPECT_NEAR(reserved.limits.turnRadius, 23.0 * 23.0 / (kGravity * 0.75 * std::tan(35.0 * kDeg)), 1e-9);
+  EXPECT_NEAR(reserved.limits.turnRadius / deriveWindAwareLimits(envelope(8.0)).limits.turnRadius, 4.0 / 3.0,
+              1e-12);
+  EXPECT_EQ(reserved.loiterRadius, reserved.limits.turnRadius);
+  // In the worst wind (a tailwind), the tightest circle needs tan(bank) = 0.75 tan(35 deg)
+  // from the real aircraft: a quarter of it is left.
+  const double bank = largestBankOnCircle(reserved.limits.turnRadius, a.airspeed, a.airspeed, 8.0, 0.0);
+  EXPECT_NEAR(std::tan(bank), 0.75 * std::tan(a.maxBank), 1e-4);
+  // The steepest ground gradient flown in a tailwind needs 0.75 of the climb rate.
+  const double gradient = std::tan(reserved.limits.maxClimbAngle);
+  EXPECT_NEAR(requiredClimbRate(0.0, a.airspeed, gradient, 8.0, 0.0), 0.75 * a.maxClimbRate(a.airspeed),
+              1e-9);
+  // The planned aircraft is the real one at r = 0, bit for bit.
+  const AircraftParameters same = envelope(8.0).plannedAircraft();
+  EXPECT_EQ(same.maxBank, a.maxBank);
+  EXPECT_EQ(same.maxClimbAngle, a.maxClimbAngle);
+  for (const double r : {-0.1, 1.0, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    e.controlReserve = r;
+    EXPECT_THROW((void)deriveWindAwareLimits(e), InvalidArgumentError) << "r = " << r;
   }
 }
 

@@ -25,6 +25,7 @@ struct BandExit {
 struct FlightBandReport {
   std::size_t samples = 0;         ///< samples audited
   std::size_t samplesOutside = 0;  ///< samples with z <= D-, z >= D+ or unknown terrain below
+  std::size_t samplesOutsideOnLoiter = 0;  ///< those of them while the reference was on the goal loiter
   /// min over the samples of z - D- and of D+ - z [m] (over the samples with known terrain;
   /// negative: outside). Path and goal loiter apart, by where the reference was.
   double minLowerMarginOnPath = 0.0;
@@ -37,6 +38,8 @@ struct FlightBandReport {
   std::optional<BandExit> firstExit;  ///< none: every sample strictly inside
 
   bool stayedInBand() const { return samplesOutside == 0; }
+  bool stayedInBandOnPath() const { return samplesOutside == samplesOutsideOnLoiter; }
+  bool stayedInBandOnLoiter() const { return samplesOutsideOnLoiter == 0; }
   double minLowerMargin() const;
   double minUpperMargin() const;
 };

@@ -14,6 +14,15 @@ struct WindEnvelope {
   /// flyable in; 0 <= W < V cos(gamma_a) (gamma_a: the steeper of the air-relative climb and descent
   /// angles), so the aircraft can make ground in every direction even in its steepest climb.
   double maxWindSpeed = 0.0;
+  /// r in [0, 1): the share of the aircraft's authority the limits leave to guidance, for its
+  /// corrections (the roll lag at a turn's entry, gusts, the altitude loop): the limits are
+  /// derived for an aircraft whose tan(bank limit) and climb and sink rates are (1 - r) times this
+  /// one's. 0: the kinematic limits, which the aircraft can hold only with nothing left to correct.
+  double controlReserve = 0.0;
+
+  /// The aircraft the limits are derived for: this one with (1 - r) of its tan(bank limit) and of
+  /// its climb and sink rates (sin of the angles); the same aircraft at r = 0.
+  AircraftParameters plannedAircraft() const;
 };
 
 /// Ground-frame limits that an aircraft flying at airspeed V can hold in every steady wind up to W
@@ -62,8 +71,12 @@ struct WindEnvelope {
 /// arc). The rule: the safety layers' loiter radius is the derived turn radius (a larger one is
 /// also flyable).
 ///
-/// Not covered (the simulator and the tracking margin are for these): gusts, vertical wind, the
-/// roll and climb-rate responses, airspeed error.
+/// Everything above holds for WindEnvelope::plannedAircraft(), the aircraft less its control
+/// reserve; the real aircraft then has r of its bank (in tan) and climb rate to spare on the
+/// tightest, steepest path in the strongest wind.
+///
+/// Not covered (the simulator and the tracking margin are for these): gusts beyond W, vertical
+/// wind, the roll and climb-rate responses, airspeed error.
 struct WindAwareLimits {
   WindEnvelope envelope;        ///< the inputs
   DubinsAirplaneLimits limits;  ///< ground-frame limits for the Dubins space: R [m], gamma_g [rad]
@@ -77,7 +90,7 @@ struct WindAwareLimits {
 /// out-of-domain aircraft (AircraftParameters::validate: e.g. a bank outside (0, pi/2) or a
 /// non-positive airspeed), a negative or non-finite wind bound, or a wind bound at or above the
 /// airspeed (or above V cos(gamma_a), where the aircraft could not make ground against it in its
-/// steepest climb or descent).
+/// steepest climb or descent), or a control reserve outside [0, 1).
 WindAwareLimits deriveWindAwareLimits(const WindEnvelope& envelope);
 
 }  // namespace stp
