@@ -94,6 +94,7 @@ stp_add_component(core
   src/sim/PathGuidance.cpp
   src/sim/FlightSimulation.cpp
   src/sim/FlightBandAudit.cpp
+  src/sim/MissionFlight.cpp
 )
 target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 

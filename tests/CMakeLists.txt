@@ -230,6 +230,7 @@ stp_add_test_module(sim safe_terrain_planner::core
   sim/PathGuidanceTest.cpp
   sim/FlightSimulationTest.cpp
   sim/FlightBandAuditTest.cpp
+  sim/MissionFlightTest.cpp
 )
 
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
