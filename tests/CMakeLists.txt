@@ -92,10 +92,28 @@ if(TARGET stp)
     simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --wind-speed nan)
   stp_cli_test(simulate_refuses_another_grid 3 "is not the grid .* was planned on"
     simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --dem ${CMAKE_CURRENT_BINARY_DIR}/other_grid.tif)
+  # --mission flies mission.plan's waypoints (at the tolerance it records) with the chord follower.
+  add_test(NAME cli.simulate_mission_flies_the_exported_waypoints_within_the_bound_in_the_band
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp>
+            "-DARGS=simulate;${_plan_out};--mission;--out;${CMAKE_CURRENT_BINARY_DIR}/simulate_mission"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=mission: +[0-9]+ waypoints at a waypoint tolerance of 2.00 m \\(from .*mission.plan\\).*planned path: the flown track within [0-9.]+ m.*stayed in the band all the way"
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_mission
+            "-DEXPECT_FILES=flight.csv;flight.png;flight_profile.png"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStpAndCheckFiles.cmake)
+  stp_cli_test(simulate_mission_json_says_mission_and_the_tolerance 0
+    "flown.: .mission.*waypoint_tolerance_m.: 2.0.*waypoint_tolerance_from.: .--waypoint-tolerance.*max_distance_to_planned_path_m.: [0-9]"
+    simulate ${_plan_out} --mission --waypoint-tolerance 2 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_mission_json --json)
+  stp_cli_test(simulate_waypoint_tolerance_needs_mission 2 "--waypoint-tolerance needs --mission"
+    simulate ${_plan_out} --waypoint-tolerance 2 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  stp_cli_test(simulate_mission_refuses_a_non_positive_tolerance 2 "--waypoint-tolerance must be positive"
+    simulate ${_plan_out} --mission --waypoint-tolerance 0 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
   set_tests_properties(cli.simulate_flies_the_plan_and_writes_the_flight_files
     cli.simulate_json_reports_the_errors_and_the_band cli.simulate_refuses_a_wind_at_the_airspeed
     cli.simulate_refuses_a_negative_gust_sigma cli.simulate_refuses_a_wind_that_is_not_a_number
-    cli.simulate_refuses_another_grid PROPERTIES FIXTURES_REQUIRED plan_out)
+    cli.simulate_refuses_another_grid
+    cli.simulate_mission_flies_the_exported_waypoints_within_the_bound_in_the_band
+    cli.simulate_mission_json_says_mission_and_the_tolerance cli.simulate_waypoint_tolerance_needs_mission
+    cli.simulate_mission_refuses_a_non_positive_tolerance PROPERTIES FIXTURES_REQUIRED plan_out)
   add_test(NAME cli.setup_other_grid COMMAND $<TARGET_FILE:stp> synth flat --cols 50 --rows 40
     --out ${CMAKE_CURRENT_BINARY_DIR}/other_grid.tif)
   set_tests_properties(cli.setup_other_grid PROPERTIES FIXTURES_SETUP other_grid)

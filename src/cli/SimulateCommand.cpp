@@ -1,8 +1,11 @@
-// stp simulate: flies a planned path (path.json of `stp plan --out`) in closed loop, in wind, and
-// reports whether the flown track stayed in the band.
+// stp simulate: flies a planned path (path.json of `stp plan --out`), or with --mission the
+// waypoint mission stp plan exported from it, in closed loop, in wind, and reports whether the
+// flown track stayed in the band.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -23,14 +26,19 @@
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/MissionExport.hpp"
 #include "stp/io/PathFile.hpp"
+#include "stp/safety/MissionWaypoints.hpp"
 #include "stp/sim/FlightBandAudit.hpp"
 #include "stp/sim/FlightSimulation.hpp"
+#include "stp/sim/MissionFlight.hpp"
 #include "stp/sim/WindModel.hpp"
 
 namespace stp::cli {
 namespace {
 
 constexpr const char* kPathFileName = "path.json";
+constexpr const char* kMissionFileName = "mission.plan";
+constexpr double kDefaultWaypointTolerance = 2.0;  // stp plan's --waypoint-tolerance default [m]
+constexpr int kMavCmdNavWaypoint = 16;
 
 struct SimulateArgs {
   std::string plan;                ///< a folder of `stp plan --out`, or a path.json file
@@ -44,6 +52,10 @@ struct SimulateArgs {
   double loiterTurns = 3.0;
   double rate = 50.0;  ///< [Hz]
   bool json = false;
+  bool mission = false;  ///< fly the exported waypoint mission instead of the path
+  /// The mission's waypoint tolerance [m]; none: the one mission.plan beside path.json records,
+  /// else stp plan's default.
+  std::optional<double> waypointTolerance;
 };
 
 /// The path file of `plan`: the file itself, or path.json in the folder.
@@ -59,6 +71,49 @@ std::filesystem::path pathFileOf(const std::string& plan) {
   return plan;
 }
 
+/// What mission.plan beside a path file says about its waypoints.
+struct ExportedMission {
+  std::string file;
+  double tolerance = 0.0;     ///< [m], its "stp" block's waypoint_tolerance_m
+  std::size_t waypoints = 0;  ///< its NAV_WAYPOINT items
+};
+
+/// mission.plan in the folder of `pathFile`, if there is one. Throws UnsupportedFormatError when
+/// it is not a plan stp wrote (no waypoint tolerance recorded).
+std::optional<ExportedMission> exportedMission(const std::filesystem::path& pathFile) {
+  const std::filesystem::path file = pathFile.parent_path() / kMissionFileName;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  ExportedMission mission;
+  mission.file = file.string();
+  try {
+    const util::Json plan = util::Json::parse(text.str());
+    mission.tolerance = plan.at("stp").at("waypoint_tolerance_m").get<double>();
+    for (const util::Json& item : plan.at("mission").at("items"))
+      if (item.at("command").get<int>() == kMavCmdNavWaypoint) ++mission.waypoints;
+  } catch (const util::Json::exception& e) {
+    throw UnsupportedFormatError("'" + mission.file + "' is not a mission stp plan wrote (" + e.what() +
+                                 "); give the waypoint tolerance with --waypoint-tolerance");
+  }
+  if (!(std::isfinite(mission.tolerance) && mission.tolerance > 0.0))
+    throw UnsupportedFormatError("'" + mission.file + "' records the waypoint tolerance " +
+                                 std::to_string(mission.tolerance) + " m; give it with --waypoint-tolerance");
+  return mission;
+}
+
+/// The mission flown with --mission: the waypoints stp plan exported, and how they were made.
+struct MissionRun {
+  double tolerance = 0.0;  ///< [m]
+  std::string toleranceSource;
+  MissionWaypoints waypoints;
+  std::vector<LegSwitch> switches;
+  double maxDistanceToPath = 0.0;  ///< horizontal, flown track to the planned path, before the loiter [m]
+  double errorBound = 0.0;         ///< tolerance + the largest waypointFollowerErrorBound [m]
+};
+
 /// Everything one simulation read, flew and measured.
 struct SimulationRun {
   PlannedPathRecord record;
@@ -68,7 +123,50 @@ struct SimulationRun {
   WindParameters wind;
   FlightLog log;
   FlightBandReport report;
+  std::optional<MissionRun> mission;
 };
+
+/// Flies the mission of `run.record` as `stp plan` exported it: bandSafeWaypoints(path, band,
+/// tolerance), the waypoints mission.plan and mission.waypoints hold, then the goal loiter.
+void flyMission(const SimulateArgs& args, const std::filesystem::path& pathFile, SimulationRun& run) {
+  MissionRun m;
+  std::optional<ExportedMission> exported;
+  if (args.waypointTolerance) {
+    m.tolerance = *args.waypointTolerance;
+    m.toleranceSource = "--waypoint-tolerance";
+  } else if ((exported = exportedMission(pathFile))) {
+    m.tolerance = exported->tolerance;
+    m.toleranceSource = exported->file;
+  } else {
+    m.tolerance = kDefaultWaypointTolerance;
+    m.toleranceSource = "stp plan's default";
+  }
+  m.waypoints = bandSafeWaypoints(run.record.path, *run.band, m.tolerance);
+  if (exported && exported->waypoints != m.waypoints.waypoints.size())
+    throw InvalidArgumentError("'" + exported->file + "' holds " + std::to_string(exported->waypoints) +
+                               " waypoints, but the band-safe waypoints of " + pathFile.string() + " at " +
+                               std::to_string(m.tolerance) + " m are " +
+                               std::to_string(m.waypoints.waypoints.size()) +
+                               ": the folder's files are not of one plan");
+  const WaypointMission mission = WaypointMission::fromSamples(m.waypoints.waypoints, run.record.goal);
+  MissionFlightOptions options;
+  options.step = 1.0 / args.rate;
+  options.goalLoiterTurns = args.loiterTurns;
+  MissionFlightLog flown = simulateMission(mission, args.aircraft, run.wind, options);
+  const std::vector<double> distance =
+      horizontalDistanceToPath(run.record.path, run.record.goal, flown.flight.samples);
+  for (std::size_t k = 0; k < distance.size(); ++k)
+    if (!flown.flight.samples[k].onGoalLoiter)
+      m.maxDistanceToPath = std::max(m.maxDistanceToPath, distance[k]);
+  double largest = 0.0;
+  for (const LegSwitch& s : flown.switches)
+    largest =
+        std::max(largest, waypointFollowerErrorBound(s.courseChange, args.aircraft.airspeed, args.aircraft));
+  m.errorBound = m.tolerance + largest;
+  m.switches = std::move(flown.switches);
+  run.log = std::move(flown.flight);
+  run.mission = std::move(m);
+}
 
 SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pathFile) {
   SimulationRun run;
@@ -83,10 +181,14 @@ SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pa
   run.band = std::make_unique<SafetyMap>(*run.dem, run.record.band);
   run.wind = steadyWindWithGusts(windComingFrom(args.windSpeed, headingFromYaw(args.windFrom)),
                                  args.gustSigma, args.seed);
-  FlightSimulationOptions options;
-  options.step = 1.0 / args.rate;
-  options.goalLoiterTurns = args.loiterTurns;
-  run.log = simulateFlight(run.record.path, run.record.goal, args.aircraft, run.wind, options);
+  if (args.mission) {
+    flyMission(args, pathFile, run);
+  } else {
+    FlightSimulationOptions options;
+    options.step = 1.0 / args.rate;
+    options.goalLoiterTurns = args.loiterTurns;
+    run.log = simulateFlight(run.record.path, run.record.goal, args.aircraft, run.wind, options);
+  }
   run.report = auditFlightInBand(*run.band, run.log.samples);
   return run;
 }
@@ -111,6 +213,16 @@ util::Json summaryJson(const SimulateArgs& args, const SimulationRun& run, const
   json["path_file"] = pathFileOf(args.plan).string();
   json["dem"] = run.demFile;
   json["path_length_m"] = run.record.path.length();
+  json["flown"] = run.mission ? "mission" : "path";
+  if (run.mission) {
+    const MissionRun& m = *run.mission;
+    json["waypoint_tolerance_m"] = m.tolerance;
+    json["waypoint_tolerance_from"] = m.toleranceSource;
+    json["mission_waypoints"] = m.waypoints.waypoints.size();
+    json["leg_switches"] = m.switches.size();
+    json["max_distance_to_planned_path_m"] = m.maxDistanceToPath;
+    json["still_air_error_bound_m"] = m.errorBound;
+  }
   json["airspeed_mps"] = args.aircraft.airspeed;
   json["max_bank_deg"] = args.aircraft.maxBank * 180.0 / kPi;
   json["wind_speed_mps"] = args.windSpeed;
@@ -162,6 +274,13 @@ std::string reportText(const SimulateArgs& args, const SimulationRun& run, const
   out << std::fixed << std::setprecision(1);
   out << "path:         " << run.record.path.length() << " m, then " << args.loiterTurns
       << " turns of the goal loiter\n";
+  if (run.mission) {
+    const MissionRun& m = *run.mission;
+    out << std::setprecision(2) << "mission:      " << m.waypoints.waypoints.size()
+        << " waypoints at a waypoint tolerance of " << m.tolerance << " m (from " << m.toleranceSource
+        << "), then the goal loiter; flown by a chord follower with turn anticipation\n";
+    out << std::setprecision(1);
+  }
   out << "aircraft:     " << args.aircraft.airspeed << " m/s, bank <= " << args.aircraft.maxBank * 180.0 / kPi
       << " deg\n";
   out << "wind:         " << args.windSpeed << " m/s from " << args.windFrom * 180.0 / kPi
@@ -170,7 +289,12 @@ std::string reportText(const SimulateArgs& args, const SimulationRun& run, const
       << (s.completed ? "" : " (NOT completed)") << "\n";
   out << std::setprecision(2) << "tracking:     cross-track <= " << s.maxCrossTrackOnPath
       << " m, vertical <= " << s.maxVerticalOnPath << " m on the path; " << s.maxCrossTrackOnLoiter << " m, "
-      << s.maxVerticalOnLoiter << " m on the goal loiter\n";
+      << s.maxVerticalOnLoiter << " m on the goal loiter"
+      << (run.mission ? " (against the chords flown)" : "") << "\n";
+  if (run.mission)
+    out << "planned path: the flown track within " << run.mission->maxDistanceToPath
+        << " m of it horizontally (the follower's still-air bound: tolerance + turn error = "
+        << run.mission->errorBound << " m)\n";
   out << "band:         >= " << r.minLowerMargin() << " m above D-, >= " << r.minUpperMargin()
       << " m below D+ (" << r.samples << " samples)\n";
   if (r.firstExit) {
@@ -217,6 +341,9 @@ int runSimulate(const SimulateArgs& args) {
   if (!(args.gustSigma >= 0.0)) throw UsageError("--gust-sigma must be >= 0");
   if (!(args.loiterTurns >= 0.0)) throw UsageError("--loiter-turns must be >= 0");
   if (!(args.rate >= 10.0 && args.rate <= 1000.0)) throw UsageError("--rate must lie in [10, 1000] Hz");
+  if (args.waypointTolerance && !args.mission) throw UsageError("--waypoint-tolerance needs --mission");
+  if (args.waypointTolerance && !(*args.waypointTolerance > 0.0))
+    throw UsageError("--waypoint-tolerance must be positive");
   args.aircraft.validate();
   if (args.windSpeed >= args.aircraft.airspeed)
     throw InvalidArgumentError("--wind-speed " + std::to_string(args.windSpeed) +
@@ -252,6 +379,12 @@ std::function<int()> declareSimulate(CLI::App& app) {
   addNumber(app, "loiter-turns", a->loiterTurns, "N", "turns flown on the goal loiter after the path");
   addNumber(app, "rate", a->rate, "HZ", "simulation rate");
   addFlag(app, "json", a->json, "print a machine-readable JSON summary");
+  addFlag(app, "mission", a->mission,
+          "fly the exported waypoint mission (mission.plan's chords, by a waypoint follower with turn "
+          "anticipation, then the goal loiter) instead of the path");
+  addNumber(app, "waypoint-tolerance", a->waypointTolerance, "M",
+            "with --mission: the tolerance the mission's waypoints were made with (default: the one "
+            "mission.plan beside path.json records, else stp plan's default 2)");
   return [&app, a] {
     requirePositional(app, "PLAN", "expected a plan folder or a path.json file");
     return runSimulate(*a);
@@ -261,10 +394,13 @@ std::function<int()> declareSimulate(CLI::App& app) {
 }  // namespace
 
 Command simulateCommand() {
-  return {"simulate",
-          "fly a planned path in closed loop, in wind, and check the flown track against the band",
-          "stp simulate PLAN [--wind-speed M/S --wind-from-deg DEG --gust-sigma M/S] [--out DIR] [options]",
-          &declareSimulate};
+  return {
+      "simulate",
+      "fly a planned path, or its exported waypoint mission, in closed loop, in wind, and check the flown "
+      "track against the band",
+      "stp simulate PLAN [--mission] [--wind-speed M/S --wind-from-deg DEG --gust-sigma M/S] [--out DIR] "
+      "[options]",
+      &declareSimulate};
 }
 
 }  // namespace stp::cli

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,9 +16,14 @@
 #include <vector>
 
 #include "stp/io/GeoTiff.hpp"
+#include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/PathFile.hpp"
 #include "stp/planner/SafePlanner.hpp"
+#include "stp/safety/MissionWaypoints.hpp"
+#include "stp/sim/FlightBandAudit.hpp"
+#include "stp/sim/MissionFlight.hpp"
 #include "support/ExactPaths.hpp"
+#include "support/Figures.hpp"
 #include "support/TestData.hpp"
 
 namespace stp {
@@ -120,6 +126,57 @@ TEST(PlanOutput, TheSamePlanWritesTheSamePathJsonBytes) {
   const std::string a = readText(dir / "a" / "path.json");
   EXPECT_GT(a.size(), 1000u);
   EXPECT_EQ(a, readText(dir / "b" / "path.json"));
+}
+
+TEST(PlanOutput, TheExportedMissionFlownInStillAirStaysWithinItsToleranceAndTheFollowersBoundInTheBand) {
+  const std::filesystem::path dir = test::scratchDir("plan_output_mission") / "out";
+  ASSERT_EQ(runPlan(dir), 0) << readText(dir.string() + ".log");
+  const PlannedPathRecord record = readPathFile((dir / "path.json").string());
+  const ElevationGrid dem = readElevationGrid(kDemo);
+  const SafetyMap band(dem, record.band);
+
+  // The waypoints stp simulate --mission flies are the ones mission.plan holds: stp plan's default
+  // tolerance (recorded in the file), the same count, the same positions (to QGC's 1e-9 deg and
+  // millimetre rounding: 1e-9 deg is 0.1 mm).
+  constexpr double kTolerance = 2.0;
+  const MissionWaypoints waypoints = bandSafeWaypoints(record.path, band, kTolerance);
+  const auto plan = nlohmann::json::parse(readText(dir / "mission.plan"));
+  EXPECT_EQ(plan.at("stp").at("waypoint_tolerance_m").get<double>(), kTolerance);
+  const auto& items = plan.at("mission").at("items");
+  ASSERT_EQ(items.size(), waypoints.waypoints.size() + 1);  // + the goal loiter
+  const GeodeticTransform transform(dem.geometry(), HeightReference::kDem);
+  for (std::size_t i = 0; i < waypoints.waypoints.size(); ++i) {
+    const PathSample& w = waypoints.waypoints[i];
+    const GeodeticPoint p = transform.toWgs84(w.x, w.y, w.z);
+    const auto& params = items[i].at("params");
+    EXPECT_EQ(items[i].at("command").get<int>(), 16) << i;
+    EXPECT_NEAR(params[4].get<double>(), p.latitude, 2e-9) << i;
+    EXPECT_NEAR(params[5].get<double>(), p.longitude, 2e-9) << i;
+    EXPECT_NEAR(params[6].get<double>(), w.z, 1e-3) << i;
+  }
+  EXPECT_EQ(items.back().at("command").get<int>(), 17);
+
+  const WaypointMission mission = WaypointMission::fromSamples(waypoints.waypoints, record.goal);
+  MissionFlightOptions options;
+  options.goalLoiterTurns = 3.0;
+  const AircraftParameters aircraft;
+  const MissionFlightLog log = simulateMission(mission, aircraft, WindParameters{}, options);
+  ASSERT_TRUE(log.flight.summary.completed);
+  ASSERT_EQ(log.switches.size(), mission.waypoints.size() - 1);
+  EXPECT_TRUE(log.flight.samples.back().onGoalLoiter);
+  double largestE = 0.0;
+  for (const LegSwitch& s : log.switches)
+    largestE = std::max(largestE, waypointFollowerErrorBound(s.courseChange, aircraft.airspeed, aircraft));
+  const std::vector<double> distance = horizontalDistanceToPath(record.path, record.goal, log.flight.samples);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < distance.size(); ++k)
+    if (!log.flight.samples[k].onGoalLoiter) largest = std::max(largest, distance[k]);
+  EXPECT_LE(largest, kTolerance + largestE);
+  const FlightBandReport report = auditFlightInBand(band, log.flight.samples);
+  EXPECT_TRUE(report.stayedInBand());
+  test::recordFigure("demo_mission_max_distance_to_path_m", largest);
+  test::recordFigure("demo_mission_bound_m", kTolerance + largestE);
+  test::recordFigure("demo_mission_min_margin_m", std::min(report.minLowerMargin(), report.minUpperMargin()));
 }
 
 }  // namespace
