@@ -107,6 +107,27 @@ if(TARGET stp)
     simulate ${_plan_out} --waypoint-tolerance 2 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
   stp_cli_test(simulate_mission_refuses_a_non_positive_tolerance 2 "--waypoint-tolerance must be positive"
     simulate ${_plan_out} --mission --waypoint-tolerance 0 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  # A folder whose mission.plan is not the one of its path.json, and one whose mission.plan stp
+  # did not write: --mission refuses both rather than fly other waypoints than the file holds.
+  set(_other_mission ${CMAKE_CURRENT_BINARY_DIR}/mission_of_another_plan)
+  set(_foreign_mission ${CMAKE_CURRENT_BINARY_DIR}/mission_of_another_tool)
+  file(WRITE ${_other_mission}/mission.plan
+       "{\"mission\": {\"items\": [{\"command\": 16}, {\"command\": 17}]}, \"stp\": {\"waypoint_tolerance_m\": 2}}\n")
+  file(WRITE ${_foreign_mission}/mission.plan "{\"fileType\": \"Plan\", \"mission\": {\"items\": []}}\n")
+  add_test(NAME cli.setup_mission_of_another_plan
+    COMMAND ${CMAKE_COMMAND} -E copy ${_plan_out}/path.json ${_other_mission})
+  add_test(NAME cli.setup_mission_of_another_tool
+    COMMAND ${CMAKE_COMMAND} -E copy ${_plan_out}/path.json ${_foreign_mission})
+  set_tests_properties(cli.setup_mission_of_another_plan cli.setup_mission_of_another_tool PROPERTIES
+    FIXTURES_REQUIRED plan_out FIXTURES_SETUP missions_beside)
+  stp_cli_test(simulate_mission_refuses_a_mission_plan_of_another_plan 3
+    "holds 1 waypoints, but the band-safe waypoints of .* are [0-9]+: the folder's files are not of one plan"
+    simulate ${_other_mission} --mission --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  stp_cli_test(simulate_mission_refuses_a_mission_plan_stp_did_not_write 3
+    "is not a mission stp plan wrote .*give the waypoint tolerance with --waypoint-tolerance"
+    simulate ${_foreign_mission} --mission --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  set_tests_properties(cli.simulate_mission_refuses_a_mission_plan_of_another_plan
+    cli.simulate_mission_refuses_a_mission_plan_stp_did_not_write PROPERTIES FIXTURES_REQUIRED missions_beside)
   set_tests_properties(cli.simulate_flies_the_plan_and_writes_the_flight_files
     cli.simulate_json_reports_the_errors_and_the_band cli.simulate_refuses_a_wind_at_the_airspeed
     cli.simulate_refuses_a_negative_gust_sigma cli.simulate_refuses_a_wind_that_is_not_a_number
