@@ -116,7 +116,8 @@ double turnAnticipationDistance(double courseChange, double turnRadius);
 /// follower's corner cut if it turned at R_turn from the switch point. Its roll response (the
 /// bank lags its command by about tau_phi) starts the turn about v_g tau_phi later, which moves
 /// the arc that far along the incoming leg: the cut is smaller, by at most v_g tau_phi sin(dchi / 2)
-/// (SimulateMission tests: within it for course changes of 5 to 120 deg at the defaults).
+/// (MissionFlightTest: within it for course changes of 10 to 120 deg at the defaults; beyond,
+/// the roll-out at the end of the turn adds to the shortfall).
 /// Same arguments and errors as turnAnticipationDistance.
 double turnCornerCut(double courseChange, double turnRadius);
 
@@ -128,24 +129,26 @@ double turnCornerCut(double courseChange, double turnRadius);
 /// aircraft heads off the new leg at v_g sin(dchi), which NPFG's linearised response (period P,
 /// damping zeta: PathGuidanceOptions) turns into an overshoot of at most that rate / (2 pi / P)
 /// times c(zeta) = exp(-zeta atan(sqrt(1 - zeta^2) / zeta) / sqrt(1 - zeta^2)) (0.42 at 0.8),
-/// and the roll lag adds the rate times tau_phi. A flown mission stays within its waypoint
-/// tolerance plus the largest E of its waypoints of the path the waypoints were taken from
-/// (inside: the chord's distance to the path plus the cut; outside: the crossing), as
-/// SimulateMission tests measure. Throws InvalidArgumentError for invalid parameters or a course
-/// change or ground speed outside its domain.
+/// and the roll lag adds the rate times tau_phi: an estimate by superposing the two linear
+/// effects, not a proof. In still air a flown mission stays within its waypoint tolerance plus
+/// the largest E of its waypoints of the path the waypoints were taken from (inside: the chord's
+/// distance to the path plus the cut; outside: the crossing), as MissionFlightTest measures on
+/// Dubins airplane paths at tolerances of 0.5 to 5 m; gusts and wind errors come on top. Throws
+/// InvalidArgumentError for invalid parameters or a course change or ground speed outside its domain.
 double waypointFollowerErrorBound(double courseChange, double groundSpeed, const AircraftParameters& aircraft,
                                   const PathGuidanceOptions& guidance = {});
 
 /// Flies `mission` as an autopilot's waypoint follower does: the chord from waypoint i to i + 1 by
 /// PathGuidance's NPFG law on the chord's line (curvature 0, no feed-forward: the turns at the
 /// waypoints come from the leg switch and the feedback), its altitude linear along the chord
-/// between the two waypoints' altitudes (as PX4 and ArduPlane interpolate along a leg; held at
-/// waypoint i's before the chord's start, where an anticipated switch puts the aircraft), through
-/// PathGuidance's vertical loop; legs switched by `options.switching`; after the last waypoint the
-/// goal loiter (its PathTracker reference from the point of the circle nearest the aircraft at
-/// the switch, as simulateFlight flies it) for options.goalLoiterTurns. Same aircraft, wind and
-/// integration as simulateFlight (FixedWingModel, RK4, the wind held over each step, guidance
-/// knowing only the steady wind); deterministic.
+/// between the two waypoints' altitudes (as PX4 and ArduPlane interpolate along a leg), its line
+/// continued before the chord's start, where an anticipated switch puts the aircraft (so chords
+/// of one slope, a helix's, give one continuous altitude profile), held at its end, through
+/// PathGuidance's vertical loop (the chord's slope as its feed-forward, no preview); legs switched by
+/// `options.switching`; after the last waypoint the goal loiter (its PathTracker reference from the point of
+/// the circle nearest the aircraft at the switch, as simulateFlight flies it) for options.goalLoiterTurns.
+/// Same aircraft, wind and integration as simulateFlight (FixedWingModel, RK4, the wind held over each step,
+/// guidance knowing only the steady wind); deterministic.
 ///
 /// Throws InvalidArgumentError for an invalid mission (WaypointMission::validate), invalid
 /// aircraft or wind parameters, options outside their domains (as simulateFlight's; acceptance
@@ -155,9 +158,9 @@ MissionFlightLog simulateMission(const WaypointMission& mission, const AircraftP
                                  const WindParameters& wind, const MissionFlightOptions& options = {});
 
 /// Per sample of `samples` (in time order), the horizontal distance [m] of the flown position to
-/// the planned `path` and then its `goal` loiter: |crossTrackError| of a PathTracker that follows
-/// the samples (the closest point within its progress window, PathTrackerOptions `tracker`),
-/// with the goal loiter's altitude error ignored. Throws what PathTracker throws.
+/// the planned `path` and then its `goal` loiter: the horizontal distance to the reference point
+/// of a PathTracker that follows the samples (the closest point within its progress window,
+/// PathTrackerOptions `tracker`). Throws what PathTracker throws.
 std::vector<double> horizontalDistanceToPath(const FlightPath& path, const Loiter& goal,
                                              const std::vector<FlightSample>& samples,
                                              const PathTrackerOptions& tracker = {});
