@@ -213,6 +213,8 @@ MissionFlightLog simulateMission(const WaypointMission& mission, const AircraftP
   const double chordsLength = chords.back().start + chords.back().length3d;
   PathTrackerOptions loiterOptions = options.loiterTracker;
   loiterOptions.airspeed = aircraft.airspeed;
+  // Refuse a loiter the tracker cannot fly before the flight rather than at its end.
+  (void)PathTracker(FlightPath(goal.stateAt(0.0)), goal, loiterOptions);
 
   AircraftState state =
       options.initialState ? *options.initialState : trimmedStart(chords[0], guidance, steady);

@@ -320,6 +320,9 @@ TEST(WaypointFollower, RefusesBadMissionsAndOptions) {
   WaypointMission badLoiter = m;
   badLoiter.goal.radius = 0.0;
   refuses(badLoiter, "radius");
+  WaypointMission tightLoiter = m;
+  tightLoiter.goal.radius = 20.0;  // the tracker's 110 m window holds more than pi * 20 m
+  EXPECT_THROW((void)simulateMission(tightLoiter, aircraft, still), InvalidArgumentError);
   MissionFlightOptions o;
   o.switching.acceptanceRadius = -1.0;
   refuses(m, "acceptance radius", o);

@@ -153,7 +153,8 @@ double waypointFollowerErrorBound(double courseChange, double groundSpeed, const
 /// Throws InvalidArgumentError for an invalid mission (WaypointMission::validate), invalid
 /// aircraft or wind parameters, options outside their domains (as simulateFlight's; acceptance
 /// radius negative or not finite, maxAnticipationShare outside [0, 1]), a steady wind at or above
-/// the airspeed, or an initial state FixedWingModel refuses.
+/// the airspeed, a goal loiter PathTracker refuses with options.loiterTracker (its windows must be
+/// shorter than pi times the radius), or an initial state FixedWingModel refuses.
 MissionFlightLog simulateMission(const WaypointMission& mission, const AircraftParameters& aircraft,
                                  const WindParameters& wind, const MissionFlightOptions& options = {});
 
