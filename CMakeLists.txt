@@ -95,6 +95,7 @@ stp_add_component(core
   src/sim/FlightSimulation.cpp
   src/sim/FlightBandAudit.cpp
   src/sim/WindAwareLimits.cpp
+  src/sim/MissionFlight.cpp
 )
 target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 
