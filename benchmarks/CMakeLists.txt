@@ -11,6 +11,8 @@ stp_add_benchmark(grid)
 stp_add_benchmark(surfaces)
 stp_add_benchmark(planner)
 stp_add_benchmark(io)
+# Flyability in wind: planned paths flown in closed loop on the shared DEMs.
+stp_add_benchmark(flight)
 if(TARGET stp)
   # surfaces_command times the tool itself, as a process.
   target_compile_definitions(io_benchmark PRIVATE STP_BENCH_CLI="$<TARGET_FILE:stp>")
