@@ -170,6 +170,26 @@ if(STP_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
+# The Python bindings (python/, a user of the library): on by default at top level when pybind11,
+# Python's headers and numpy are found, and off under sanitizers (an uninstrumented interpreter
+# cannot load an instrumented module).
+set(_stp_python_default OFF)
+if(_stp_top_level AND NOT STP_SANITIZE AND NOT STP_BUILD_FUZZERS)
+  find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy" RESULT_VARIABLE _stp_numpy_missing
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(NOT _stp_numpy_missing)
+      set(_stp_python_default ON)
+    endif()
+  endif()
+endif()
+option(STP_BUILD_PYTHON "Build the Python bindings (python/)" ${_stp_python_default})
+if(STP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # Package export: headers, one export set per component (so that a consumer of core needs neither
 # GDAL nor OMPL), the config with its components, the version file and the OMPL wrapper.
 install(DIRECTORY include/stp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -1,6 +1,6 @@
 # The components' dependencies run one way: core <- io, core <- ompl <- planner <- cli. This script
-# reads every #include of the headers and sources under ROOT (include/stp/<module>/ and
-# src/<module>/) and fails, naming the file and the line, when a module includes one it may not:
+# reads every #include of the headers and sources under ROOT (include/stp/<module>/,
+# src/<module>/ and the Python bindings' python/src/) and fails, naming the file and the line, when a module includes one it may not:
 # a module above it, a peer (io and ompl), a private folder of another module through "../", or
 # GDAL / PROJ / OMPL from a module that must compile without them.
 #   cmake -DROOT=<source dir> -P CheckLayering.cmake
@@ -24,6 +24,9 @@ set(allowed_io ${_core_base} ${_core})
 set(allowed_ompl ${_core_base} ${_core})
 set(allowed_planner ${_core_base} ${_core} ompl)
 set(allowed_cli ${_core_base} ${_core} io ompl planner)
+# The tools layer: the Python bindings (python/src/) use the library as an application does, through
+# the public headers of the core, io and the planner facade (no OMPL, no private helpers).
+set(allowed_python stp ${_core} io planner)
 set(allowed_detail stp)
 set(allowed_stp detail)
 # Third-party headers a module may not see: the core compiles with the standard library alone.
@@ -36,9 +39,11 @@ set(forbidden_io "${_ompl}")
 set(forbidden_ompl "${_gdal}")
 set(forbidden_planner "${_gdal}")
 set(forbidden_cli "")
+set(forbidden_python "${_gdal}|${_ompl}")
 
 set(violations "")
-file(GLOB_RECURSE files RELATIVE "${ROOT}" "${ROOT}/include/stp/*.hpp" "${ROOT}/src/*.hpp" "${ROOT}/src/*.cpp")
+file(GLOB_RECURSE files RELATIVE "${ROOT}" "${ROOT}/include/stp/*.hpp" "${ROOT}/src/*.hpp" "${ROOT}/src/*.cpp"
+     "${ROOT}/python/src/*.hpp" "${ROOT}/python/src/*.cpp")
 foreach(file IN LISTS files)
   # The module is the first folder below include/stp/ or src/; files directly in include/stp/ are
   # the root module, except the umbrella header, which includes everything by design.
@@ -46,7 +51,9 @@ foreach(file IN LISTS files)
     continue()
   endif()
   string(REGEX REPLACE "^(include/stp|src)/" "" rest "${file}")
-  if(rest MATCHES "/")
+  if(file MATCHES "^python/")
+    set(module python)
+  elseif(rest MATCHES "/")
     string(REGEX REPLACE "/.*" "" module "${rest}")
   else()
     set(module stp)

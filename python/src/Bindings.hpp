@@ -1,0 +1,36 @@
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/operators.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstddef>
+
+#include "stp/grid/Grid.hpp"
+
+/// The pieces of the extension module safe_terrain_planner._core, one function per library module.
+/// The bindings use the installed library's public headers only: they are a user of the library.
+namespace stp::python {
+
+namespace py = pybind11;
+
+void bindErrors(py::module_& m);
+void bindGrid(py::module_& m);
+void bindSurfaces(py::module_& m);
+void bindDubins(py::module_& m);
+void bindPlanner(py::module_& m);
+
+/// A read-only numpy view (rows x cols, row-major, row 0 north) of a grid's values without a copy.
+/// `owner` is the Python object that owns the grid: the array keeps it alive.
+template <typename T>
+py::array readOnlyView(const Grid<T>& grid, py::handle owner) {
+  const auto rows = static_cast<py::ssize_t>(grid.rows());
+  const auto cols = static_cast<py::ssize_t>(grid.cols());
+  const auto itemSize = static_cast<py::ssize_t>(sizeof(T));
+  py::array_t<T> view({rows, cols}, {cols * itemSize, itemSize}, grid.data(), owner);
+  view.attr("flags").attr("writeable") = false;
+  return std::move(view);
+}
+
+}  // namespace stp::python

@@ -1,0 +1,15 @@
+#include "Bindings.hpp"
+#include "stp/version.hpp"
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() =
+      "safe_terrain_planner's compiled core: the C++ library's classes and functions. Import the package\n"
+      "safe_terrain_planner rather than this module. Frame: x east, y north, z up [m] in the DEM's CRS and\n"
+      "vertical datum; headings [rad] from +x (east) counter-clockwise.";
+  stp::python::bindErrors(m);
+  stp::python::bindGrid(m);
+  stp::python::bindSurfaces(m);
+  stp::python::bindDubins(m);
+  stp::python::bindPlanner(m);
+  m.attr("__version__") = STP_VERSION_STRING;
+}

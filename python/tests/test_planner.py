@@ -1,0 +1,242 @@
+"""SafePlanner and PlanResult: the path equals the one `stp plan` writes, the any-time callback,
+cancellation from another thread, the GIL released while planning, and flat memory."""
+
+import json
+import math
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import safe_terrain_planner as stp
+from conftest import DEMO_GOAL, DEMO_START
+
+KINDS = {
+    "left_arc": stp.DubinsSegmentKind.LEFT_ARC,
+    "right_arc": stp.DubinsSegmentKind.RIGHT_ARC,
+    "straight": stp.DubinsSegmentKind.STRAIGHT,
+    "helix": stp.DubinsSegmentKind.HELIX,
+}
+
+
+@pytest.fixture(scope="module")
+def demo_band(demo_dem_path):
+    return stp.SafetyMap(stp.read_elevation_grid(demo_dem_path))
+
+
+def close(a, b, rel=1e-12):
+    return abs(a - b) <= rel * max(1.0, abs(a), abs(b))
+
+
+def segment_state(segment, s):
+    """DubinsSegment's state at s, written out from its definition (paper Eq. 2)."""
+    start = segment["start"]
+    g, k = segment["flight_path_angle"], segment["curvature"]
+    h = s * math.cos(g)
+    z = start["z"] + s * math.sin(g)
+    if k == 0.0:
+        return start["x"] + h * math.cos(start["heading"]), start["y"] + h * math.sin(start["heading"]), z
+    heading = start["heading"] + k * h
+    r = 1.0 / k
+    return (start["x"] + r * (math.sin(heading) - math.sin(start["heading"])),
+            start["y"] - r * (math.cos(heading) - math.cos(start["heading"])), z)
+
+
+def test_the_path_is_the_one_stp_plan_writes(demo_dem_path, demo_band, stp_cli, out_dir):
+    seed, iterations = 3, 300
+    folder = out_dir / "plan"
+    stp_cli("plan", demo_dem_path, "--start", "%r,%r,ccw" % DEMO_START, "--goal", "%r,%r" % DEMO_GOAL,
+            "--seed", seed, "--iterations", iterations, "--budget", 60, "--out", folder)
+    written = json.loads((folder / "path.json").read_text())
+
+    planner = stp.SafePlanner(demo_band, stp.DubinsAirplaneLimits(), stp.PlannerOptions(seed=seed))
+    start = planner.make_loiter(*DEMO_START, stp.LoiterDirection.CCW)
+    goal = planner.make_loiter(*DEMO_GOAL)
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=iterations))
+    assert result.status == stp.PlanStatus.SOLVED and result.solved
+    assert result.audit.passed and result.audit.violations == []
+
+    path = result.path
+    assert close(path.length, written["path"]["length"]) and close(result.length, path.length)
+    segments = written["path"]["segments"]
+    assert path.segment_count == len(segments) > 0
+    for mine, theirs in zip(path.segments, segments):
+        assert mine.kind == KINDS[theirs["kind"]]
+        for field in ("x", "y", "z", "heading"):
+            assert close(getattr(mine.start, field), theirs["start"][field]), field
+        assert close(mine.length, theirs["length"])
+        assert close(mine.curvature, theirs["curvature"])
+        assert close(mine.flight_path_angle, theirs["flight_path_angle"])
+    for key, loiter in (("start_loiter", start), ("goal_loiter", result.goal)):
+        assert close(written[key]["centre_x"], loiter.centre_x) and close(written[key]["altitude"], loiter.altitude)
+        assert written[key]["direction"] == ("cw" if loiter.direction == stp.LoiterDirection.CW else "ccw")
+
+    # Dense samples of the exact path against the written segments.
+    s = np.linspace(0.0, path.length, 997)
+    states = path.states_at(s)
+    for i in range(len(s)):
+        index = path.segment_index_at(s[i])
+        x, y, z = segment_state(segments[index], s[i] - path.segment_start(index))
+        assert close(states.x[i], x) and close(states.y[i], y) and close(states.z[i], z)
+        assert states.curvature[i] == segments[index]["curvature"]
+        assert states.flight_path_angle[i] == segments[index]["flight_path_angle"]
+    samples = path.sample(10.0)
+    assert samples.s[0] == 0.0 and samples.s[-1] == path.length
+    assert np.all(np.diff(samples.s) > 0.0) and np.all(np.diff(samples.s) <= 10.0 + 1e-9)
+    assert samples.segment.dtype == np.int64 and samples.segment[-1] == path.segment_count - 1
+    first = path.start_state
+    assert (samples.x[0], samples.y[0], samples.z[0], samples.heading[0]) == tuple(first)
+
+    # The rest of the result.
+    assert result.planner == "rrtstar" and result.iterations is not None
+    assert isinstance(result.start, stp.Loiter) and result.start.centre_x == start.centre_x
+    assert result.goal.centre_x == goal.centre_x
+    assert 0.0 < result.time_to_first_solution <= result.planning_time
+    assert result.improvements >= 1
+    assert result.audit.min_lower_margin > 0.0 and result.audit.min_upper_margin > 0.0
+    assert isinstance(result.diagnostics.message, str)
+    assert result.diagnostics.horizontal_distance == pytest.approx(math.dist(DEMO_START, DEMO_GOAL), abs=1e-6)
+
+
+def small_problem():
+    """A valley 2 km long on which the planner finds its first path at once."""
+    dem = stp.make_terrain(stp.GridGeometry(0.0, 2000.0, 10.0, 60, 200), stp.VValley(side_slope=math.radians(10)))
+    band = stp.SafetyMap(dem)
+    planner = stp.SafePlanner(band)
+    start = stp.nearest_valid_loiter(band, 300.0, 1700.0, stp.LoiterDirection.CW)
+    goal = stp.nearest_valid_loiter(band, 300.0, 300.0)
+    return planner, start, goal
+
+
+def test_the_callback_sees_every_improvement(demo_band):
+    planner = stp.SafePlanner(demo_band, options=stp.PlannerOptions(seed=2))
+    start = planner.make_loiter(*DEMO_START)
+    goal = planner.make_loiter(*DEMO_GOAL)
+    seen = []
+
+    def on_improved(path, length):
+        assert isinstance(path, stp.FlightPath) and path.length == length
+        seen.append(length)
+
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=400),
+                          on_improved_solution=on_improved)
+    assert result.solved
+    assert len(seen) == result.improvements >= 1
+    assert all(b < a for a, b in zip(seen, seen[1:]))
+    assert seen[-1] == result.length
+
+
+def test_an_exception_in_the_callback_stops_planning_and_is_raised(demo_band):
+    planner = stp.SafePlanner(demo_band)
+    start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
+
+    class Enough(Exception):
+        pass
+
+    def on_improved(path, length):
+        raise Enough(length)
+
+    began = time.monotonic()
+    with pytest.raises(Enough):
+        planner.plan(start, goal, stp.PlanBudget(seconds=30.0), on_improved_solution=on_improved)
+    assert time.monotonic() - began < 10.0  # cancelled, not run to the 30 s budget
+
+
+def test_cancellation_from_another_python_thread(demo_band):
+    planner = stp.SafePlanner(demo_band)
+    start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
+    token = stp.CancellationToken()
+    timer = threading.Timer(0.3, token.cancel)
+    timer.start()
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0), cancellation=token)
+    timer.join()
+    assert token.cancelled
+    assert result.status in (stp.PlanStatus.SOLVED, stp.PlanStatus.CANCELLED)
+    assert 0.3 <= result.planning_time < 5.0
+    # A token cancelled before the query stops it at once.
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0), cancellation=token)
+    assert result.status == stp.PlanStatus.CANCELLED and result.planning_time < 1.0 and not result.solved
+
+
+def test_a_python_thread_runs_while_plan_runs(demo_band):
+    planner = stp.SafePlanner(demo_band)
+    start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
+    counts = {"during": 0}
+    planning = threading.Event()
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            if planning.is_set():
+                counts["during"] += 1
+
+    worker = threading.Thread(target=count)
+    worker.start()
+    planning.set()
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=0.5))  # RRT* refines until the budget ends
+    planning.clear()
+    done.set()
+    worker.join()
+    assert result.solved and result.planning_time >= 0.45
+    # With the GIL held for the 0.5 s the counter could not move; released, it counts freely.
+    assert counts["during"] > 10000, counts
+
+
+def test_replanning_from_a_state_on_the_path():
+    planner, start, goal = small_problem()
+    first = planner.plan(start, goal, stp.PlanBudget(seconds=5.0, max_iterations=50))
+    assert first.solved
+    state = first.path.state_at(first.path.length / 3.0)
+    again = planner.plan(state, first.goal, stp.PlanBudget(seconds=5.0, max_iterations=50))
+    assert again.solved and isinstance(again.start, stp.DubinsState) and again.start == state
+    assert again.path.start_state.x == pytest.approx(state.x, abs=1e-6)
+
+
+def test_planner_options_and_refusals():
+    planner, start, goal = small_problem()
+    assert stp.SafePlanner.available_planners() == ["rrtstar", "rrtstar-unseeded", "rrtconnect", "rrt"]
+    for name in stp.SafePlanner.available_planners():
+        options = stp.PlannerOptions(planner=name, seed=4)
+        assert options.planner == name
+        other = stp.SafePlanner(stp.SafetyMap(stp.make_terrain(
+            stp.GridGeometry(0.0, 2000.0, 10.0, 60, 200), stp.VValley(side_slope=math.radians(10)))),
+            options=options)
+        result = other.plan(start, goal, stp.PlanBudget(seconds=10.0, max_iterations=200))
+        assert result.solved and result.planner == name, name
+    with pytest.raises(stp.InvalidArgumentError, match="unknown planner 'bit'"):
+        stp.PlannerOptions(planner="bit")
+    with pytest.raises(stp.InvalidArgumentError):
+        planner.plan(start, goal, stp.PlanBudget(seconds=0.0))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.SafePlanner(planner_map(planner), stp.DubinsAirplaneLimits(turn_radius=100.0))
+    # An unsafe goal is a status, not an exception.
+    unsafe = stp.Loiter(goal.centre_x, goal.centre_y, goal.altitude + 500.0, goal.radius)
+    result = planner.plan(start, unsafe, stp.PlanBudget(seconds=1.0))
+    assert result.status == stp.PlanStatus.INVALID_GOAL and result.iterations is None
+    assert result.diagnostics.message
+
+
+def planner_map(planner):
+    return stp.SafetyMap(stp.make_terrain(stp.GridGeometry(0.0, 2000.0, 10.0, 60, 200),
+                                          stp.VValley(side_slope=math.radians(10))))
+
+
+def resident_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4096
+
+
+def test_planning_a_thousand_times_leaves_resident_memory_flat():
+    planner, start, goal = small_problem()
+    budget = stp.PlanBudget(seconds=5.0, max_iterations=20)
+    for _ in range(50):  # allocator pools and caches settle first
+        assert planner.plan(start, goal, budget).solved
+    before = resident_bytes()
+    for _ in range(1000):
+        result = planner.plan(start, goal, budget)
+        assert result.solved
+        result.path.sample(50.0)
+    growth = resident_bytes() - before
+    # The bound: 4 MiB over 1000 plans (4 KiB a plan) tells a leak of any path or result apart.
+    assert growth < 4 * 1024 * 1024, growth
