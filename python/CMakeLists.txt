@@ -32,11 +32,12 @@ if(STP_BUILD_TESTS)
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
     "PYTHONDONTWRITEBYTECODE=1"
     "STP_PYTHON_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/test_out"
-    "STP_DEMO_DEM=${PROJECT_SOURCE_DIR}/data/demo_alpine.tif")
+    "STP_DEMO_DEM=${PROJECT_SOURCE_DIR}/data/demo_alpine.tif"
+    "STP_CMAKE_BUILD_DIR=${PROJECT_BINARY_DIR}")
   if(TARGET stp)
     list(APPEND _stp_pytest_env "STP_CLI=$<TARGET_FILE:stp>")
   endif()
-  foreach(_test grid surfaces errors planner)
+  foreach(_test grid surfaces errors planner install)
     add_test(NAME python.${_test}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py")
