@@ -27,17 +27,21 @@ foreach(_file IN LISTS _stp_python_files)
 endforeach()
 
 if(STP_BUILD_TESTS)
+  # The C++ side the Dubins tests compare with (core only).
+  add_executable(stp_python_dubins_reference tests/DubinsReference.cpp)
+  target_link_libraries(stp_python_dubins_reference PRIVATE stp_core stp_warnings)
   # pytest from Debian (python3-pytest); one ctest per file so that ctest -j runs them side by side.
   set(_stp_pytest_env
     "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}"
     "PYTHONDONTWRITEBYTECODE=1"
     "STP_PYTHON_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/test_out"
     "STP_DEMO_DEM=${PROJECT_SOURCE_DIR}/data/demo_alpine.tif"
-    "STP_CMAKE_BUILD_DIR=${PROJECT_BINARY_DIR}")
+    "STP_CMAKE_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    "STP_DUBINS_REFERENCE=$<TARGET_FILE:stp_python_dubins_reference>")
   if(TARGET stp)
     list(APPEND _stp_pytest_env "STP_CLI=$<TARGET_FILE:stp>")
   endif()
-  foreach(_test grid surfaces errors planner install)
+  foreach(_test grid surfaces errors dubins planner install)
     add_test(NAME python.${_test}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py")

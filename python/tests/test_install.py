@@ -31,6 +31,7 @@ def test_pip_install_into_a_fresh_venv_offline(tmp_path):
     build = os.environ.get("STP_CMAKE_BUILD_DIR")
     if not build:
         pytest.skip("STP_CMAKE_BUILD_DIR is not set (the ctest sets it to its build folder)")
+    checkout_before = sorted(p.name for p in SOURCE.iterdir())
     venv = pathlib.Path(build) / "python" / "venv"
     shutil.rmtree(venv, ignore_errors=True)
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)], check=True)
@@ -45,5 +46,5 @@ def test_pip_install_into_a_fresh_venv_offline(tmp_path):
     assert done.returncode == 0, done.stdout + done.stderr
     version = re.search(r"project\(safe_terrain_planner VERSION ([0-9.]+)", (SOURCE.parent / "CMakeLists.txt").read_text())
     assert done.stdout.strip() == version.group(1)
-    # Nothing of the build is left in the checkout.
-    assert not (SOURCE / "build").exists() and not list(SOURCE.glob("*.egg-info"))
+    # Built from the build folder, pip leaves nothing behind in the checkout.
+    assert sorted(p.name for p in SOURCE.iterdir()) == checkout_before

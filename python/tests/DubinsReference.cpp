@@ -1,0 +1,30 @@
+// The C++ side of the Dubins airplane tests of the Python bindings (test_dubins.py): reads the
+// limits "R climb descent" and then one pair of states "x y z heading x y z heading" per line from
+// standard input, and writes for each pair the distance, the solved path's length, altitude case,
+// helix turns and segment count, and its exact state, curvature and flight-path angle at 11 evenly
+// spaced arc lengths, every number with the 17 digits that read back as the same double.
+#include <cstdio>
+#include <iostream>
+
+#include "stp/dubins/DubinsAirplane.hpp"
+
+int main() {
+  stp::DubinsAirplaneLimits limits;
+  if (!(std::cin >> limits.turnRadius >> limits.maxClimbAngle >> limits.maxDescentAngle)) return 2;
+  const stp::DubinsAirplane airplane(limits);
+  stp::DubinsState a;
+  stp::DubinsState b;
+  while (std::cin >> a.x >> a.y >> a.z >> a.heading >> b.x >> b.y >> b.z >> b.heading) {
+    const stp::DubinsAirplaneSolution solution = airplane.solve(a, b);
+    const stp::DubinsPath& path = solution.path;
+    std::printf("%.17g %.17g %d %d %zu\n", airplane.distance(a, b), path.length(),
+                static_cast<int>(solution.altitudeCase), solution.helixTurns, path.segmentCount());
+    for (int i = 0; i <= 10; ++i) {
+      const double s = path.length() * i / 10.0;
+      const stp::DubinsState p = path.stateAt(s);
+      std::printf("%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", s, p.x, p.y, p.z, p.heading,
+                  path.curvatureAt(s), path.flightPathAngleAt(s));
+    }
+  }
+  return 0;
+}
