@@ -14,6 +14,9 @@ pybind11_add_module(stp_python MODULE NO_EXTRAS
   src/Surfaces.cpp
   src/Dubins.cpp
   src/Planner.cpp
+  src/Io.cpp
+  src/Tracking.cpp
+  src/Sim.cpp
 )
 set_target_properties(stp_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY "${STP_PYTHON_PACKAGE_DIR}"
                                             CXX_EXTENSIONS OFF)
@@ -41,7 +44,7 @@ if(STP_BUILD_TESTS)
   if(TARGET stp)
     list(APPEND _stp_pytest_env "STP_CLI=$<TARGET_FILE:stp>")
   endif()
-  foreach(_test grid surfaces errors dubins planner install)
+  foreach(_test grid surfaces errors dubins planner exports flight install)
     add_test(NAME python.${_test}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py")

@@ -20,6 +20,9 @@ void bindGrid(py::module_& m);
 void bindSurfaces(py::module_& m);
 void bindDubins(py::module_& m);
 void bindPlanner(py::module_& m);
+void bindIo(py::module_& m);
+void bindTracking(py::module_& m);
+void bindSim(py::module_& m);
 
 /// A read-only numpy view (rows x cols, row-major, row 0 north) of a grid's values without a copy.
 /// `owner` is the Python object that owns the grid: the array keeps it alive.

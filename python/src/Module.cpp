@@ -11,5 +11,8 @@ PYBIND11_MODULE(_core, m) {
   stp::python::bindSurfaces(m);
   stp::python::bindDubins(m);
   stp::python::bindPlanner(m);
+  stp::python::bindIo(m);
+  stp::python::bindTracking(m);
+  stp::python::bindSim(m);
   m.attr("__version__") = STP_VERSION_STRING;
 }

@@ -36,9 +36,38 @@ def stp_cli():
     if not cli:
         pytest.skip("STP_CLI is not set (the ctest sets it to the stp tool of the same build)")
 
-    def run(*args):
+    def run(*args, exit_codes=(0,)):
         done = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
-        assert done.returncode == 0, done.stdout + done.stderr
-        return done.stdout
+        assert done.returncode in exit_codes, done.stdout + done.stderr
+        return done.returncode, done.stdout
 
-    return run
+    def run_ok(*args, exit_codes=(0,)):
+        return run(*args, exit_codes=exit_codes)[1]
+
+    run_ok.with_status = run
+
+    return run_ok
+
+
+PLAN_SEED = 3
+PLAN_ITERATIONS = 300
+
+
+@pytest.fixture(scope="session")
+def cli_plan_dir(demo_dem_path, stp_cli, out_dir):
+    """`stp plan --out` on the demo DEM with a fixed seed and iteration budget: repeatable bit for bit."""
+    folder = out_dir / "plan"
+    stp_cli("plan", demo_dem_path, "--start", "%r,%r,ccw" % DEMO_START, "--goal", "%r,%r" % DEMO_GOAL,
+            "--seed", PLAN_SEED, "--iterations", PLAN_ITERATIONS, "--budget", 60, "--out", folder)
+    return folder
+
+
+def plan_like_the_cli(band):
+    """The query of cli_plan_dir through the bindings: (planner, start loiter, result)."""
+    import safe_terrain_planner as stp
+
+    planner = stp.SafePlanner(band, stp.DubinsAirplaneLimits(), stp.PlannerOptions(seed=PLAN_SEED))
+    start = planner.make_loiter(*DEMO_START, stp.LoiterDirection.CCW)
+    goal = planner.make_loiter(*DEMO_GOAL)
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=PLAN_ITERATIONS))
+    return planner, start, result

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import safe_terrain_planner as stp
-from conftest import DEMO_GOAL, DEMO_START
+from conftest import DEMO_GOAL, DEMO_START, plan_like_the_cli
 
 KINDS = {
     "left_arc": stp.DubinsSegmentKind.LEFT_ARC,
@@ -43,17 +43,10 @@ def segment_state(segment, s):
             start["y"] - r * (math.cos(heading) - math.cos(start["heading"])), z)
 
 
-def test_the_path_is_the_one_stp_plan_writes(demo_dem_path, demo_band, stp_cli, out_dir):
-    seed, iterations = 3, 300
-    folder = out_dir / "plan"
-    stp_cli("plan", demo_dem_path, "--start", "%r,%r,ccw" % DEMO_START, "--goal", "%r,%r" % DEMO_GOAL,
-            "--seed", seed, "--iterations", iterations, "--budget", 60, "--out", folder)
-    written = json.loads((folder / "path.json").read_text())
-
-    planner = stp.SafePlanner(demo_band, stp.DubinsAirplaneLimits(), stp.PlannerOptions(seed=seed))
-    start = planner.make_loiter(*DEMO_START, stp.LoiterDirection.CCW)
+def test_the_path_is_the_one_stp_plan_writes(demo_band, cli_plan_dir):
+    written = json.loads((cli_plan_dir / "path.json").read_text())
+    planner, start, result = plan_like_the_cli(demo_band)
     goal = planner.make_loiter(*DEMO_GOAL)
-    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=iterations))
     assert result.status == stp.PlanStatus.SOLVED and result.solved
     assert result.audit.passed and result.audit.violations == []
 

@@ -1,0 +1,99 @@
+"""The exports (CSV, GeoJSON, KML, QGroundControl plan, MAVLink list, path.json) byte for byte
+against the files `stp plan --out` writes for the same plan, and path.json read back."""
+
+import os
+
+import numpy as np
+import pytest
+
+import safe_terrain_planner as stp
+from conftest import plan_like_the_cli
+
+
+@pytest.fixture(scope="module")
+def plan(demo_dem_path):
+    dem = stp.read_elevation_grid(demo_dem_path)
+    band = stp.SafetyMap(dem)
+    planner, start, result = plan_like_the_cli(band)
+    assert result.solved
+    return dem, band, start, result
+
+
+def mission_like_the_cli(demo_dem_path, plan):
+    dem, band, start, result = plan
+    mission = stp.MissionDescription()
+    mission.path = result.path
+    mission.start = start
+    mission.goal = result.goal
+    mission.limits = stp.DubinsAirplaneLimits()
+    mission.min_clearance, mission.max_clearance = 50.0, 120.0
+    mission.home_height = dem.height(start.centre_x, start.centre_y)
+    mission.cruise_speed = 15.0
+    mission.source = os.path.basename(demo_dem_path)
+    waypoints = stp.band_safe_waypoints(result.path, band, 2.0)
+    assert waypoints.max_deviation <= 2.0 and waypoints.min_lower_margin > 0.0 and waypoints.min_upper_margin > 0.0
+    mission.waypoints = waypoints.waypoints
+    mission.waypoint_tolerance = 2.0
+    return mission
+
+
+def test_every_export_is_the_file_stp_plan_writes(demo_dem_path, plan, cli_plan_dir):
+    dem, band, start, result = plan
+    mission = mission_like_the_cli(demo_dem_path, plan)
+    transform = stp.GeodeticTransform(dem.geometry, stp.HeightReference.DEM)
+    assert "LV95" in transform.dem_crs_name and "DEM heights" in transform.height_label
+    lon, lat, h = transform.to_wgs84(start.centre_x, start.centre_y, 2000.0)
+    assert 7.0 < lon < 8.0 and 46.0 < lat < 47.5 and h == 2000.0
+    files = {
+        "path.csv": stp.path_csv(result.path, 10.0),
+        "path.geojson": stp.path_geojson(mission, transform, 10.0),
+        "path.kml": stp.path_kml(mission, transform, 10.0),
+        "mission.plan": stp.qgc_plan(mission, transform),
+        "mission.waypoints": stp.mavlink_waypoint_list(mission, transform),
+    }
+    for name, text in files.items():
+        assert text == (cli_plan_dir / name).read_text(), name
+
+    record = stp.PlannedPathRecord()
+    record.path, record.start, record.goal = result.path, start, result.goal
+    record.limits, record.band = stp.DubinsAirplaneLimits(), stp.SurfaceParameters()
+    record.dem = stp.PlannedDem.of(demo_dem_path, dem.geometry, transform.dem_crs_name)
+    assert stp.path_json(record) == (cli_plan_dir / "path.json").read_text()
+
+
+def test_path_json_reads_back_bit_for_bit(cli_plan_dir, out_dir, plan):
+    dem, band, start, result = plan
+    record = stp.read_path_file(str(cli_plan_dir / "path.json"))
+    assert record.dem.same_grid(dem.geometry) and record.dem.cols == 500
+    assert record.band.loiter_test == stp.LoiterTest.RING and record.limits.turn_radius == 66.67
+    assert record.start.direction == stp.LoiterDirection.CCW
+    s = np.linspace(0.0, result.path.length, 301)
+    mine, theirs = result.path.states_at(s), record.path.states_at(s)
+    for field in ("x", "y", "z", "heading", "curvature", "flight_path_angle"):
+        assert np.array_equal(getattr(mine, field), getattr(theirs, field)), field
+    copy = out_dir / "copy.json"
+    stp.write_path_file(str(copy), record)
+    assert copy.read_text() == (cli_plan_dir / "path.json").read_text()
+    assert stp.path_json(stp.parse_path_json(copy.read_text())) == copy.read_text()
+    with pytest.raises(stp.UnsupportedFormatError, match="format"):
+        stp.parse_path_json('{"format": "other"}', "mine.json")
+    with pytest.raises(stp.IoError):
+        stp.read_path_file(str(out_dir / "missing.json"))
+    with pytest.raises(stp.IoError):
+        stp.write_text_file(str(out_dir / "no" / "such" / "folder.txt"), "x")
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.path_csv(result.path, 0.0)
+
+
+def test_safety_layers_written_read_back_bit_for_bit(plan, out_dir):
+    dem, band, start, result = plan
+    files = stp.write_safety_layers(band, str(out_dir / "layers"), threads=2)
+    assert [os.path.basename(f) for f in files] == [
+        "min_surface.tif", "max_surface.tif", "loiter_floor.tif", "loiter_ceiling.tif", "loiter_altitude.tif",
+        "valid_loiter.tif"]
+    back = stp.read_elevation_grid(files[0]).heights
+    assert np.array_equal(back.view(np.uint32), band.min_surface_layer.view(np.uint32))
+    wkt = stp.crs_wkt_from_definition("EPSG:2056")
+    assert "LV95" in wkt
+    with pytest.raises(stp.GeoreferenceError):
+        stp.crs_wkt_from_definition("EPSG:999999")
