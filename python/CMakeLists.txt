@@ -24,7 +24,7 @@ target_link_libraries(stp_python PRIVATE stp_planner stp_io stp_core stp_warning
 
 # The pure-Python files of the package, copied next to the module (configure_file reruns CMake
 # when one changes).
-set(_stp_python_files __init__.py py.typed)
+set(_stp_python_files __init__.py _core.pyi py.typed)
 foreach(_file IN LISTS _stp_python_files)
   configure_file(safe_terrain_planner/${_file} "${STP_PYTHON_PACKAGE_DIR}/${_file}" COPYONLY)
 endforeach()
@@ -44,7 +44,7 @@ if(STP_BUILD_TESTS)
   if(TARGET stp)
     list(APPEND _stp_pytest_env "STP_CLI=$<TARGET_FILE:stp>")
   endif()
-  foreach(_test grid surfaces errors dubins planner exports flight install)
+  foreach(_test grid surfaces errors dubins planner exports flight stubs install)
     add_test(NAME python.${_test}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py")

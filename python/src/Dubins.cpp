@@ -115,7 +115,7 @@ void bindDubins(py::module_& m) {
            [](const DubinsState& s) { return py::iter(py::make_tuple(s.x, s.y, s.z, s.heading)); })
       .def("__repr__", &stateText);
 
-  py::enum_<DubinsSegmentKind>(m, "DubinsSegmentKind")
+  py::enum_<DubinsSegmentKind>(m, "DubinsSegmentKind", "what a segment does in the horizontal plane")
       .value("LEFT_ARC", DubinsSegmentKind::kLeftArc)
       .value("RIGHT_ARC", DubinsSegmentKind::kRightArc)
       .value("STRAIGHT", DubinsSegmentKind::kStraight)
@@ -157,6 +157,11 @@ void bindDubins(py::module_& m) {
       .def_readonly("segment", &SampledPath::segment)
       .def("__len__", [](const SampledPath& p) { return p.s.size(); });
 
+  py::class_<FlightPath> flightPath(
+      m, "FlightPath",
+      "A whole flyable path: exact constant-curvature, constant-angle segments end to end.\n"
+      "Arc length s [m] is the 3D length from the start state.");
+
   py::class_<DubinsPath>(m, "DubinsPath", "an exact Dubins airplane path of at most 6 segments")
       .def_property_readonly("length", &DubinsPath::length, "3D length [m]: the sum of the segment lengths")
       .def_property_readonly(
@@ -186,14 +191,15 @@ void bindDubins(py::module_& m) {
           py::arg("step") = 10.0,
           "samples every `step` m plus every segment boundary and the end (of to_flight_path())");
 
-  py::enum_<AltitudeCase>(m, "AltitudeCase")
+  py::enum_<AltitudeCase>(m, "AltitudeCase", "how far the altitude change is from what the 2D path can climb")
       .value("LOW", AltitudeCase::kLow)
       .value("MEDIUM", AltitudeCase::kMedium)
       .value("HIGH", AltitudeCase::kHigh);
-  py::enum_<MediumAltitudeMode>(m, "MediumAltitudeMode")
+  py::enum_<MediumAltitudeMode>(m, "MediumAltitudeMode",
+                                "the medium-altitude construction: optimal, or the paper's extra turn")
       .value("OPTIMAL", MediumAltitudeMode::kOptimal)
       .value("SUB_OPTIMAL", MediumAltitudeMode::kSubOptimal);
-  py::enum_<PlanarWordSearch>(m, "PlanarWordSearch")
+  py::enum_<PlanarWordSearch>(m, "PlanarWordSearch", "how the planar Dubins word is chosen (same lengths)")
       .value("CLASSIFIED", PlanarWordSearch::kClassified)
       .value("EXHAUSTIVE", PlanarWordSearch::kExhaustive);
 
@@ -211,7 +217,7 @@ void bindDubins(py::module_& m) {
       .def_readwrite("max_climb_angle", &DubinsAirplaneLimits::maxClimbAngle)
       .def_readwrite("max_descent_angle", &DubinsAirplaneLimits::maxDescentAngle);
 
-  py::class_<DubinsAirplaneSolution>(m, "DubinsAirplaneSolution")
+  py::class_<DubinsAirplaneSolution>(m, "DubinsAirplaneSolution", "the shortest path and how it was found")
       .def_readonly("path", &DubinsAirplaneSolution::path)
       .def_readonly("altitude_case", &DubinsAirplaneSolution::altitudeCase)
       .def_readonly("medium_fallback", &DubinsAirplaneSolution::mediumFallback)
@@ -232,11 +238,7 @@ void bindDubins(py::module_& m) {
       .def("planar_distance", &DubinsAirplane::planarDistance, py::arg("start"), py::arg("goal"),
            "shortest planar Dubins length [m] between the horizontal projections");
 
-  py::class_<FlightPath>(
-      m, "FlightPath",
-      "A whole flyable path: exact constant-curvature, constant-angle segments end to end.\n"
-      "Arc length s [m] is the 3D length from the start state.")
-      .def(py::init<>())
+  flightPath.def(py::init<>())
       .def_property_readonly("empty", &FlightPath::empty)
       .def_property_readonly("length", &FlightPath::length, "[m]")
       .def_property_readonly("segment_count", &FlightPath::segmentCount)

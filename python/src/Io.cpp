@@ -158,7 +158,7 @@ void bindIo(py::module_& m) {
   m.def("parse_path_json", &parsePathJson, py::arg("text"), py::arg("source") = std::string("path.json"),
         "reads path.json text; raises UnsupportedFormatError naming the field");
   m.def("write_path_file", &writePathFile, py::arg("file"), py::arg("record"),
-        py::call_guard<py::gil_scoped_release>());
+        py::call_guard<py::gil_scoped_release>(), "writes path_json(record) to `file`; raises IoError");
   m.def("read_path_file", &readPathFile, py::arg("file"), py::call_guard<py::gil_scoped_release>(),
         "reads path.json; raises IoError, ResourceLimitError or UnsupportedFormatError");
 

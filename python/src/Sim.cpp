@@ -211,7 +211,8 @@ void bindSim(py::module_& m) {
   m.def(
       "audit_flight_in_band",
       [](const SafetyMap& band, const FlightLog& l) { return auditFlightInBand(band, l.samples); },
-      py::arg("band"), py::arg("log"), py::call_guard<py::gil_scoped_release>());
+      py::arg("band"), py::arg("log"), py::call_guard<py::gil_scoped_release>(),
+      "checks every logged position against the band (z strictly between D- and D+)");
 }
 
 }  // namespace stp::python

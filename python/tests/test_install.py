@@ -17,6 +17,9 @@ import math, sys
 import numpy as np
 import safe_terrain_planner as stp
 assert stp.__file__.startswith(sys.prefix), stp.__file__
+import pathlib
+package = pathlib.Path(stp.__file__).parent
+assert (package / "_core.pyi").is_file() and (package / "py.typed").is_file()
 dem = stp.make_terrain(stp.GridGeometry(0.0, 2000.0, 10.0, 60, 200), stp.VValley(side_slope=math.radians(10)))
 band = stp.SafetyMap(dem)
 start = stp.nearest_valid_loiter(band, 300.0, 1700.0, stp.LoiterDirection.CW)

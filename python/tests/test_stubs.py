@@ -1,0 +1,46 @@
+"""The type stub (_core.pyi) is what python/tools/generate_stubs.py writes for the built module, covers
+every public name, and every class and function has a docstring."""
+
+import ast
+import importlib.util
+import inspect
+import pathlib
+
+import safe_terrain_planner as stp
+import safe_terrain_planner._core as core
+
+PYTHON = pathlib.Path(__file__).resolve().parents[1]
+
+
+def generator():
+    spec = importlib.util.spec_from_file_location("generate_stubs", PYTHON / "tools" / "generate_stubs.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_committed_stub_is_current():
+    committed = (PYTHON / "safe_terrain_planner" / "_core.pyi").read_text()
+    assert generator().stub(core) == committed, (
+        "regenerate: PYTHONPATH=build/python python3 python/tools/generate_stubs.py "
+        "> python/safe_terrain_planner/_core.pyi")
+
+
+def test_the_stub_covers_every_public_name():
+    tree = ast.parse((PYTHON / "safe_terrain_planner" / "_core.pyi").read_text())
+    stubbed = {node.name for node in tree.body if isinstance(node, (ast.ClassDef, ast.FunctionDef))}
+    public = {name for name in dir(core) if not name.startswith("_")}
+    assert public == stubbed
+    assert public <= set(dir(stp))  # the package re-exports all of it
+
+
+def test_every_class_and_function_is_documented():
+    for name in dir(core):
+        value = getattr(core, name)
+        if name.startswith("_"):
+            continue
+        if inspect.isclass(value):
+            assert (value.__doc__ or "").strip(), name
+        elif callable(value):
+            doc = value.__doc__ or ""
+            assert doc.partition("\n")[2].strip(), name  # more than pybind11's signature line
