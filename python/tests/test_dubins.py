@@ -125,3 +125,41 @@ def test_loiter_states():
     with pytest.raises(stp.InvalidArgumentError):
         loiter.discretize(0)
     assert "cw" in repr(loiter) and "DubinsState(x=150" in repr(east)
+
+
+def test_medium_altitude_modes_and_word_searches():
+    limits = stp.DubinsAirplaneLimits(turn_radius=50.0)
+    optimal = stp.DubinsAirplane(limits)
+    paper = stp.DubinsAirplane(limits, stp.MediumAltitudeMode.SUB_OPTIMAL, stp.PlanarWordSearch.EXHAUSTIVE)
+    exhaustive = stp.DubinsAirplane(limits, word_search=stp.PlanarWordSearch.EXHAUSTIVE)
+    medium = 0
+    for a, b in random_pairs(60, seed=4):
+        assert exhaustive.planar_distance(a, b) == pytest.approx(optimal.planar_distance(a, b), rel=1e-12)
+        solution = optimal.solve(a, b)
+        assert isinstance(solution, stp.DubinsAirplaneSolution) and isinstance(solution.medium_fallback, bool)
+        if solution.altitude_case == stp.AltitudeCase.MEDIUM:
+            medium += 1
+            assert paper.distance(a, b) >= optimal.distance(a, b) - 1e-9
+        for segment in solution.path.segments:
+            assert segment.horizontal_length == pytest.approx(segment.length * math.cos(segment.flight_path_angle))
+        flight = solution.path.to_flight_path()
+        slope = max(abs(math.sin(s.flight_path_angle)) for s in flight.segments)
+        assert flight.max_vertical_slope() == pytest.approx(slope, abs=1e-15)
+    assert medium > 0
+    classified = stp.DubinsAirplane(limits, word_search=stp.PlanarWordSearch.CLASSIFIED,
+                                    medium_mode=stp.MediumAltitudeMode.OPTIMAL)
+    a, b = random_pairs(1, seed=8)[0]
+    assert classified.distance(a, b) == optimal.distance(a, b)
+
+
+def test_chord_waypoints_stay_within_the_tolerance():
+    airplane = stp.DubinsAirplane(stp.DubinsAirplaneLimits(turn_radius=50.0))
+    path = airplane.solve(stp.DubinsState(0, 0, 100, 0.3), stp.DubinsState(400, 300, 160, 2.0)).path.to_flight_path()
+    waypoints = stp.chord_waypoints(path, 1.0)
+    assert all(isinstance(w, stp.PathSample) for w in waypoints)
+    assert waypoints[0].s == 0.0 and waypoints[-1].s == path.length
+    assert isinstance(path.sample(10.0), stp.PathSamples)
+    for a, b in zip(waypoints, waypoints[1:]):
+        mid = path.state_at(0.5 * (a.s + b.s))
+        chord = np.array([(a.x + b.x) / 2, (a.y + b.y) / 2, (a.z + b.z) / 2])
+        assert np.linalg.norm(chord - [mid.x, mid.y, mid.z]) <= 1.0 + 1e-9

@@ -31,6 +31,7 @@ def mission_like_the_cli(demo_dem_path, plan):
     mission.cruise_speed = 15.0
     mission.source = os.path.basename(demo_dem_path)
     waypoints = stp.band_safe_waypoints(result.path, band, 2.0)
+    assert isinstance(waypoints, stp.MissionWaypoints)
     assert waypoints.max_deviation <= 2.0 and waypoints.min_lower_margin > 0.0 and waypoints.min_upper_margin > 0.0
     mission.waypoints = waypoints.waypoints
     mission.waypoint_tolerance = 2.0
@@ -58,7 +59,21 @@ def test_every_export_is_the_file_stp_plan_writes(demo_dem_path, plan, cli_plan_
     record.path, record.start, record.goal = result.path, start, result.goal
     record.limits, record.band = stp.DubinsAirplaneLimits(), stp.SurfaceParameters()
     record.dem = stp.PlannedDem.of(demo_dem_path, dem.geometry, transform.dem_crs_name)
+    assert record.dem.crs_name == transform.dem_crs_name
     assert stp.path_json(record) == (cli_plan_dir / "path.json").read_text()
+
+
+def test_heights_in_other_references_need_a_declared_datum(plan):
+    dem, band, start, result = plan
+    undeclared = stp.GeodeticTransform(dem.geometry)
+    assert undeclared.dem_vertical_datum == "" and undeclared.target == stp.HeightReference.DEM
+    for target in (stp.HeightReference.EGM96, stp.HeightReference.ELLIPSOID):
+        with pytest.raises(stp.GeoreferenceError, match="declare"):
+            stp.GeodeticTransform(dem.geometry, target)
+    # EGM96 heights (declared) to the ellipsoid: the geoid is about 49 m above it here.
+    ellipsoid = stp.GeodeticTransform(dem.geometry, stp.HeightReference.ELLIPSOID, "EPSG:5773")
+    lon, lat, h = ellipsoid.to_wgs84(start.centre_x, start.centre_y, 2000.0)
+    assert 45.0 < h - 2000.0 < 53.0, h
 
 
 def test_path_json_reads_back_bit_for_bit(cli_plan_dir, out_dir, plan):

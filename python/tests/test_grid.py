@@ -66,6 +66,7 @@ def test_bilinear_height_and_cell_queries():
     heights = np.array([[1, 2, 3], [4, 5, 6], [7, 8, np.nan]], dtype=np.float32)
     dem = stp.ElevationGrid(heights, g)
     assert dem.stats.valid_cells == 8 and dem.stats.nodata_cells == 1
+    assert isinstance(dem.stats, stp.ElevationStats) and dem.stats.nodata_share == 1.0 / 9.0
     assert dem.height_at(1, 0) == 2.0
     assert dem.height(5.0, 25.0) == 1.0  # a cell centre
     # Half way between the centres of (0, 0) and (1, 1): the mean of the four samples.

@@ -233,3 +233,36 @@ def test_planning_a_thousand_times_leaves_resident_memory_flat():
     growth = resident_bytes() - before
     # The bound: 4 MiB over 1000 plans (4 KiB a plan) tells a leak of any path or result apart.
     assert growth < 4 * 1024 * 1024, growth
+
+
+def test_outcomes_and_diagnostics(demo_band):
+    planner = stp.SafePlanner(demo_band, options=stp.PlannerOptions(planner="rrtstar-unseeded", seed=1))
+    start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
+    assert stp.place_loiter(demo_band, *DEMO_START).altitude == start.altitude
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=10.0, max_iterations=3))
+    assert result.status == stp.PlanStatus.NO_SOLUTION_WITHIN_BUDGET and not result.solved
+    d = result.diagnostics
+    assert isinstance(d, stp.PlanDiagnostics)
+    assert d.tree_states >= 1 and d.closest_approach > 0.0 and result.path.empty
+    assert d.altitude_change == pytest.approx(goal.altitude - start.altitude, abs=1e-9)
+    assert isinstance(d.direct_climb_within_limit, bool)
+    low = stp.Loiter(start.centre_x, start.centre_y, start.altitude - 300.0, start.radius)
+    refused = planner.plan(low, goal, stp.PlanBudget(seconds=1.0))
+    assert refused.status == stp.PlanStatus.INVALID_START and refused.iterations is None
+    assert stp.PlanStatus.REJECTED_BY_AUDIT.name == "REJECTED_BY_AUDIT"  # a bug; never seen in a test
+
+
+def test_first_solution_and_the_tuning_options():
+    planner, start, goal = small_problem()
+    first = planner.plan(start, goal, stp.PlanBudget(seconds=10.0, stop_at_first_solution=True))
+    assert first.solved and first.improvements == 1 and first.planning_time < 5.0
+    assert isinstance(first.audit, stp.AuditReport) and first.audit.samples > 100
+    options = stp.PlannerOptions(goal_bias=0.2, range=300.0, circle_states=8,
+                                 medium_altitude=stp.MediumAltitudeMode.SUB_OPTIMAL)
+    assert (options.goal_bias, options.range, options.circle_states) == (0.2, 300.0, 8)
+    tuned = stp.SafePlanner(planner_map(planner), options=options)
+    assert tuned.options.medium_altitude == stp.MediumAltitudeMode.SUB_OPTIMAL
+    result = tuned.plan(start, goal, stp.PlanBudget(seconds=10.0, max_iterations=100))
+    assert result.solved
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.SafePlanner(planner_map(planner), options=stp.PlannerOptions(circle_states=0))

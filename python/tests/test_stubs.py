@@ -44,3 +44,22 @@ def test_every_class_and_function_is_documented():
         elif callable(value):
             doc = value.__doc__ or ""
             assert doc.partition("\n")[2].strip(), name  # more than pybind11's signature line
+
+
+def test_every_bound_name_is_used_by_a_test():
+    """A guard against a binding nobody calls: every public class, function, member and enum value of
+    the module is named in some test file."""
+    import re
+
+    text = "".join(p.read_text() for p in PYTHON.joinpath("tests").glob("test_*.py"))
+    words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))
+    unused = []
+    for name in dir(core):
+        if name.startswith("_"):
+            continue
+        value = getattr(core, name)
+        if name not in words:
+            unused.append(name)
+        if inspect.isclass(value) and not issubclass(value, BaseException):
+            unused += [name + "." + a for a in value.__dict__ if not a.startswith("_") and a not in words]
+    assert unused == []

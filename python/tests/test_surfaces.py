@@ -68,6 +68,7 @@ def test_point_queries_agree_with_the_layers(demo_band):
     band = demo_band
     g = band.geometry
     assert band.parameters.min_clearance == 50.0 and band.parameters.loiter_test == stp.LoiterTest.RING
+    assert band.parameters.map_edge == stp.MapEdge.FORBID and band.parameters.terrain == stp.TerrainModel.BILINEAR
     d_minus, d_plus = band.min_surface_layer, band.max_surface_layer
     mask, altitude = band.valid_loiter_mask, band.loiter_altitude_layer
     rng = np.random.default_rng(5)
