@@ -223,8 +223,8 @@ def resident_bytes():
 def test_planning_a_thousand_times_leaves_resident_memory_flat():
     planner, start, goal = small_problem()
     budget = stp.PlanBudget(seconds=5.0, max_iterations=20)
-    for _ in range(50):  # allocator pools and caches settle first
-        assert planner.plan(start, goal, budget).solved
+    for _ in range(50):  # allocator pools, OMPL's and numpy's first-use allocations settle first
+        planner.plan(start, goal, budget).path.sample(50.0)
     before = resident_bytes()
     for _ in range(1000):
         result = planner.plan(start, goal, budget)
