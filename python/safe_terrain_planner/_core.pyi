@@ -1428,8 +1428,9 @@ class SafePlanner:
     @overload
     def plan(self, start: Loiter, goal: Loiter, budget: PlanBudget = ..., *, on_improved_solution: Optional[Callable[[FlightPath, float], object]] = ..., cancellation: Optional[CancellationToken] = ...) -> PlanResult:
         """Plans from a start loiter to a goal loiter (either direction may be joined).
-        on_improved_solution(path: FlightPath, length: float) is called (with the GIL) for every shorter
-        audited path; an exception it raises cancels the query and is raised from plan().
+        on_improved_solution(path: FlightPath, length: float) is called (on the planning thread, with the
+        GIL) for every shorter audited path; an exception it raises cancels the query and is raised from
+        plan(). Ctrl-C (KeyboardInterrupt) cancels the query too. The GIL is released while planning.
         """
         ...
     @overload

@@ -1,7 +1,11 @@
+#include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "Bindings.hpp"
@@ -22,36 +26,67 @@ PlannerKind plannerNamed(const std::string& name) {
   throw InvalidArgumentError("unknown planner '" + name + "'; expected one of " + names);
 }
 
-// plan() with the GIL released. The any-time callback takes the GIL for each call; an exception it
-// raises cancels the query (through the caller's token, or one of our own) and is raised again
-// once plan() has returned.
+// plan() with the GIL released, on a worker thread, while the calling thread waits and checks for
+// signals every 50 ms: Ctrl-C (KeyboardInterrupt) cancels the query and is raised once it has stopped.
+// The any-time callback takes the GIL for each call; an exception it raises cancels the query too
+// (through the caller's token, or one of our own) and is raised again once plan() has returned.
 template <typename Start>
 PlanResult planReleased(const SafePlanner& planner, const Start& start, const Loiter& goal,
                         const PlanBudget& budget, const py::object& onImproved,
                         const std::optional<CancellationToken>& cancellation) {
   PlanCallbacks callbacks;
-  callbacks.cancellation = cancellation;
-  std::exception_ptr failure;
+  callbacks.cancellation = cancellation ? *cancellation : CancellationToken();
+  const CancellationToken token = *callbacks.cancellation;
+  std::exception_ptr callbackFailure;
   if (!onImproved.is_none()) {
-    if (!callbacks.cancellation) callbacks.cancellation = CancellationToken();
-    const CancellationToken token = *callbacks.cancellation;
-    callbacks.onImprovedSolution = [&onImproved, &failure, token](const FlightPath& path, double length) {
+    callbacks.onImprovedSolution = [&onImproved, &callbackFailure, token](const FlightPath& path,
+                                                                          double length) {
       py::gil_scoped_acquire acquire;
-      if (failure) return;
+      if (callbackFailure) return;
       try {
         onImproved(path, length);
       } catch (...) {
-        failure = std::current_exception();
+        callbackFailure = std::current_exception();
         token.cancel();
       }
     };
   }
   PlanResult result;
+  std::exception_ptr planFailure;
+  bool interrupted = false;
   {
     py::gil_scoped_release release;
-    result = planner.plan(start, goal, budget, callbacks);
+    std::mutex lock;
+    std::condition_variable finished;
+    bool done = false;
+    std::thread worker([&] {
+      try {
+        result = planner.plan(start, goal, budget, callbacks);
+      } catch (...) {
+        planFailure = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> hold(lock);
+      done = true;
+      finished.notify_one();
+    });
+    std::unique_lock<std::mutex> wait(lock);
+    while (!finished.wait_for(wait, std::chrono::milliseconds(50), [&] { return done; })) {
+      if (interrupted) continue;
+      wait.unlock();
+      {
+        py::gil_scoped_acquire acquire;
+        // A pending signal's handler runs here; KeyboardInterrupt stays set until raised below.
+        if (PyErr_CheckSignals() != 0) interrupted = true;
+      }
+      if (interrupted) token.cancel();
+      wait.lock();
+    }
+    wait.unlock();
+    worker.join();
   }
-  if (failure) std::rethrow_exception(failure);
+  if (interrupted) throw py::error_already_set();
+  if (planFailure) std::rethrow_exception(planFailure);
+  if (callbackFailure) std::rethrow_exception(callbackFailure);
   return result;
 }
 
@@ -165,8 +200,10 @@ void bindPlanner(py::module_& m) {
           py::arg("start"), py::arg("goal"), py::arg("budget") = PlanBudget{}, py::kw_only(),
           py::arg("on_improved_solution") = py::none(), py::arg("cancellation") = py::none(),
           "Plans from a start loiter to a goal loiter (either direction may be joined).\n"
-          "on_improved_solution(path: FlightPath, length: float) is called (with the GIL) for every shorter\n"
-          "audited path; an exception it raises cancels the query and is raised from plan().")
+          "on_improved_solution(path: FlightPath, length: float) is called (on the planning thread, with "
+          "the\n"
+          "GIL) for every shorter audited path; an exception it raises cancels the query and is raised from\n"
+          "plan(). Ctrl-C (KeyboardInterrupt) cancels the query too. The GIL is released while planning.")
       .def(
           "plan",
           [](const SafePlanner& planner, const DubinsState& start, const Loiter& goal, const PlanBudget& b,

@@ -152,6 +152,20 @@ def test_cancellation_from_another_python_thread(demo_band):
     assert result.status == stp.PlanStatus.CANCELLED and result.planning_time < 1.0 and not result.solved
 
 
+def test_ctrl_c_cancels_planning_and_raises_keyboard_interrupt(demo_band):
+    import _thread
+
+    planner = stp.SafePlanner(demo_band)
+    start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
+    timer = threading.Timer(0.3, _thread.interrupt_main)  # as SIGINT would
+    began = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        planner.plan(start, goal, stp.PlanBudget(seconds=30.0))
+    timer.join()
+    assert 0.3 <= time.monotonic() - began < 5.0
+
+
 def test_a_python_thread_runs_while_plan_runs(demo_band):
     planner = stp.SafePlanner(demo_band)
     start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
