@@ -99,9 +99,9 @@ def main(argv=None):
     plt.close(fig)
 
     # The altitude profile between D- and D+ with the terrain below (paper Fig. 10b).
-    terrain = np.array([dem.height(x, y) for x, y in zip(samples.x, samples.y)])
-    lower = np.array([band.min_surface(x, y) for x, y in zip(samples.x, samples.y)])
-    upper = np.array([band.max_surface(x, y) for x, y in zip(samples.x, samples.y)])
+    terrain = dem.height_at_points(samples.x, samples.y)
+    lower = band.min_surface_at(samples.x, samples.y)
+    upper = band.max_surface_at(samples.x, samples.y)
     fig, ax = plt.subplots(figsize=(7.0, 3.2), dpi=110)
     s = samples.s / km
     ax.fill_between(s, terrain.min() - 50.0, terrain, color="saddlebrown", alpha=0.35, label="terrain below")

@@ -5,8 +5,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
+#include <optional>
+#include <vector>
 
+#include "stp/Error.hpp"
 #include "stp/grid/Grid.hpp"
 
 /// The pieces of the extension module safe_terrain_planner._core, one function per library module.
@@ -34,6 +39,30 @@ py::array readOnlyView(const Grid<T>& grid, py::handle owner) {
   py::array_t<T> view({rows, cols}, {cols * itemSize, itemSize}, grid.data(), owner);
   view.attr("flags").attr("writeable") = false;
   return std::move(view);
+}
+
+/// f(x[i], y[i]) for arrays x and y of one shape [m], as a float64 array of that shape with NaN where f
+/// gives nullopt; the loop runs without the GIL. Throws InvalidArgumentError when the shapes differ.
+template <typename Query>
+py::array_t<double> sampleAt(const py::array_t<double, py::array::c_style | py::array::forcecast>& x,
+                             const py::array_t<double, py::array::c_style | py::array::forcecast>& y,
+                             Query&& query) {
+  if (x.ndim() != y.ndim() || !std::equal(x.shape(), x.shape() + x.ndim(), y.shape())) {
+    throw InvalidArgumentError("x and y must have the same shape");
+  }
+  py::array_t<double> out(std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()));
+  const double* xs = x.data();
+  const double* ys = y.data();
+  double* values = out.mutable_data();
+  const auto n = static_cast<std::size_t>(x.size());
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::optional<double> v = query(xs[i], ys[i]);
+      values[i] = v ? *v : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
+  return out;
 }
 
 }  // namespace stp::python

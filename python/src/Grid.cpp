@@ -122,6 +122,15 @@ void bindGrid(py::module_& m) {
       .def(
           "height", &ElevationGrid::height, py::arg("x"), py::arg("y"),
           "bilinear height at (x, y) [m]; raises OffMapError off the grid, NodataError next to unknown cells")
+      .def(
+          "height_at_points",
+          [](const ElevationGrid& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& x,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& y) {
+            return sampleAt(x, y, [&g](double qx, double qy) { return g.tryHeight(qx, qy); });
+          },
+          py::arg("x"), py::arg("y"),
+          "bilinear heights [m] at every (x[i], y[i]) [m] of two arrays, NaN off the grid or next to unknown "
+          "cells")
       .def("try_height", &ElevationGrid::tryHeight, py::arg("x"), py::arg("y"),
            "bilinear height at (x, y) [m], or None off the grid or next to unknown cells");
 

@@ -118,6 +118,22 @@ void bindSurfaces(py::module_& m) {
            "bilinear D- at (x, y) [m]; raises OffMapError or NodataError")
       .def("max_surface", &SafetyMap::maxSurface, py::arg("x"), py::arg("y"),
            "bilinear D+ at (x, y) [m]; raises OffMapError or NodataError")
+      .def(
+          "min_surface_at",
+          [](const SafetyMap& map, const py::array_t<double, py::array::c_style | py::array::forcecast>& x,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& y) {
+            return sampleAt(x, y, [&map](double qx, double qy) { return map.tryMinSurface(qx, qy); });
+          },
+          py::arg("x"), py::arg("y"),
+          "D- [m] at every (x[i], y[i]) [m] of two arrays, NaN where unknown or off the map")
+      .def(
+          "max_surface_at",
+          [](const SafetyMap& map, const py::array_t<double, py::array::c_style | py::array::forcecast>& x,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& y) {
+            return sampleAt(x, y, [&map](double qx, double qy) { return map.tryMaxSurface(qx, qy); });
+          },
+          py::arg("x"), py::arg("y"),
+          "D+ [m] at every (x[i], y[i]) [m] of two arrays, NaN where unknown or off the map")
       .def("try_min_surface", &SafetyMap::tryMinSurface, py::arg("x"), py::arg("y"), "D- [m] or None")
       .def("try_max_surface", &SafetyMap::tryMaxSurface, py::arg("x"), py::arg("y"), "D+ [m] or None");
 }

@@ -76,6 +76,8 @@ def test_bilinear_height_and_cell_queries():
     assert dem.try_height(-1.0, 1.0) is None
     with pytest.raises(stp.NodataError):
         dem.height(29.0, 1.0)
+    heights = dem.height_at_points([5.0, 10.0, 29.0, -1.0], [25.0, 20.0, 1.0, 1.0])
+    assert np.array_equal(heights, [1.0, dem.height(10.0, 20.0), np.nan, np.nan], equal_nan=True)
     with pytest.raises(stp.NodataError):
         dem.height_at(2, 2)
     with pytest.raises(stp.OffMapError):

@@ -146,7 +146,7 @@ def test_cancellation_from_another_python_thread(demo_band):
     timer.join()
     assert token.cancelled
     assert result.status in (stp.PlanStatus.SOLVED, stp.PlanStatus.CANCELLED)
-    assert 0.3 <= result.planning_time < 5.0
+    assert 0.25 <= result.planning_time < 5.0  # the timer started just before plan()
     # A token cancelled before the query stops it at once.
     result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0), cancellation=token)
     assert result.status == stp.PlanStatus.CANCELLED and result.planning_time < 1.0 and not result.solved

@@ -93,6 +93,23 @@ def test_point_queries_agree_with_the_layers(demo_band):
     assert not band.is_valid_loiter_centre(float("nan"), 0.0)
 
 
+def test_array_queries_equal_the_point_queries(demo_band):
+    band = demo_band
+    west, south, east, north = band.geometry.bounds
+    rng = np.random.default_rng(3)
+    x = rng.uniform(west - 100.0, east + 100.0, size=(40, 50))  # some off the map
+    y = rng.uniform(south - 100.0, north + 100.0, size=(40, 50))
+    for at, one in ((band.min_surface_at, band.try_min_surface), (band.max_surface_at, band.try_max_surface)):
+        values = at(x, y)
+        assert values.shape == x.shape and values.dtype == np.float64
+        expected = np.array([[one(a, b) if one(a, b) is not None else np.nan for a, b in zip(r, s)]
+                             for r, s in zip(x, y)])
+        assert np.array_equal(values, expected, equal_nan=True)
+        assert np.isnan(values).any() and not np.isnan(values).all()
+    with pytest.raises(stp.InvalidArgumentError, match="same shape"):
+        band.min_surface_at(x, y[:3])
+
+
 def test_nearest_valid_loiter_cell_is_the_brute_force_nearest(demo_band):
     band = demo_band
     g = band.geometry
