@@ -97,6 +97,7 @@ struct Query {
 
 /// One planned query of one mode.
 struct Planned {
+  double seconds = 0.0;  ///< wall-clock time of the query
   bool solved = false;
   double length = 0.0;
   FlightPath path;
@@ -191,9 +192,10 @@ std::vector<Planned> planAll(const std::shared_ptr<const SafetyMap>& map, const 
     const auto start = loiterNear(planner, q.startX, q.startY, q.startDirection);
     const auto goal = loiterNear(planner, q.goalX, q.goalY, LoiterDirection::kCounterClockwise);
     if (!start || !goal) return;
+    const auto began = std::chrono::steady_clock::now();
     const PlanResult result = planner.plan(*start, *goal, budget);
-    if (!result.solved()) return;
-    planned[i] = {true, result.length, result.path, result.goal};
+    planned[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (result.solved()) planned[i] = {planned[i].seconds, true, result.length, result.path, result.goal};
   });
   return planned;
 }
@@ -313,7 +315,12 @@ void flyability(benchmark::State& state, const std::string& demPath, Mode mode, 
     xtrack = std::max(xtrack, f.maxCrossTrack);
   }
   std::size_t solved = 0;
-  for (const Planned& p : planned) solved += p.solved;
+  double longestPlan = 0.0;
+  for (const Planned& p : planned) {
+    solved += p.solved;
+    longestPlan = std::max(longestPlan, p.seconds);
+  }
+  state.counters["longest_plan_s"] = longestPlan;
   state.counters["queries"] = static_cast<double>(planned.size());
   state.counters["solved"] = static_cast<double>(solved);
   state.counters["paper_solved"] = planned.front().solved ? 1.0 : 0.0;
