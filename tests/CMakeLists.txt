@@ -248,8 +248,9 @@ stp_add_test_module(planner safe_terrain_planner::safe_terrain_planner
   planner/BandCorridorTest.cpp
   planner/SolutionKeeperTest.cpp
   planner/TrackingMarginTest.cpp
+  planner/QueryBoundMotionValidatorTest.cpp
 )
-# PathShortcutTest, BandCorridorTest and SolutionKeeperTest reach private headers of src/planner.
+# PathShortcutTest, BandCorridorTest, SolutionKeeperTest and QueryBoundMotionValidatorTest reach private headers of src/planner.
 target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
 
 stp_add_test_module(path safe_terrain_planner::core path/FlightPathTest.cpp path/PathSamplesTest.cpp)

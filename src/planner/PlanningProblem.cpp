@@ -5,6 +5,7 @@
 
 #include <utility>
 
+#include "QueryBoundMotionValidator.hpp"
 #include "detail/SplitMix.hpp"
 #include "stp/ompl/TerrainValidity.hpp"
 
@@ -28,7 +29,7 @@ ob::ProblemDefinitionPtr PlanningProblem::makeDefinition(std::function<void()> o
 }
 
 PlanningProblem setUpProblem(const ProblemSetup& setup, std::vector<DubinsState> startStates,
-                             const Loiter& goal) {
+                             const Loiter& goal, const QueryLimits& limits) {
   PlanningProblem p;
   p.space = std::make_shared<DubinsAirplaneStateSpace>(setup.limits, setup.box, setup.mediumAltitude);
   p.space->setLongestValidSegmentLength(setup.band->map().geometry().cellSize());
@@ -42,7 +43,8 @@ PlanningProblem setUpProblem(const ProblemSetup& setup, std::vector<DubinsState>
       });
   p.si = std::make_shared<ob::SpaceInformation>(p.space);
   p.si->setStateValidityChecker(std::make_shared<TerrainValidityChecker>(p.si, setup.band));
-  p.si->setMotionValidator(std::make_shared<TerrainMotionValidator>(p.si, setup.band));
+  p.si->setMotionValidator(std::make_shared<QueryBoundMotionValidator>(
+      p.si, std::make_shared<TerrainMotionValidator>(p.si, setup.band), limits));
   p.si->setup();
   p.goal = std::make_shared<CircleGoalRegion>(p.si, goal, setup.circleStates, splitMix64(setup.seed + 7));
   p.objective = std::make_shared<ob::PathLengthOptimizationObjective>(p.si);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "QueryLimits.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/ompl/BandStateSampler.hpp"
 #include "stp/ompl/CircleGoalRegion.hpp"
@@ -49,8 +50,10 @@ struct PlanningProblem {
   ompl::base::ProblemDefinitionPtr makeDefinition(std::function<void()> onSolution) const;
 };
 
-/// Builds and sets up the space information for a query from `startStates` to `goal`.
+/// Builds and sets up the space information for a query from `startStates` to `goal`, whose
+/// motions are validated while `limits` allow (QueryBoundMotionValidator); `limits` must outlive
+/// the problem.
 PlanningProblem setUpProblem(const ProblemSetup& setup, std::vector<DubinsState> startStates,
-                             const Loiter& goal);
+                             const Loiter& goal, const QueryLimits& limits);
 
 }  // namespace stp::detail

@@ -251,7 +251,7 @@ class SafePlanner::Impl {
                    const PlanCallbacks& callbacks, PlanResult& result) const {
     const detail::QueryLimits limits(budget, callbacks.cancellation);
     const detail::PlanningProblem problem =
-        detail::setUpProblem(problemSetup(), std::move(startStates), goal);
+        detail::setUpProblem(problemSetup(), std::move(startStates), goal, limits);
     detail::SolutionKeeper keeper(problem, result.start, map(), airplane_.limits(),
                                   callbacks.onImprovedSolution, limits);
     detail::PhaseOutcome outcome;

@@ -33,8 +33,8 @@ struct FlatQuery {
   SafePlanner planner{map, kLimits};
   Loiter start = planner.makeLoiter(600.0, 600.0, LoiterDirection::kCounterClockwise);
   Loiter goal = planner.makeLoiter(2300.0, 2200.0, LoiterDirection::kClockwise);
-  detail::PlanningProblem problem = detail::setUpProblem(setup(), start.discretize(16), goal);
   detail::QueryLimits limits{PlanBudget{60.0, 0, false}, std::nullopt};
+  detail::PlanningProblem problem = detail::setUpProblem(setup(), start.discretize(16), goal, limits);
 
   detail::ProblemSetup setup() const {
     detail::ProblemSetup s;
