@@ -142,6 +142,19 @@ if(STP_BUILD_CLI)
   target_include_directories(stp_render PUBLIC "${PROJECT_SOURCE_DIR}/src/cli"
                                         PRIVATE "${PROJECT_SOURCE_DIR}/src")  # io/GdalSession.hpp
   target_link_libraries(stp_render PUBLIC stp_core PRIVATE GDAL::GDAL stp_warnings)
+  # stp serve: the HTTP server (Debian's libcpp-httplib-dev, a compiled library with a pkg-config
+  # file), the page embedded from src/cli/serve/page.html, and what it shares with stp plan.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  set(_stp_page "${CMAKE_CURRENT_BINARY_DIR}/stp_serve_page.cpp")
+  add_custom_command(OUTPUT "${_stp_page}"
+    COMMAND ${CMAKE_COMMAND} "-DIN=${PROJECT_SOURCE_DIR}/src/cli/serve/page.html" "-DOUT=${_stp_page}"
+            -DNAMESPACE=stp::cli::serve -DFUNCTION=pageHtml -P "${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake"
+    DEPENDS src/cli/serve/page.html cmake/EmbedText.cmake VERBATIM)
+  add_library(stp_serve STATIC src/cli/Planning.cpp src/cli/serve/PlanServer.cpp "${_stp_page}")
+  target_include_directories(stp_serve PUBLIC "${PROJECT_SOURCE_DIR}/src/cli" "${PROJECT_SOURCE_DIR}/src")
+  target_link_libraries(stp_serve PUBLIC stp_render stp_io stp_planner CLI11::CLI11 nlohmann_json::nlohmann_json
+                                  PRIVATE PkgConfig::CPP_HTTPLIB stp_warnings)
   add_executable(stp
     src/cli/main.cpp
     src/cli/InfoCommand.cpp
@@ -150,9 +163,10 @@ if(STP_BUILD_CLI)
     src/cli/PlanCommand.cpp
     src/cli/SimulateCommand.cpp
     src/cli/SurfacesCommand.cpp
+    src/cli/ServeCommand.cpp
   )
   target_include_directories(stp PRIVATE "${PROJECT_SOURCE_DIR}/src")  # io/Json.hpp
-  target_link_libraries(stp PRIVATE stp_render stp_io stp_planner CLI11::CLI11 nlohmann_json::nlohmann_json stp_warnings)
+  target_link_libraries(stp PRIVATE stp_serve stp_render stp_io stp_planner CLI11::CLI11 nlohmann_json::nlohmann_json stp_warnings)
   install(TARGETS stp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

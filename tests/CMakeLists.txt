@@ -160,6 +160,22 @@ if(TARGET stp)
             -DREFERENCE=${_demo} -P ${PROJECT_SOURCE_DIR}/data/regenerate.cmake)
 endif()
 
+# stp serve (src/cli/serve): its API against a server the test starts on a free loopback port,
+# and the page in headless Chromium (skipped, with the reason, where Chromium cannot start).
+if(TARGET stp_serve)
+  stp_add_test_module(serve stp_serve serve/ServeApiTest.cpp)
+  target_link_libraries(serve_test PRIVATE PkgConfig::CPP_HTTPLIB)
+  target_compile_definitions(serve_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  # Debian's python3, for which python3-selenium is installed (another python3 may come first on PATH).
+  find_program(STP_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(STP_SYSTEM_PYTHON3 AND TARGET stp)
+    add_test(NAME serve.page_plans_a_path_in_headless_chromium
+      COMMAND ${STP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/serve/page_test.py $<TARGET_FILE:stp>
+              ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif ${CMAKE_CURRENT_BINARY_DIR}/serve_page.png)
+    set_tests_properties(serve.page_plans_a_path_in_headless_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  endif()
+endif()
+
 # Pictures (src/cli/render): the tool's own code, built with it.
 if(TARGET stp_render)
   stp_add_test_module(render stp_render render/ImageTest.cpp render/MissionPicturesTest.cpp)

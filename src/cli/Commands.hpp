@@ -24,5 +24,6 @@ Command renderCommand();
 Command planCommand();
 Command surfacesCommand();
 Command simulateCommand();
+Command serveCommand();
 
 }  // namespace stp::cli

@@ -17,6 +17,7 @@
 
 #include "Commands.hpp"
 #include "OutputPaths.hpp"
+#include "Planning.hpp"
 #include "ProgressBar.hpp"
 #include "io/Json.hpp"
 #include "render/MissionPictures.hpp"
@@ -33,13 +34,6 @@ namespace stp::cli {
 namespace {
 
 // --- The request ----------------------------------------------------------------------------
-
-/// A loiter centre as given [m] and its direction.
-struct CentreArg {
-  double x = 0.0;
-  double y = 0.0;
-  LoiterDirection direction = LoiterDirection::kCounterClockwise;
-};
 
 /// "X,Y" or "X,Y,cw|ccw" [m].
 CentreArg parseCentre(const std::string& text, const std::string& what) {
@@ -62,34 +56,6 @@ CentreArg parseCentre(const std::string& text, const std::string& what) {
   return centre;
 }
 
-/// What the files of `--out DIR` are made with. The step and the tolerance are the CLI's own
-/// defaults (the library takes them as arguments); the rest are the library's.
-struct OutputRequest {
-  std::string dir;                 ///< empty: no files
-  double step = 10.0;              ///< CSV / GeoJSON / KML sample spacing [m]
-  double waypointTolerance = 2.0;  ///< largest distance of the path to the mission's chords [m]
-  HeightReference heights = HeightReference::kDem;
-  std::string demVerticalCrs;  ///< the DEM's vertical datum when the file does not say
-  double cruiseSpeed = MissionDescription{}.cruiseSpeed;  ///< [m/s], written into mission.plan
-};
-
-/// What one `stp plan` run is asked to do, in the library's types and units; the defaults are
-/// the library's.
-struct PlanRequest {
-  std::string dem;
-  CentreArg start;
-  CentreArg goal;
-  bool relative = false;  ///< the centres are offsets from the map centre
-  bool snap = false;      ///< an invalid centre is replaced by the nearest valid one
-  SurfaceParameters surfaces;
-  DubinsAirplaneLimits limits;  ///< turnRadius: the loiter radius unless --turn-radius
-  PlannerOptions options;
-  PlanBudget budget;
-  OutputRequest output;
-  bool progress = false;
-  bool json = false;
-};
-
 /// The command line of `stp plan`: the request's fields the options fill one to one, and the
 /// values the request is derived from.
 struct PlanArgs {
@@ -98,12 +64,6 @@ struct PlanArgs {
   std::optional<CentreArg> goal;
   std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
 };
-
-std::vector<std::pair<std::string, PlannerKind>> plannerChoices() {
-  std::vector<std::pair<std::string, PlannerKind>> choices;
-  for (const PlannerKind kind : kPlannerKinds) choices.emplace_back(toString(kind), kind);
-  return choices;
-}
 
 std::string outputFileNames();
 
@@ -116,32 +76,9 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
            [&a](const std::string& text) { a.goal = parseCentre(text, "--goal"); });
   addFlag(app, "relative", r.relative, "--start/--goal are offsets from the map centre [m]");
   addFlag(app, "snap", r.snap, "use the nearest valid loiter centre when a centre is not valid");
-  addNumber(app, "budget", r.budget.seconds, "SECONDS", "planning time");
-  addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
-  addInteger(app, "iterations", r.budget.maxIterations, 0, 1LL << 40,
-             "stop after N planner iterations (0: no limit); with --seed, repeatable");
-  std::string planners;
-  for (const std::string& name : SafePlanner::availablePlanners())
-    planners += (planners.empty() ? "" : ", ") + name;
-  addChoice(app, "planner", r.options.planner, "NAME", "one of " + planners, plannerChoices());
-  addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
-  addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
-  addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
-  addNumber(app, "turn-radius", a.turnRadius, "M", "minimum turn radius (default: the loiter radius)");
-  addDegrees(app, "climb-deg", r.limits.maxClimbAngle, "steepest climb");
-  addDegrees(app, "descent-deg", r.limits.maxDescentAngle, "steepest descent");
+  declarePlanningOptions(app, r, a.turnRadius);
   addText(app, "out", r.output.dir, "DIR", "write " + outputFileNames() + " into DIR (created)");
-  addNumber(app, "step", r.output.step, "M", "CSV / GeoJSON / KML sample spacing along the path");
-  addNumber(app, "waypoint-tolerance", r.output.waypointTolerance, "M",
-            "largest distance of the true path to the mission's chords");
-  addChoice(app, "vertical-datum", r.output.heights, "REF",
-            "heights in the files: dem (the DEM's own), egm96 or ellipsoid",
-            {{"dem", HeightReference::kDem},
-             {"egm96", HeightReference::kEgm96},
-             {"ellipsoid", HeightReference::kEllipsoid}});
-  addText(app, "dem-vertical-crs", r.output.demVerticalCrs, "DEF",
-          "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
-  addNumber(app, "cruise-speed", r.output.cruiseSpeed, "M/S", "cruise speed written into mission.plan");
+  declareExportOptions(app, r.output);
   addFlag(app, "progress", r.progress, "show progress on stderr even when it is not a terminal");
   addFlag(app, "json", r.json, "print a machine-readable JSON summary");
 }
@@ -153,31 +90,11 @@ PlanRequest planRequest(const PlanArgs& a) {
   r.start = *a.start;
   r.goal = *a.goal;
   r.limits.turnRadius = a.turnRadius.value_or(r.surfaces.loiterRadius);
-  if (!(r.output.step > 0.0)) throw UsageError("--step must be positive");
-  if (!(r.output.waypointTolerance > 0.0)) throw UsageError("--waypoint-tolerance must be positive");
-  if (!(r.output.cruiseSpeed > 0.0)) throw UsageError("--cruise-speed must be positive");
+  checkExportOptions(r.output);
   return r;
 }
 
 // --- The planning run and its measurements --------------------------------------------------
-
-/// Height above the terrain along the path, every metre and at the end [m].
-struct Clearance {
-  double min = 0.0;
-  double max = 0.0;
-};
-
-Clearance clearanceAlong(const FlightPath& path, const ElevationGrid& dem) {
-  Clearance c{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  const auto steps = static_cast<std::size_t>(std::ceil(path.length()));
-  for (std::size_t i = 0; i <= steps; ++i) {
-    const DubinsState p = path.stateAt(std::min(path.length(), static_cast<double>(i)));
-    const double above = p.z - dem.height(p.x, p.y);
-    c.min = std::min(c.min, above);
-    c.max = std::max(c.max, above);
-  }
-  return c;
-}
 
 Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool snap) {
   if (relative) {
@@ -192,32 +109,18 @@ Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool sn
   }
 }
 
-/// Everything one run made and measured.
-struct PlanRun {
-  explicit PlanRun(ElevationGrid grid) : dem(std::move(grid)) {}
-
-  ElevationGrid dem;
-  std::optional<GeodeticTransform> transform;  ///< with --out: to WGS 84 in the requested heights
-  std::shared_ptr<const SafetyMap> map;
-  Loiter start;
-  PlanResult result;
-  std::optional<Clearance> clearance;  ///< solved runs
-  /// Solved runs with --out: the mission the files describe, and its certified waypoints.
-  std::optional<MissionDescription> mission;
-  std::optional<MissionWaypoints> waypoints;
-};
-
 PlanRun planRun(const PlanRequest& request) {
-  PlanRun run(readElevationGrid(request.dem));
+  PlanRun run;
+  run.dem = std::make_shared<const ElevationGrid>(readElevationGrid(request.dem));
   const bool wantsFiles = !request.output.dir.empty();
   // Refuse a height conversion PROJ cannot do before spending the planning budget.
   if (wantsFiles)
-    run.transform.emplace(run.dem.geometry(), request.output.heights, request.output.demVerticalCrs);
+    run.transform.emplace(run.dem->geometry(), request.output.heights, request.output.demVerticalCrs);
 
   const bool progress = ProgressBar::wanted(request.progress);
   {
     ProgressBar bar("terrain surfaces", 0.0, progress);
-    run.map = std::make_shared<const SafetyMap>(run.dem, request.surfaces);
+    run.map = std::make_shared<const SafetyMap>(*run.dem, request.surfaces);
   }
   const SafePlanner planner(run.map, request.limits, request.options);
   run.start = loiterFor(planner, request.start, request.relative, request.snap);
@@ -234,85 +137,11 @@ PlanRun planRun(const PlanRequest& request) {
   }
   if (!run.result.solved()) return run;
 
-  run.clearance = clearanceAlong(run.result.path, run.dem);
-  if (wantsFiles) {
-    MissionDescription mission;
-    mission.path = run.result.path;
-    mission.start = run.start;
-    mission.goal = run.result.goal;
-    mission.limits = request.limits;
-    mission.minClearance = request.surfaces.minClearance;
-    mission.maxClearance = request.surfaces.maxClearance;
-    mission.homeHeight = run.dem.height(run.start.centreX, run.start.centreY);
-    mission.cruiseSpeed = request.output.cruiseSpeed;
-    mission.source = std::filesystem::path(request.dem).filename().string();
-    run.waypoints = bandSafeWaypoints(mission.path, *run.map, request.output.waypointTolerance);
-    mission.waypoints = run.waypoints->waypoints;
-    mission.waypointTolerance = request.output.waypointTolerance;
-    run.mission = std::move(mission);
-  }
+  describeSolvedRun(request, run);
   return run;
 }
 
 // --- The report -----------------------------------------------------------------------------
-
-util::Json loiterJson(const Loiter& loiter) {
-  return {{"x", loiter.centreX},
-          {"y", loiter.centreY},
-          {"altitude", loiter.altitude},
-          {"radius", loiter.radius},
-          {"direction", toString(loiter.direction)}};
-}
-
-/// The run as JSON (stdout with --json, summary.json with --out); `files` are the files written.
-std::string summaryJson(const PlanRequest& request, const PlanRun& run,
-                        const std::vector<std::string>& files) {
-  const PlanResult& result = run.result;
-  util::Json json;
-  json["status"] = toString(result.status);
-  json["message"] = result.diagnostics.message;
-  json["planner"] = toString(result.planner);
-  json["dem"] = request.dem;
-  json["start"] = loiterJson(run.start);
-  json["goal"] = loiterJson(result.goal);
-  json["length_m"] = result.length;
-  json["time_to_first_solution_s"] =
-      result.timeToFirstSolution ? util::Json(*result.timeToFirstSolution) : util::Json(nullptr);
-  json["planning_time_s"] = result.planningTime;
-  // null: the query was refused before planning
-  json["iterations"] = result.iterations ? util::Json(*result.iterations) : util::Json(nullptr);
-  if (result.solved()) {
-    json["min_margin_to_min_surface_m"] = result.audit.minLowerMargin;
-    json["min_margin_to_max_surface_m"] = result.audit.minUpperMargin;
-  }
-  if (run.clearance) {
-    json["min_height_above_terrain_m"] = run.clearance->min;
-    json["max_height_above_terrain_m"] = run.clearance->max;
-  }
-  if (run.transform) {
-    const GeodeticTransform& t = *run.transform;
-    json["horizontal_crs"] = t.demCrsName();
-    json["dem_vertical_datum"] = t.demVerticalDatum().empty() ? "not declared" : t.demVerticalDatum();
-    json["export_height_reference"] = toString(t.target());
-    json["export_height_datum"] = t.heightLabel();
-    const GeodeticPoint p = t.toWgs84(run.start.centreX, run.start.centreY, run.start.altitude);
-    if (const auto n = GeodeticTransform::egm96Undulation(p.longitude, p.latitude))
-      json["egm96_undulation_at_start_m"] = *n;
-  }
-  if (!request.output.dir.empty()) {
-    json["out"] = request.output.dir;
-    json["csv_step_m"] = request.output.step;
-    json["waypoint_tolerance_m"] = request.output.waypointTolerance;
-    if (run.waypoints) {
-      json["mission_items"] = run.waypoints->waypoints.size() + 1;  // + the goal loiter
-      json["mission_max_deviation_m"] = run.waypoints->maxDeviation;
-      json["mission_min_margin_to_min_surface_m"] = run.waypoints->minLowerMargin;
-      json["mission_min_margin_to_max_surface_m"] = run.waypoints->minUpperMargin;
-    }
-    json["files"] = files;
-  }
-  return util::jsonText(json);
-}
 
 /// The run as text, for a person.
 std::string reportText(const PlanRequest& request, const PlanRun& run,
@@ -356,72 +185,42 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
 
 /// One file of `--out DIR` and what writes it from the run to a path.
 struct OutputFile {
-  const char* name;
-  void (*write)(const PlanRequest& request, const PlanRun& run, const std::string& path);
+  std::string name;
+  std::function<void(const PlanRequest& request, const PlanRun& run, const std::string& path)> write;
 };
 
 constexpr const char* kSummaryFile = "summary.json";
 
-/// The lossless record of the run's path, its loiters, limits, band and DEM.
-PlannedPathRecord pathRecord(const PlanRequest& request, const PlanRun& run) {
-  PlannedPathRecord record;
-  record.path = run.mission->path;
-  record.start = run.mission->start;
-  record.goal = run.mission->goal;
-  record.limits = run.mission->limits;
-  record.band = request.surfaces;
-  record.dem = PlannedDem::of(request.dem, run.dem.geometry(), run.transform->demCrsName());
-  return record;
-}
-
 /// The mission's files, in the order they are written and listed: written only when the run made
 /// a mission (a safe path and --out). summary.json follows them (writeOutputs).
 const std::vector<OutputFile>& missionFiles() {
-  static const std::vector<OutputFile> files{
-      {"path.json", [](const PlanRequest& request, const PlanRun& run,
-                       const std::string& path) { writePathFile(path, pathRecord(request, run)); }},
-      {"path.csv",
-       [](const PlanRequest& request, const PlanRun& run, const std::string& path) {
-         writeTextFile(path, pathCsv(run.result.path, request.output.step));
-       }},
-      {"path.geojson",
-       [](const PlanRequest& request, const PlanRun& run, const std::string& path) {
-         writeTextFile(path, pathGeoJson(*run.mission, *run.transform, request.output.step));
-       }},
-      {"path.kml",
-       [](const PlanRequest& request, const PlanRun& run, const std::string& path) {
-         writeTextFile(path, pathKml(*run.mission, *run.transform, request.output.step));
-       }},
-      {"mission.plan",
-       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
-         writeTextFile(path, qgcPlan(*run.mission, *run.transform));
-       }},
-      {"mission.waypoints",
-       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
-         writeTextFile(path, mavlinkWaypointList(*run.mission, *run.transform));
-       }},
-      {"map.png",
-       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
-         render::MapContent content;
-         content.dem = &run.dem;
-         content.map = run.map.get();
-         content.path = &run.result.path;
-         content.start = run.start;
-         content.goal = run.result.goal;
-         io::writePng(render::renderMissionMap(content), path);
-       }},
-      {"profile.png",
-       [](const PlanRequest&, const PlanRun& run, const std::string& path) {
-         io::writePng(render::renderAltitudeProfile(run.dem, *run.map, run.result.path), path);
-       }},
-  };
+  static const std::vector<OutputFile> files = [] {
+    std::vector<OutputFile> list;
+    for (const std::string& name : missionTextFileNames()) {
+      list.push_back({name, [name](const PlanRequest& request, const PlanRun& run, const std::string& path) {
+                        writeTextFile(path, missionFileText(name, request, run));
+                      }});
+    }
+    list.push_back({"map.png", [](const PlanRequest&, const PlanRun& run, const std::string& path) {
+                      render::MapContent content;
+                      content.dem = run.dem.get();
+                      content.map = run.map.get();
+                      content.path = &run.result.path;
+                      content.start = run.start;
+                      content.goal = run.result.goal;
+                      io::writePng(render::renderMissionMap(content), path);
+                    }});
+    list.push_back({"profile.png", [](const PlanRequest&, const PlanRun& run, const std::string& path) {
+                      io::writePng(render::renderAltitudeProfile(*run.dem, *run.map, run.result.path), path);
+                    }});
+    return list;
+  }();
   return files;
 }
-
 /// Every file `--out DIR` can hold, as the help lists them.
 std::string outputFileNames() {
   std::string names;
-  for (const OutputFile& file : missionFiles()) names += std::string(file.name) + " ";
+  for (const OutputFile& file : missionFiles()) names += file.name + " ";
   return names + kSummaryFile;
 }
 
@@ -437,7 +236,7 @@ std::vector<std::string> writeOutputs(const PlanRequest& request, const PlanRun&
   std::filesystem::create_directories(dir, error);
   if (error) throw IoError("cannot create the output folder '" + dir.string() + "': " + error.message());
   for (const OutputFile& file : files) file.write(request, run, (dir / file.name).string());
-  writeTextFile((dir / kSummaryFile).string(), summaryJson(request, run, names));
+  writeTextFile((dir / kSummaryFile).string(), util::jsonText(summaryJson(request, run, true, names)));
   return names;
 }
 
@@ -449,7 +248,8 @@ int runPlan(const PlanRequest& request) {
   const PlanRun run = planRun(request);
   std::vector<std::string> files;
   if (!request.output.dir.empty()) files = writeOutputs(request, run);
-  std::cout << (request.json ? summaryJson(request, run, files) : reportText(request, run, files));
+  std::cout << (request.json ? util::jsonText(summaryJson(request, run, !request.output.dir.empty(), files))
+                             : reportText(request, run, files));
   return run.result.solved() ? kExitOk : kExitNoSolution;
 }
 

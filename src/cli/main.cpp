@@ -16,7 +16,8 @@ namespace stp::cli {
 namespace {
 
 std::vector<Command> allCommands() {
-  return {infoCommand(), synthCommand(), surfacesCommand(), planCommand(), simulateCommand(), renderCommand()};
+  return {infoCommand(),     synthCommand(),  surfacesCommand(), planCommand(),
+          simulateCommand(), renderCommand(), serveCommand()};
 }
 
 std::string toolHelp(const std::vector<Command>& commands) {

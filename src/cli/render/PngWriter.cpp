@@ -1,6 +1,10 @@
 #include "PngWriter.hpp"
 
+#include <cpl_vsi.h>
 #include <gdal.h>
+
+#include <atomic>
+#include <cstddef>
 
 #include <vector>
 
@@ -35,6 +39,24 @@ void writePng(const render::Image& image, const std::string& path) {
   if (gdalErrors.failed())
     throw IoError("'" + path + "': writing the PNG failed: " + gdalErrors.lastMessage());
   // GDAL's PNG driver leaves a .aux.xml beside the file only when asked; nothing to clean.
+}
+
+std::string encodePng(const render::Image& image) {
+  // A name of its own per call, so that concurrent calls do not share a memory file.
+  static std::atomic<unsigned long long> counter{0};
+  const std::string path = "/vsimem/stp_png_" + std::to_string(counter.fetch_add(1)) + ".png";
+  try {
+    writePng(image, path);
+  } catch (...) {
+    VSIUnlink(path.c_str());
+    throw;
+  }
+  vsi_l_offset size = 0;
+  GByte* bytes = VSIGetMemFileBuffer(path.c_str(), &size, TRUE);
+  if (bytes == nullptr) throw IoError("the encoded PNG went missing from GDAL's memory files");
+  std::string png(reinterpret_cast<const char*>(bytes), static_cast<std::size_t>(size));
+  VSIFree(bytes);
+  return png;
 }
 
 }  // namespace stp::io

@@ -11,4 +11,7 @@ namespace stp::io {
 /// Writes an RGB image as PNG. Throws IoError on any GDAL failure.
 void writePng(const render::Image& image, const std::string& path);
 
+/// The PNG file of an RGB image, in memory. Throws IoError on any GDAL failure.
+std::string encodePng(const render::Image& image);
+
 }  // namespace stp::io

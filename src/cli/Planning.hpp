@@ -1,0 +1,106 @@
+#pragma once
+
+// Private to the stp CLI: what `stp plan` and `stp serve` share: the request and its options
+// (declared once on CLI11), one planning run and what it measured, the mission a solved run
+// describes, its files as text, and the summary of `stp plan --json`.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "CommandLine.hpp"
+#include "io/Json.hpp"
+#include "stp/grid/ElevationGrid.hpp"
+#include "stp/io/GeodeticTransform.hpp"
+#include "stp/io/MissionExport.hpp"
+#include "stp/planner/SafePlanner.hpp"
+#include "stp/safety/MissionWaypoints.hpp"
+#include "stp/surfaces/SurfaceParameters.hpp"
+
+namespace stp::cli {
+
+/// A loiter centre as given [m] and its direction.
+struct CentreArg {
+  double x = 0.0;
+  double y = 0.0;
+  LoiterDirection direction = LoiterDirection::kCounterClockwise;
+};
+
+/// What the mission's files are made with. The step and the tolerance are the CLI's own defaults
+/// (the library takes them as arguments); the rest are the library's.
+struct OutputRequest {
+  std::string dir;                 ///< `stp plan --out`; empty: no files
+  double step = 10.0;              ///< CSV / GeoJSON / KML sample spacing [m]
+  double waypointTolerance = 2.0;  ///< largest distance of the path to the mission's chords [m]
+  HeightReference heights = HeightReference::kDem;
+  std::string demVerticalCrs;  ///< the DEM's vertical datum when the file does not say
+  double cruiseSpeed = MissionDescription{}.cruiseSpeed;  ///< [m/s], written into mission.plan
+};
+
+/// What one planning run is asked to do, in the library's types and units; the defaults are the
+/// library's.
+struct PlanRequest {
+  std::string dem;
+  CentreArg start;
+  CentreArg goal;
+  bool relative = false;  ///< the centres are offsets from the map centre
+  bool snap = false;      ///< an invalid centre is replaced by the nearest valid one
+  SurfaceParameters surfaces;
+  DubinsAirplaneLimits limits;  ///< turnRadius: the loiter radius unless --turn-radius
+  PlannerOptions options;
+  PlanBudget budget;
+  OutputRequest output;
+  bool progress = false;
+  bool json = false;
+};
+
+/// Declares the layer, planner, budget and aircraft options of `stp plan` on `app`, into
+/// `request` (and `turnRadius`, which defaults to the loiter radius once parsed).
+void declarePlanningOptions(CLI::App& app, PlanRequest& request, std::optional<double>& turnRadius);
+
+/// Declares the options the mission's files are made with (sample step, waypoint tolerance,
+/// heights, cruise speed) into `output`.
+void declareExportOptions(CLI::App& app, OutputRequest& output);
+
+/// Throws UsageError when a parsed export option is out of range.
+void checkExportOptions(const OutputRequest& output);
+
+/// Height above the terrain along the path, every metre and at the end [m].
+struct Clearance {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+Clearance clearanceAlong(const FlightPath& path, const ElevationGrid& dem);
+
+/// Everything one run made and measured.
+struct PlanRun {
+  std::shared_ptr<const ElevationGrid> dem;
+  std::optional<GeodeticTransform> transform;  ///< with files: to WGS 84 in the requested heights
+  std::shared_ptr<const SafetyMap> map;
+  Loiter start;
+  PlanResult result;
+  std::optional<Clearance> clearance;  ///< solved runs
+  /// Solved runs with files: the mission the files describe, and its certified waypoints.
+  std::optional<MissionDescription> mission;
+  std::optional<MissionWaypoints> waypoints;
+};
+
+/// After a solved plan: the clearance along the path, and, when `run.transform` is set, the
+/// mission and its band-safe waypoints.
+void describeSolvedRun(const PlanRequest& request, PlanRun& run);
+
+/// The summary of the run as JSON (`stp plan --json`, summary.json, `stp serve`'s plans).
+/// `describeFiles`: the files' parameters and `files` (their names) are part of it.
+util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool describeFiles,
+                       const std::vector<std::string>& files);
+
+/// The mission's text files, in the order they are written and listed.
+const std::vector<std::string>& missionTextFileNames();
+
+/// The text of the mission file `name` (one of missionTextFileNames) of a run with a mission.
+/// Throws InvalidArgumentError for another name.
+std::string missionFileText(const std::string& name, const PlanRequest& request, const PlanRun& run);
+
+}  // namespace stp::cli

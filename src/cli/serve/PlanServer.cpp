@@ -1,0 +1,630 @@
+#include "PlanServer.hpp"
+
+#include <httplib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "render/MapView.hpp"
+#include "render/PngWriter.hpp"
+#include "stp/Error.hpp"
+#include "stp/io/GeoTiff.hpp"
+#include "stp/safety/LoiterPlacement.hpp"
+
+namespace stp::cli::serve {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using util::Json;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// A request the client must fix: answered with 400 and the message.
+class BadRequest : public std::runtime_error {
+ public:
+  explicit BadRequest(const std::string& message, Json details = Json::object())
+      : std::runtime_error(message), details_(std::move(details)) {}
+  const Json& details() const { return details_; }
+
+ private:
+  Json details_;
+};
+
+void sendJson(httplib::Response& res, int status, const Json& json) {
+  res.status = status;
+  res.set_content(util::jsonText(json), "application/json");
+}
+
+void sendError(httplib::Response& res, int status, const std::string& message,
+               Json details = Json::object()) {
+  Json json = {{"error", message}};
+  json.update(details);
+  sendJson(res, status, json);
+}
+
+/// One of Leaflet's files, read when the server is made: the only files it ever sends.
+struct Asset {
+  std::string contentType;
+  std::string body;
+};
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot read '" + path + "' (Debian's libjs-leaflet)");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+const char* toString(LoiterRefusal reason) {
+  switch (reason) {
+    case LoiterRefusal::kOffMap:
+      return "off-map";
+    case LoiterRefusal::kUnknownTerrain:
+      return "unknown-terrain";
+    case LoiterRefusal::kBandTooNarrow:
+      return "band-too-narrow";
+  }
+  return "unknown";
+}
+
+Json loiterCentreJson(const Loiter& loiter) {
+  return {{"x", loiter.centreX}, {"y", loiter.centreY}, {"altitude", loiter.altitude}};
+}
+
+Json optionalNumber(const std::optional<double>& value) { return value ? Json(*value) : Json(nullptr); }
+
+/// A finite number field of a JSON object; BadRequest naming `what` otherwise.
+double numberField(const Json& object, const char* key, const std::string& what) {
+  const auto it = object.find(key);
+  if (it == object.end()) throw BadRequest(what + " is missing");
+  if (!it->is_number()) throw BadRequest(what + " must be a number");
+  return it->get<double>();
+}
+
+LoiterDirection directionField(const Json& object, const std::string& what) {
+  const auto it = object.find("direction");
+  if (it == object.end()) return LoiterDirection::kCounterClockwise;
+  if (it->is_string() && *it == "cw") return LoiterDirection::kClockwise;
+  if (it->is_string() && *it == "ccw") return LoiterDirection::kCounterClockwise;
+  throw BadRequest(what + ".direction must be \"cw\" or \"ccw\"");
+}
+
+/// A plan: its state while it runs, and its result once it is done. Guarded by the server's
+/// jobs mutex.
+struct Job {
+  long id = 0;
+  CancellationToken token;
+  std::thread thread;
+  Clock::time_point started = Clock::now();
+  Clock::time_point lastPolled = Clock::now();
+  double budgetSeconds = 0.0;
+  bool finished = false;
+  std::optional<double> timeToFirstPath;
+  std::optional<double> bestLength;
+  std::size_t improvements = 0;
+  std::string cancelledBy;  ///< "client" or "lease"; empty when not cancelled
+  Json result;              ///< when finished
+  std::map<std::string, std::string> files;
+};
+
+}  // namespace
+
+class PlanServer::Impl {
+ public:
+  Impl(const PlanRequest& settings, const ServeLimits& limits, const std::string& leafletDir)
+      : settings_(settings), limits_(limits) {
+    for (const char* name :
+         {"leaflet.js", "leaflet.css", "images/layers.png", "images/layers-2x.png", "images/marker-icon.png",
+          "images/marker-icon-2x.png", "images/marker-shadow.png"}) {
+      const std::string file = name;
+      const std::string type =
+          file.size() > 3 && file.compare(file.size() - 3, 3, ".js") == 0    ? "text/javascript"
+          : file.size() > 4 && file.compare(file.size() - 4, 4, ".css") == 0 ? "text/css"
+                                                                             : "image/png";
+      assets_[file] = {type, readWholeFile(leafletDir + "/" + file)};
+    }
+    dem_ = std::make_shared<const ElevationGrid>(readElevationGrid(settings_.dem));
+    transform_.emplace(dem_->geometry(), settings_.output.heights, settings_.output.demVerticalCrs);
+    map_ = std::make_shared<const SafetyMap>(*dem_, settings_.surfaces);
+    planner_ = std::make_unique<SafePlanner>(map_, settings_.limits, settings_.options);
+    renderLayers();
+    routes();
+    reaper_ = std::thread([this] { reap(); });
+  }
+
+  ~Impl() {
+    stop();
+    std::vector<std::thread> threads;
+    {
+      std::lock_guard<std::mutex> lock(jobsMutex_);
+      stopping_ = true;
+      for (auto& [id, job] : jobs_) {
+        job->token.cancel();
+        if (job->thread.joinable()) threads.push_back(std::move(job->thread));
+      }
+    }
+    reaperWake_.notify_all();
+    for (std::thread& t : threads) t.join();
+    reaper_.join();
+  }
+
+  int bind(const std::string& host, int port) {
+    const int bound = port == 0 ? http_.bind_to_any_port(host) : (http_.bind_to_port(host, port) ? port : -1);
+    if (bound <= 0)
+      throw IoError("cannot listen on " + host + ":" + std::to_string(port) +
+                    " (in use, or not an address here)");
+    return bound;
+  }
+
+  void run() {
+    inRun_ = true;
+    if (!stopRequested_) http_.listen_after_bind();
+    inRun_ = false;
+  }
+
+  void stop() {
+    stopRequested_ = true;
+    // httplib ignores a stop() that comes before its accept loop has started.
+    while (inRun_ && !http_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    http_.stop();
+  }
+
+  const SafetyMap& map() const { return *map_; }
+
+ private:
+  // --- Start-up ---------------------------------------------------------------------------
+
+  void renderLayers() {
+    render::MapView view(dem_->geometry(), limits_.layerPixels, 1);
+    view.drawHillshade(dem_->heights());
+    hillshadePng_ = io::encodePng(view.image());
+    view.drawMask(map_->validLoiterMask(), {40, 200, 60}, {220, 60, 40}, 0.35);
+    validPng_ = io::encodePng(view.image());
+  }
+
+  void routes() {
+    http_.set_payload_max_length(limits_.maxBodyBytes);
+    http_.set_keep_alive_timeout(2);
+    http_.set_read_timeout(2, 0);  // also how long a refused body is drained
+    http_.set_write_timeout(5, 0);
+    const httplib::Server::HandlerWithResponse onError = [](const httplib::Request&, httplib::Response& res) {
+      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      sendError(res, res.status,
+                res.status == 413   ? "the request body is too large"
+                : res.status == 404 ? "no such route"
+                                    : "refused");
+      return httplib::Server::HandlerResponse::Handled;
+    };
+    http_.set_error_handler(onError);
+    http_.set_exception_handler(
+        [](const httplib::Request&, httplib::Response& res, std::exception_ptr error) {
+          std::string message = "internal error";
+          try {
+            if (error) std::rethrow_exception(error);
+          } catch (const std::exception& e) {
+            message += std::string(": ") + e.what();
+          } catch (...) {
+          }
+          sendError(res, 500, message);
+        });
+
+    // A method the server has no route for, on any path.
+    const auto notAllowed = [](const httplib::Request&, httplib::Response& res) {
+      sendError(res, 405, "method not allowed");
+    };
+    http_.Put(".*", notAllowed);
+    http_.Patch(".*", notAllowed);
+    http_.Options(".*", notAllowed);
+    http_.Get("/", [](const httplib::Request&, httplib::Response& res) {
+      res.set_content(pageHtml(), "text/html; charset=utf-8");
+    });
+    // Only the names read at start-up: the captured name is a key, never a file name.
+    http_.Get(R"(/leaflet/([A-Za-z0-9_./-]+))", [this](const httplib::Request& req, httplib::Response& res) {
+      const auto it = assets_.find(req.matches[1].str());
+      if (it == assets_.end()) return sendError(res, 404, "no such file");
+      res.set_header("Cache-Control", "max-age=3600");
+      res.set_content(it->second.body, it->second.contentType.c_str());
+    });
+    http_.Get("/api/map",
+              [this](const httplib::Request&, httplib::Response& res) { sendJson(res, 200, mapJson()); });
+    http_.Get(R"(/api/layers/(hillshade|valid)\.png)",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                res.set_content(req.matches[1] == "hillshade" ? hillshadePng_ : validPng_, "image/png");
+              });
+    http_.Get("/api/point", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { sendJson(res, 200, pointJson(queryNumber(req, "x"), queryNumber(req, "y"))); });
+    });
+    http_.Post("/api/plans", [this](const httplib::Request& req, httplib::Response& res) {
+      guarded(res, [&] { startPlan(req.body, res); });
+    });
+    http_.Get(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
+      planStatus(std::stol(req.matches[1].str()), res);
+    });
+    http_.Delete(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
+      cancelPlan(std::stol(req.matches[1].str()), res);
+    });
+    http_.Get(R"(/api/plans/(\d{1,12})/files/([A-Za-z0-9_.-]{1,64}))",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                planFile(std::stol(req.matches[1].str()), req.matches[2].str(), res);
+              });
+  }
+
+  /// Runs `handle`, answering 400 for the client's mistakes (and the library's errors about its
+  /// input) instead of letting them reach the exception handler.
+  template <typename Handle>
+  static void guarded(httplib::Response& res, Handle handle) {
+    try {
+      handle();
+    } catch (const BadRequest& e) {
+      sendError(res, 400, e.what(), e.details());
+    } catch (const LoiterPlacementError& e) {
+      Json details = {{"reason", toString(e.reason())}};
+      details["nearest_valid"] = e.nearestValid() ? loiterCentreJson(*e.nearestValid()) : Json(nullptr);
+      sendError(res, 400, e.what(), details);
+    } catch (const Error& e) {
+      sendError(res, 400, e.what());
+    }
+  }
+
+  static double queryNumber(const httplib::Request& req, const char* key) {
+    if (!req.has_param(key)) throw BadRequest(std::string("the query needs ") + key);
+    const std::string text = req.get_param_value(key);
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+      throw BadRequest(std::string(key) + " must be a finite number, got '" + text + "'");
+    return value;
+  }
+
+  // --- The map and points -----------------------------------------------------------------
+
+  Json mapJson() const {
+    const GridGeometry& g = dem_->geometry();
+    const Bounds b = g.bounds();
+    const SurfaceParameters& p = map_->parameters();
+    Json json;
+    json["dem"] = settings_.dem;
+    json["cols"] = g.cols();
+    json["rows"] = g.rows();
+    json["cell_size_m"] = g.cellSize();
+    json["crs"] = transform_->demCrsName();
+    json["bounds"] = {{"min_x", b.minX}, {"min_y", b.minY}, {"max_x", b.maxX}, {"max_y", b.maxY}};
+    json["band"] = {{"min_clearance_m", p.minClearance},   {"max_clearance_m", p.maxClearance},
+                    {"loiter_radius_m", p.loiterRadius},   {"map_edge", stp::toString(p.mapEdge)},
+                    {"terrain", stp::toString(p.terrain)}, {"loiter_test", stp::toString(p.loiterTest)}};
+    json["valid_loiter_share"] = map_->validLoiterShare();
+    const DubinsAirplaneLimits& l = settings_.limits;
+    json["aircraft"] = {{"turn_radius_m", l.turnRadius},
+                        {"max_climb_deg", l.maxClimbAngle * 180.0 / kPi},
+                        {"max_descent_deg", l.maxDescentAngle * 180.0 / kPi}};
+    json["planner"] = stp::toString(settings_.options.planner);
+    json["default_budget_s"] = std::min(settings_.budget.seconds, limits_.maxBudgetSeconds);
+    json["limits"] = {{"max_budget_s", limits_.maxBudgetSeconds},
+                      {"max_running_plans", limits_.maxRunningPlans},
+                      {"max_body_bytes", limits_.maxBodyBytes},
+                      {"plan_lease_s", limits_.leaseSeconds}};
+    json["layers"] = {"/api/layers/hillshade.png", "/api/layers/valid.png"};
+    json["files"] = missionTextFileNames();
+    return json;
+  }
+
+  Json pointJson(double x, double y) const {
+    Json json;
+    json["x"] = x;
+    json["y"] = y;
+    json["on_map"] = dem_->geometry().contains(x, y);
+    json["terrain_m"] = optionalNumber(dem_->tryHeight(x, y));
+    json["d_min_m"] = optionalNumber(map_->tryMinSurface(x, y));
+    json["d_max_m"] = optionalNumber(map_->tryMaxSurface(x, y));
+    if (const auto cell = dem_->geometry().cellAt(x, y)) {
+      const auto layer = [&](const FloatGrid& grid) {
+        const double v = grid(cell->col, cell->row);
+        return std::isnan(v) ? Json(nullptr) : Json(v);
+      };
+      json["cell_centre"] = {{"x", dem_->geometry().cellCentreX(cell->col)},
+                             {"y", dem_->geometry().cellCentreY(cell->row)}};
+      json["loiter_floor_m"] = layer(map_->loiterFloorLayer());
+      json["loiter_ceiling_m"] = layer(map_->loiterCeilingLayer());
+    }
+    try {
+      const Loiter loiter = placeLoiter(*map_, x, y, LoiterDirection::kCounterClockwise);
+      json["valid"] = true;
+      json["loiter_altitude_m"] = loiter.altitude;
+      json["reason"] = nullptr;
+      json["message"] = nullptr;
+      json["nearest_valid"] = loiterCentreJson(loiter);
+    } catch (const LoiterPlacementError& e) {
+      json["valid"] = false;
+      json["loiter_altitude_m"] = nullptr;
+      json["reason"] = toString(e.reason());
+      json["message"] = e.what();
+      json["nearest_valid"] = e.nearestValid() ? loiterCentreJson(*e.nearestValid()) : Json(nullptr);
+    }
+    std::lock_guard<std::mutex> lock(projMutex_);
+    try {
+      const GeodeticPoint p = transform_->toWgs84(x, y, 0.0);
+      json["longitude"] = p.longitude;
+      json["latitude"] = p.latitude;
+    } catch (const Error&) {
+      json["longitude"] = nullptr;  // PROJ cannot place it; the DEM coordinates stand
+      json["latitude"] = nullptr;
+    }
+    return json;
+  }
+
+  // --- Plans ------------------------------------------------------------------------------
+
+  void startPlan(const std::string& body, httplib::Response& res) {
+    Json request;
+    try {
+      request = Json::parse(body);
+    } catch (const Json::exception& e) {
+      throw BadRequest(std::string("malformed JSON: ") + e.what());
+    }
+    if (!request.is_object()) throw BadRequest("the body must be a JSON object with start and goal");
+    for (const char* key : {"start", "goal"}) {
+      if (!request.contains(key) || !request[key].is_object())
+        throw BadRequest(std::string(key) +
+                         " must be an object {\"x\": X, \"y\": Y, \"direction\": \"cw\"|\"ccw\"}");
+    }
+    const Json& s = request["start"];
+    const Json& g = request["goal"];
+    const double sx = numberField(s, "x", "start.x");
+    const double sy = numberField(s, "y", "start.y");
+    const double gx = numberField(g, "x", "goal.x");
+    const double gy = numberField(g, "y", "goal.y");
+    const LoiterDirection sd = directionField(s, "start");
+    const LoiterDirection gd = directionField(g, "goal");
+    PlanBudget budget = settings_.budget;
+    budget.seconds = std::min(budget.seconds, limits_.maxBudgetSeconds);
+    if (request.contains("budget_s")) budget.seconds = numberField(request, "budget_s", "budget_s");
+    if (!(budget.seconds > 0.0 && budget.seconds <= limits_.maxBudgetSeconds)) {
+      std::ostringstream message;
+      message << "budget_s must be in (0, " << limits_.maxBudgetSeconds << "] s";
+      throw BadRequest(message.str());
+    }
+    PlannerOptions options = settings_.options;
+    if (request.contains("seed")) {
+      if (!request["seed"].is_number_unsigned()) throw BadRequest("seed must be a whole number >= 0");
+      options.seed = request["seed"].get<std::uint64_t>();
+    }
+    const bool snap = request.value("snap", false);
+    auto planner = std::make_shared<const SafePlanner>(map_, settings_.limits, options);
+    const auto loiter = [&](double x, double y, LoiterDirection direction) {
+      try {
+        return planner->makeLoiter(x, y, direction);
+      } catch (const LoiterPlacementError& e) {
+        if (snap && e.nearestValid()) return *e.nearestValid();
+        throw;
+      }
+    };
+    // Which loiter a refusal is about, with why and the nearest valid centre.
+    const auto placed = [&](const char* which, double x, double y, LoiterDirection direction) {
+      try {
+        return loiter(x, y, direction);
+      } catch (const LoiterPlacementError& e) {
+        Json details = {{"reason", toString(e.reason())}};
+        details["nearest_valid"] = e.nearestValid() ? loiterCentreJson(*e.nearestValid()) : Json(nullptr);
+        throw BadRequest(std::string(which) + ": " + e.what(), details);
+      } catch (const Error& e) {
+        throw BadRequest(std::string(which) + ": " + e.what());
+      }
+    };
+    const Loiter start = placed("start", sx, sy, sd);
+    const Loiter goal = placed("goal", gx, gy, gd);
+
+    auto job = std::make_shared<Job>();
+    job->budgetSeconds = budget.seconds;
+    std::vector<std::thread> finishedThreads;
+    {
+      std::lock_guard<std::mutex> lock(jobsMutex_);
+      if (stopping_) return sendError(res, 503, "the server is shutting down");
+      if (running_ >= limits_.maxRunningPlans) {
+        res.set_header("Retry-After", "1");
+        return sendError(res, 429,
+                         "too many plans running (the limit is " + std::to_string(limits_.maxRunningPlans) +
+                             "); cancel one or wait for it",
+                         {{"limit", limits_.maxRunningPlans}});
+      }
+      job->id = nextId_++;
+      ++running_;
+      jobs_[job->id] = job;
+      job->thread = std::thread(
+          [this, job, planner, start, goal, budget] { runJob(job, *planner, start, goal, budget); });
+      // Forget the oldest finished plans beyond the limit (their threads have ended).
+      for (auto it = jobs_.begin(); jobs_.size() > limits_.maxKeptPlans && it != jobs_.end();) {
+        if (it->second->finished) {
+          if (it->second->thread.joinable()) finishedThreads.push_back(std::move(it->second->thread));
+          it = jobs_.erase(it);
+        } else {
+          ++it;
+        }
+      }
+    }
+    for (std::thread& t : finishedThreads) t.join();
+    sendJson(res, 202, {{"id", job->id}, {"url", "/api/plans/" + std::to_string(job->id)}});
+  }
+
+  /// The planning thread of one job.
+  void runJob(const std::shared_ptr<Job>& job, const SafePlanner& planner, const Loiter& start,
+              const Loiter& goal, const PlanBudget& budget) {
+    PlanCallbacks callbacks;
+    callbacks.cancellation = job->token;
+    callbacks.onImprovedSolution = [this, job](const FlightPath&, double length) {
+      std::lock_guard<std::mutex> lock(jobsMutex_);
+      if (!job->timeToFirstPath) job->timeToFirstPath = secondsSince(job->started);
+      job->bestLength = length;
+      ++job->improvements;
+    };
+    Json result;
+    std::map<std::string, std::string> files;
+    try {
+      PlanRun run;
+      run.dem = dem_;
+      run.map = map_;
+      run.start = start;
+      run.result = planner.plan(start, goal, budget, callbacks);
+      std::vector<std::string> names;
+      {
+        // PROJ objects are not for concurrent use: one transform at a time.
+        std::lock_guard<std::mutex> lock(projMutex_);
+        run.transform.emplace(dem_->geometry(), settings_.output.heights, settings_.output.demVerticalCrs);
+        if (run.result.solved()) {
+          describeSolvedRun(settings_, run);
+          for (const std::string& name : missionTextFileNames()) {
+            files[name] = missionFileText(name, settings_, run);
+            names.push_back(name);
+          }
+        }
+        result["summary"] = summaryJson(settings_, run, true, names);
+      }
+      if (run.result.solved()) result["path"] = pathSamples(run.result.path);
+    } catch (const std::exception& e) {
+      result["summary"] = {{"status", "error"}, {"message", e.what()}};
+    }
+    std::lock_guard<std::mutex> lock(jobsMutex_);
+    result["elapsed_s"] = secondsSince(job->started);
+    job->result = std::move(result);
+    job->files = std::move(files);
+    job->finished = true;
+    --running_;
+  }
+
+  /// The path every few metres with the terrain and the band below it, for the page's colours
+  /// and its profile.
+  Json pathSamples(const FlightPath& path) const {
+    const double step = std::max(1.0, path.length() / 800.0);
+    const auto count = static_cast<std::size_t>(std::ceil(path.length() / step));
+    Json samples = Json::array();
+    for (std::size_t i = 0; i <= count; ++i) {
+      const double s = std::min(path.length(), static_cast<double>(i) * step);
+      const DubinsState p = path.stateAt(s);
+      const std::optional<double> terrain = dem_->tryHeight(p.x, p.y);
+      samples.push_back({{"s", s},
+                         {"x", p.x},
+                         {"y", p.y},
+                         {"z", p.z},
+                         {"terrain", optionalNumber(terrain)},
+                         {"d_min", optionalNumber(map_->tryMinSurface(p.x, p.y))},
+                         {"d_max", optionalNumber(map_->tryMaxSurface(p.x, p.y))},
+                         {"above_terrain", terrain ? Json(p.z - *terrain) : Json(nullptr)}});
+    }
+    return samples;
+  }
+
+  void planStatus(long id, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(jobsMutex_);
+    const auto it = jobs_.find(id);
+    if (it == jobs_.end()) return sendError(res, 404, "no plan " + std::to_string(id));
+    Job& job = *it->second;
+    job.lastPolled = Clock::now();
+    Json json = {{"id", job.id}, {"state", job.finished ? "done" : "running"}};
+    if (!job.cancelledBy.empty()) json["cancelled_by"] = job.cancelledBy;
+    if (job.finished) {
+      json.update(job.result);
+      std::vector<std::string> links;
+      for (const auto& [name, text] : job.files)
+        links.push_back("/api/plans/" + std::to_string(id) + "/files/" + name);
+      json["downloads"] = links;
+    } else {
+      json["elapsed_s"] = secondsSince(job.started);
+      json["budget_s"] = job.budgetSeconds;
+      json["first_path_found"] = job.timeToFirstPath.has_value();
+      json["time_to_first_path_s"] = optionalNumber(job.timeToFirstPath);
+      json["best_length_m"] = optionalNumber(job.bestLength);
+      json["improvements"] = job.improvements;
+    }
+    sendJson(res, 200, json);
+  }
+
+  void cancelPlan(long id, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(jobsMutex_);
+    const auto it = jobs_.find(id);
+    if (it == jobs_.end()) return sendError(res, 404, "no plan " + std::to_string(id));
+    Job& job = *it->second;
+    if (job.finished) return sendJson(res, 200, {{"id", id}, {"state", "done"}});
+    if (job.cancelledBy.empty()) job.cancelledBy = "client";
+    job.token.cancel();
+    sendJson(res, 202, {{"id", id}, {"state", "cancelling"}});
+  }
+
+  void planFile(long id, const std::string& name, httplib::Response& res) {
+    std::lock_guard<std::mutex> lock(jobsMutex_);
+    const auto it = jobs_.find(id);
+    if (it == jobs_.end()) return sendError(res, 404, "no plan " + std::to_string(id));
+    const Job& job = *it->second;
+    const auto& names = missionTextFileNames();
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      return sendError(res, 404, "no file '" + name + "'; the files are path.json, path.csv, ...");
+    if (!job.finished) return sendError(res, 409, "plan " + std::to_string(id) + " is still running");
+    const auto file = job.files.find(name);
+    if (file == job.files.end()) return sendError(res, 404, "plan " + std::to_string(id) + " found no path");
+    const std::string ext = name.substr(name.rfind('.') + 1);
+    const char* type = ext == "json" || ext == "plan" ? "application/json"
+                       : ext == "geojson"             ? "application/geo+json"
+                       : ext == "kml"                 ? "application/vnd.google-earth.kml+xml"
+                       : ext == "csv"                 ? "text/csv"
+                                                      : "text/plain";
+    res.set_header("Content-Disposition", "attachment; filename=\"" + name + "\"");
+    res.set_content(file->second, type);
+  }
+
+  /// Cancels the running plans whose lease ran out, until the server stops.
+  void reap() {
+    std::unique_lock<std::mutex> lock(jobsMutex_);
+    while (!stopping_) {
+      reaperWake_.wait_for(lock, std::chrono::milliseconds(100));
+      for (auto& [id, job] : jobs_) {
+        if (!job->finished && job->cancelledBy.empty() &&
+            secondsSince(job->lastPolled) > limits_.leaseSeconds) {
+          job->cancelledBy = "lease";
+          job->token.cancel();
+        }
+      }
+    }
+  }
+
+  PlanRequest settings_;
+  ServeLimits limits_;
+  std::map<std::string, Asset> assets_;
+  std::shared_ptr<const ElevationGrid> dem_;
+  std::optional<GeodeticTransform> transform_;
+  mutable std::mutex projMutex_;
+  std::shared_ptr<const SafetyMap> map_;
+  std::unique_ptr<SafePlanner> planner_;
+  std::string hillshadePng_;
+  std::string validPng_;
+
+  std::mutex jobsMutex_;
+  std::condition_variable reaperWake_;
+  std::map<long, std::shared_ptr<Job>> jobs_;
+  long nextId_ = 1;
+  std::size_t running_ = 0;
+  bool stopping_ = false;
+  std::thread reaper_;
+
+  httplib::Server http_;
+  std::atomic<bool> stopRequested_{false};
+  std::atomic<bool> inRun_{false};
+};
+
+PlanServer::PlanServer(const PlanRequest& settings, const ServeLimits& limits, const std::string& leafletDir)
+    : impl_(std::make_unique<Impl>(settings, limits, leafletDir)) {}
+PlanServer::~PlanServer() = default;
+int PlanServer::bind(const std::string& host, int port) { return impl_->bind(host, port); }
+void PlanServer::run() { impl_->run(); }
+void PlanServer::stop() { impl_->stop(); }
+const SafetyMap& PlanServer::map() const { return impl_->map(); }
+
+}  // namespace stp::cli::serve

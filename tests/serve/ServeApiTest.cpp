@@ -1,0 +1,495 @@
+// stp serve's HTTP API against a server on a free loopback port, with cpp-httplib's client and raw
+// sockets: every route, every error status, concurrency, cancellation, the plan lease, request
+// limits and path traversal; and the downloaded files against what the library writes.
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "serve/PlanServer.hpp"
+#include "stp/io/GeodeticTransform.hpp"
+#include "stp/io/MissionExport.hpp"
+#include "stp/io/PathFile.hpp"
+#include "stp/safety/LoiterPlacement.hpp"
+#include "stp/safety/MissionWaypoints.hpp"
+
+namespace {
+
+using Json = nlohmann::json;
+using stp::cli::serve::PlanServer;
+using stp::cli::serve::ServeLimits;
+
+const std::string kDem = std::string(STP_TEST_DATA_DIR) + "/demo_alpine.tif";
+// Valid loiter centres of the demo DEM (the CLI tests plan between them).
+constexpr double kStartX = 2600855.0, kStartY = 1198315.0;
+constexpr double kGoalX = 2603335.0, kGoalY = 1195145.0;
+// A cell centre that is not a valid loiter centre.
+constexpr double kInvalidX = 2604255.0, kInvalidY = 1197495.0;
+
+/// A server on the demo DEM on a free loopback port, serving on its own thread.
+class TestServer {
+ public:
+  explicit TestServer(ServeLimits limits = {}) {
+    stp::cli::PlanRequest settings;
+    settings.dem = kDem;
+    settings.limits.turnRadius = settings.surfaces.loiterRadius;
+    server_ = std::make_unique<PlanServer>(settings, limits);
+    port_ = server_->bind("127.0.0.1", 0);
+    thread_ = std::thread([this] { server_->run(); });
+  }
+  ~TestServer() {
+    server_->stop();
+    thread_.join();
+  }
+  int port() const { return port_; }
+  const stp::SafetyMap& map() const { return server_->map(); }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", port_);
+    c.set_read_timeout(10, 0);
+    return c;
+  }
+
+ private:
+  std::unique_ptr<PlanServer> server_;
+  int port_ = 0;
+  std::thread thread_;
+};
+
+/// Sends `request` as it is on a new connection and returns the whole answer (status line first).
+std::string rawRequest(int port, const std::string& request) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  timeval timeout{5, 0};
+  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  if (::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0) {
+    ::close(fd);
+    return "connect failed";
+  }
+  std::size_t sent = 0;
+  while (sent < request.size()) {
+    const ssize_t n = ::send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) break;  // the server may close early (an oversized body): read its answer
+    sent += static_cast<std::size_t>(n);
+  }
+  std::string answer;
+  char buffer[4096];
+  // Until the answer is complete: after an error httplib may keep the connection open a while.
+  for (ssize_t n; (n = ::recv(fd, buffer, sizeof buffer, 0)) > 0;) {
+    answer.append(buffer, static_cast<std::size_t>(n));
+    const std::size_t end = answer.find("\r\n\r\n");
+    const std::size_t length = answer.find("Content-Length: ");
+    if (end != std::string::npos && length != std::string::npos && length < end &&
+        answer.size() >= end + 4 + std::stoul(answer.substr(length + 16)))
+      break;
+  }
+  ::close(fd);
+  return answer;
+}
+
+int rawStatus(const std::string& answer) {
+  return answer.rfind("HTTP/1.1 ", 0) == 0 ? std::stoi(answer.substr(9, 3)) : -1;
+}
+
+Json json(const httplib::Result& result) { return Json::parse(result->body); }
+
+std::string planBody(double sx, double sy, double gx, double gy, double budget) {
+  return Json{{"start", {{"x", sx}, {"y", sy}, {"direction", "ccw"}}},
+              {"goal", {{"x", gx}, {"y", gy}}},
+              {"budget_s", budget}}
+      .dump();
+}
+
+/// Polls the plan until it is done (at most `limit` seconds) and returns its last answer.
+Json waitForPlan(httplib::Client& client, long id, double limit = 10.0) {
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    const auto result = client.Get("/api/plans/" + std::to_string(id));
+    EXPECT_TRUE(result);
+    if (!result) return {};
+    Json answer = json(result);
+    if (answer["state"] == "done") return answer;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limit)
+      return answer;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+TEST(ServeApi, MapDescribesTheDemTheBandAndTheLimits) {
+  TestServer server;
+  auto client = server.client();
+  const auto result = client.Get("/api/map");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 200);
+  EXPECT_EQ(result->get_header_value("Content-Type"), "application/json");
+  const Json map = json(result);
+  const stp::GridGeometry& g = server.map().geometry();
+  EXPECT_EQ(map["cols"], g.cols());
+  EXPECT_EQ(map["rows"], g.rows());
+  EXPECT_EQ(map["cell_size_m"], g.cellSize());
+  EXPECT_EQ(map["bounds"]["min_x"], g.bounds().minX);
+  EXPECT_EQ(map["bounds"]["max_y"], g.bounds().maxY);
+  EXPECT_EQ(map["crs"], "CH1903+ / LV95");
+  EXPECT_EQ(map["band"]["min_clearance_m"], server.map().parameters().minClearance);
+  EXPECT_EQ(map["valid_loiter_share"], server.map().validLoiterShare());
+  EXPECT_EQ(map["limits"]["max_running_plans"], ServeLimits{}.maxRunningPlans);
+  EXPECT_EQ(map["files"].size(), 6u);
+}
+
+TEST(ServeApi, PageLeafletAndLayersAreServedFromMemory) {
+  TestServer server;
+  auto client = server.client();
+  const auto page = client.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->body.find("L.CRS.Simple"), std::string::npos);
+  const auto leaflet = client.Get("/leaflet/leaflet.js");
+  ASSERT_TRUE(leaflet);
+  EXPECT_EQ(leaflet->status, 200);
+  EXPECT_NE(leaflet->body.find("Leaflet"), std::string::npos);
+  for (const char* layer : {"/api/layers/hillshade.png", "/api/layers/valid.png"}) {
+    const auto png = client.Get(layer);
+    ASSERT_TRUE(png);
+    EXPECT_EQ(png->status, 200) << layer;
+    EXPECT_EQ(png->get_header_value("Content-Type"), "image/png");
+    EXPECT_EQ(png->body.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << layer;
+  }
+  EXPECT_EQ(client.Get("/leaflet/leaflet.min.js")->status, 404);  // in the folder, not in the list
+  EXPECT_EQ(client.Get("/api/layers/dem.png")->status, 404);
+}
+
+TEST(ServeApi, PointAnswersAsTheLibrary) {
+  TestServer server;
+  auto client = server.client();
+  const stp::SafetyMap& map = server.map();
+
+  const Json valid = json(client.Get("/api/point?x=2600855&y=1198315"));
+  EXPECT_TRUE(valid["valid"]);
+  EXPECT_TRUE(valid["on_map"]);
+  EXPECT_EQ(valid["loiter_altitude_m"], map.loiterAltitude(kStartX, kStartY));
+  EXPECT_EQ(valid["d_min_m"], *map.tryMinSurface(kStartX, kStartY));
+  EXPECT_EQ(valid["d_max_m"], *map.tryMaxSurface(kStartX, kStartY));
+  EXPECT_LT(valid["loiter_floor_m"].get<double>(), valid["loiter_ceiling_m"].get<double>());
+  EXPECT_TRUE(valid["reason"].is_null());
+  EXPECT_NEAR(valid["latitude"].get<double>(), 46.94, 0.05);  // the demo's corner is near Bern
+
+  const Json invalid = json(client.Get("/api/point?x=2604255&y=1197495"));
+  EXPECT_FALSE(invalid["valid"]);
+  EXPECT_FALSE(map.isValidLoiterCentre(kInvalidX, kInvalidY));
+  try {
+    (void)stp::placeLoiter(map, kInvalidX, kInvalidY, stp::LoiterDirection::kCounterClockwise);
+    ADD_FAILURE() << "the library placed a loiter the server calls invalid";
+  } catch (const stp::LoiterPlacementError& e) {
+    EXPECT_EQ(invalid["message"], e.what());
+    ASSERT_TRUE(e.nearestValid());
+    EXPECT_EQ(invalid["nearest_valid"]["x"], e.nearestValid()->centreX);
+    EXPECT_EQ(invalid["nearest_valid"]["y"], e.nearestValid()->centreY);
+    EXPECT_TRUE(map.isValidLoiterCentre(e.nearestValid()->centreX, e.nearestValid()->centreY));
+  }
+
+  const Json off = json(client.Get("/api/point?x=0&y=0"));
+  EXPECT_FALSE(off["on_map"]);
+  EXPECT_FALSE(off["valid"]);
+  EXPECT_EQ(off["reason"], "off-map");
+  EXPECT_TRUE(off["terrain_m"].is_null());
+
+  for (const char* bad : {"/api/point?x=1", "/api/point?x=nan&y=1", "/api/point?x=abc&y=1",
+                          "/api/point?x=1e999&y=1", "/api/point?x=&y=1"}) {
+    const auto result = client.Get(bad);
+    ASSERT_TRUE(result);
+    EXPECT_EQ(result->status, 400) << bad;
+    EXPECT_TRUE(json(result).contains("error")) << bad;
+  }
+}
+
+TEST(ServeApi, PlanSolvesAndItsFilesAreWhatTheLibraryWritesForThePath) {
+  TestServer server;
+  auto client = server.client();
+  const auto posted =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 0.5), "application/json");
+  ASSERT_TRUE(posted);
+  ASSERT_EQ(posted->status, 202) << posted->body;
+  const long id = json(posted)["id"];
+  const Json done = waitForPlan(client, id);
+  ASSERT_EQ(done["state"], "done");
+  const Json& summary = done["summary"];
+  ASSERT_EQ(summary["status"], "solved") << summary.dump();
+  EXPECT_EQ(summary["start"]["x"], kStartX);
+  EXPECT_EQ(summary["goal"]["y"], kGoalY);
+  EXPECT_GT(summary["min_margin_to_min_surface_m"].get<double>(), 0.0);
+  EXPECT_GT(summary["min_margin_to_max_surface_m"].get<double>(), 0.0);
+
+  // The path's samples lie strictly inside the band, with the height above the terrain they say.
+  const Json& path = done["path"];
+  ASSERT_GT(path.size(), 10u);
+  for (const Json& p : path) {
+    EXPECT_GT(p["z"].get<double>(), p["d_min"].get<double>());
+    EXPECT_LT(p["z"].get<double>(), p["d_max"].get<double>());
+    EXPECT_DOUBLE_EQ(p["above_terrain"].get<double>(), p["z"].get<double>() - p["terrain"].get<double>());
+  }
+  EXPECT_DOUBLE_EQ(path.back()["s"].get<double>(), summary["length_m"].get<double>());
+  ASSERT_EQ(done["downloads"].size(), 6u);
+  for (const Json& url : done["downloads"]) {
+    const auto file = client.Get(url.get<std::string>());
+    ASSERT_TRUE(file);
+    EXPECT_EQ(file->status, 200) << url;
+    EXPECT_FALSE(file->body.empty()) << url;
+    EXPECT_NE(file->get_header_value("Content-Disposition").find("attachment"), std::string::npos);
+  }
+
+  // mission.plan and mission.waypoints, rebuilt by the library from the downloaded path.json as
+  // `stp plan --out` builds them, are byte for byte the downloaded ones.
+  const std::string prefix = "/api/plans/" + std::to_string(id) + "/files/";
+  const stp::PlannedPathRecord record = stp::parsePathJson(client.Get(prefix + "path.json")->body);
+  EXPECT_DOUBLE_EQ(record.path.length(), summary["length_m"].get<double>());
+  stp::MissionDescription mission;
+  mission.path = record.path;
+  mission.start = record.start;
+  mission.goal = record.goal;
+  mission.limits = record.limits;
+  mission.minClearance = record.band.minClearance;
+  mission.maxClearance = record.band.maxClearance;
+  mission.homeHeight = json(client.Get("/api/point?x=2600855&y=1198315"))["terrain_m"];
+  mission.source = "demo_alpine.tif";
+  const stp::MissionWaypoints waypoints = stp::bandSafeWaypoints(record.path, server.map(), 2.0);
+  mission.waypoints = waypoints.waypoints;
+  mission.waypointTolerance = 2.0;
+  const stp::GeodeticTransform transform(server.map().geometry(), stp::HeightReference::kDem);
+  EXPECT_EQ(client.Get(prefix + "mission.plan")->body, stp::qgcPlan(mission, transform));
+  EXPECT_EQ(client.Get(prefix + "mission.waypoints")->body, stp::mavlinkWaypointList(mission, transform));
+  EXPECT_EQ(client.Get(prefix + "path.csv")->body, stp::pathCsv(record.path, 10.0));
+  EXPECT_EQ(summary["mission_items"], waypoints.waypoints.size() + 1);
+
+  EXPECT_EQ(client.Get(prefix + "summary.png")->status, 404);  // not in the list
+  EXPECT_EQ(client.Get(prefix + "..%2f..%2fetc%2fpasswd")->status, 404);
+}
+
+TEST(ServeApi, BadPlanRequestsAre400WithTheLibrarysMessage) {
+  TestServer server;
+  auto client = server.client();
+  const auto post = [&](const std::string& body) {
+    const auto result = client.Post("/api/plans", body, "application/json");
+    EXPECT_TRUE(result);
+    return result ? std::make_pair(result->status, Json::parse(result->body)) : std::make_pair(0, Json());
+  };
+  for (
+      const std::string& body :
+      {std::string("{"), std::string("not json"), std::string("[1, 2]"),
+       std::string("{\"start\": {\"x\": 1}}"),
+       std::string(R"({"start": {"x": NaN, "y": 1}, "goal": {"x": 1, "y": 1}})"),
+       std::string(R"({"start": {"x": "2600855", "y": 1198315}, "goal": {"x": 2603335, "y": 1195145}})"),
+       std::string(
+           R"({"start": {"x": 2600855, "y": 1198315, "direction": "up"}, "goal": {"x": 2603335, "y": 1195145}})"),
+       planBody(kStartX, kStartY, kGoalX, kGoalY, 0.0), planBody(kStartX, kStartY, kGoalX, kGoalY, 31.0),
+       planBody(kStartX, kStartY, kGoalX, kGoalY, -1.0)}) {
+    const auto [status, answer] = post(body);
+    EXPECT_EQ(status, 400) << body;
+    EXPECT_TRUE(answer.contains("error")) << body;
+  }
+  EXPECT_NE(post("{").second["error"].get<std::string>().find("malformed JSON"), std::string::npos);
+
+  // Off the map and not a valid centre: the library's message, why, and the nearest valid centre.
+  const stp::SafePlanner planner(
+      std::shared_ptr<const stp::SafetyMap>(&server.map(), [](const stp::SafetyMap*) {}),
+      stp::DubinsAirplaneLimits{66.67, 0.150098, 0.150098});
+  for (const auto& [x, y, reason] :
+       {std::make_tuple(0.0, 0.0, "off-map"), std::make_tuple(kInvalidX, kInvalidY, "")}) {
+    const auto [status, answer] = post(planBody(x, y, kGoalX, kGoalY, 1.0));
+    EXPECT_EQ(status, 400);
+    try {
+      (void)planner.makeLoiter(x, y, stp::LoiterDirection::kCounterClockwise);
+      ADD_FAILURE() << "the library accepts (" << x << ", " << y << ")";
+    } catch (const stp::LoiterPlacementError& e) {
+      EXPECT_EQ(answer["error"], std::string("start: ") + e.what());
+      EXPECT_EQ(answer["nearest_valid"]["x"], e.nearestValid()->centreX);
+    }
+    if (*reason) {
+      EXPECT_EQ(answer["reason"], reason);
+    }
+  }
+  const auto [goalStatus, goalAnswer] = post(planBody(kStartX, kStartY, kInvalidX, kInvalidY, 1.0));
+  EXPECT_EQ(goalStatus, 400);
+  EXPECT_EQ(goalAnswer["error"].get<std::string>().rfind("goal: ", 0), 0u);
+  // A number JSON carries but that is not finite once read.
+  EXPECT_EQ(post(R"({"start": {"x": 1e999, "y": 1}, "goal": {"x": 1, "y": 1}})").first, 400);
+  // With snap, the nearest valid centre is used.
+  Json snapped = Json::parse(planBody(kInvalidX, kInvalidY, kGoalX, kGoalY, 0.3));
+  snapped["snap"] = true;
+  const auto [snapStatus, snapAnswer] = post(snapped.dump());
+  EXPECT_EQ(snapStatus, 202);
+  const Json done = waitForPlan(client, snapAnswer["id"]);
+  EXPECT_TRUE(server.map().isValidLoiterCentre(done["summary"]["start"]["x"], done["summary"]["start"]["y"]));
+}
+
+TEST(ServeApi, UnknownPlansRoutesAndMethodsAre404Or405) {
+  TestServer server;
+  auto client = server.client();
+  EXPECT_EQ(client.Get("/api/plans/999")->status, 404);
+  EXPECT_EQ(client.Delete("/api/plans/999")->status, 404);
+  EXPECT_EQ(client.Get("/api/plans/999/files/mission.plan")->status, 404);
+  EXPECT_EQ(client.Get("/api/plans/99999999999999999999")->status, 404);
+  EXPECT_EQ(client.Get("/api/nothing")->status, 404);
+  EXPECT_EQ(client.Get("/index.html")->status, 404);
+  EXPECT_EQ(client.Put("/api/plans", "{}", "application/json")->status, 405);
+  EXPECT_EQ(client.Patch("/api/map", "{}", "application/json")->status, 405);
+  const auto unknown = client.Get("/api/nothing");
+  EXPECT_EQ(json(unknown)["error"], "no such route");
+}
+
+TEST(ServeApi, PathTraversalNeverReachesTheFileSystem) {
+  TestServer server;
+  for (const char* path :
+       {"/../etc/passwd", "/../../../../etc/passwd", "/leaflet/../../../../etc/passwd",
+        "/leaflet/%2e%2e/%2e%2e/etc/passwd", "/leaflet/..%2f..%2f..%2fetc%2fpasswd",
+        "/leaflet/%2E%2E%2F%2E%2E%2Fetc%2Fpasswd", "/%2e%2e%2f%2e%2e%2fetc%2fpasswd",
+        "/leaflet/images/..%2f..%2f..%2f..%2fetc%2fpasswd", "/leaflet/%252e%252e/etc/passwd",
+        "/leaflet//etc/passwd", "/leaflet/..\\..\\etc\\passwd", "/api/layers/../../etc/passwd",
+        "/leaflet/leaflet.js/../../../etc/passwd", "//etc/passwd", "/leaflet/%00../etc/passwd"}) {
+    const std::string answer =
+        rawRequest(server.port(),
+                   std::string("GET ") + path + " HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
+    const int status = rawStatus(answer);
+    EXPECT_TRUE(status == 404 || status == 400) << path << ": " << answer.substr(0, 200);
+    EXPECT_EQ(answer.find("root:"), std::string::npos) << path;
+  }
+  // The server answers after all of them.
+  EXPECT_EQ(server.client().Get("/api/map")->status, 200);
+}
+
+TEST(ServeApi, OversizedAndMalformedRequestsAreRefusedAndTheServerGoesOn) {
+  ServeLimits limits;
+  limits.maxBodyBytes = 4096;
+  TestServer server(limits);
+  auto client = server.client();
+  std::string big = planBody(kStartX, kStartY, kGoalX, kGoalY, 1.0);
+  big.insert(big.size() - 1, ", \"padding\": \"" + std::string(8000, 'x') + "\"");
+  const auto tooLarge = client.Post("/api/plans", big, "application/json");
+  ASSERT_TRUE(tooLarge);
+  EXPECT_EQ(tooLarge->status, 413);
+  // A declared length far beyond the limit is refused before the body is read.
+  const std::string declared = rawRequest(
+      server.port(),
+      "POST /api/plans HTTP/1.1\r\nHost: x\r\nContent-Length: 1000000000\r\nConnection: close\r\n\r\n{");
+  EXPECT_EQ(rawStatus(declared), 413);
+  EXPECT_EQ(rawStatus(rawRequest(server.port(), "GARBAGE\r\n\r\n")), 400);
+  EXPECT_EQ(
+      rawStatus(rawRequest(server.port(), "GET /api/map HTTP/9.9\r\nHost: x\r\nConnection: close\r\n\r\n")) /
+          100,
+      4);
+  EXPECT_EQ(client.Get("/api/map")->status, 200);
+}
+
+TEST(ServeApi, PlansBeyondTheLimitAre429AndCancelledPlansEndPromptly) {
+  TestServer server;  // two plans at once
+  auto client = server.client();
+  std::vector<long> ids;
+  for (int i = 0; i < 2; ++i) {
+    const auto posted =
+        client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 20.0), "application/json");
+    ASSERT_TRUE(posted);
+    ASSERT_EQ(posted->status, 202) << posted->body;
+    ids.push_back(json(posted)["id"]);
+  }
+  const auto third =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 1.0), "application/json");
+  ASSERT_TRUE(third);
+  EXPECT_EQ(third->status, 429);
+  EXPECT_EQ(json(third)["limit"], 2);
+
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const Json running = json(client.Get("/api/plans/" + std::to_string(ids[0])));
+  EXPECT_EQ(running["state"], "running");
+  EXPECT_GT(running["elapsed_s"].get<double>(), 0.0);
+  EXPECT_EQ(client.Get("/api/plans/" + std::to_string(ids[0]) + "/files/mission.plan")->status, 409);
+
+  const auto start = std::chrono::steady_clock::now();
+  for (const long id : ids) EXPECT_EQ(client.Delete("/api/plans/" + std::to_string(id))->status, 202);
+  for (const long id : ids) {
+    const Json done = waitForPlan(client, id);
+    EXPECT_EQ(done["state"], "done");
+    EXPECT_EQ(done["cancelled_by"], "client");
+    // Cancelled after a path was found: the best path so far, solved; before: cancelled.
+    const std::string status = done["summary"]["status"];
+    EXPECT_TRUE(status == "solved" || status == "cancelled") << status;
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 3.0);
+  EXPECT_EQ(client.Delete("/api/plans/" + std::to_string(ids[0]))->status, 200);  // already done
+  // A slot is free again.
+  const auto again =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 0.2), "application/json");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 202);
+  waitForPlan(client, json(again)["id"]);
+}
+
+TEST(ServeApi, APlanNobodyPollsIsCancelledWhenItsLeaseRunsOut) {
+  ServeLimits limits;
+  limits.leaseSeconds = 0.4;
+  TestServer server(limits);
+  auto client = server.client();
+  const auto posted =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 20.0), "application/json");
+  ASSERT_TRUE(posted);
+  const long id = json(posted)["id"];
+  // The client goes away (no polls) for longer than the lease.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const Json done = waitForPlan(client, id, 2.0);
+  EXPECT_EQ(done["state"], "done");
+  EXPECT_EQ(done["cancelled_by"], "lease");
+  EXPECT_LT(done["elapsed_s"].get<double>(), 3.0);
+}
+
+TEST(ServeApi, ConcurrentQueriesAllGetTheLibrarysAnswers) {
+  TestServer server;
+  const stp::SafetyMap& map = server.map();
+  std::atomic<int> failures{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      auto client = server.client();
+      for (int i = 0; i < 25; ++i) {
+        const double x = 2600105.0 + 190.0 * ((t * 25 + i) % 26);
+        const double y = 1195105.0 + 170.0 * ((t * 7 + i) % 29);
+        const auto result = client.Get("/api/point?x=" + std::to_string(x) + "&y=" + std::to_string(y));
+        if (!result || result->status != 200) {
+          ++failures;
+          continue;
+        }
+        const Json answer = json(result);
+        if (answer["valid"] != map.isValidLoiterCentre(x, y) || answer["d_min_m"] != *map.tryMinSurface(x, y))
+          ++failures;
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(ServeApi, StopEndsTheServerWithAPlanRunning) {
+  const auto start = std::chrono::steady_clock::now();
+  {
+    TestServer server;
+    auto client = server.client();
+    EXPECT_EQ(client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 20.0), "application/json")
+                  ->status,
+              202);
+  }  // stop(), then the destructor cancels the plan and waits for it
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+}
+
+}  // namespace

@@ -1,0 +1,147 @@
+"""The operator's page of `stp serve` in headless Chromium: loads the page on a DEM, clicks a start
+and a goal on the map, plans, waits for the path, and checks that the path, the altitude profile
+and the download links appear; saves a screenshot.
+
+    python3 page_test.py STP DEM SCREENSHOT.png
+
+Exits 77 (skipped, with the reason) only when Selenium, Chromium or its driver is missing or
+Chromium cannot start.
+"""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+SKIP = 77
+
+
+def skip(reason):
+    print("SKIPPED: " + reason)
+    sys.exit(SKIP)
+
+
+def fail(message):
+    print("FAILED: " + message)
+    sys.exit(1)
+
+
+def start_server(stp, dem):
+    server = subprocess.Popen([stp, "serve", dem, "--port", "0", "--budget", "1"], stdout=subprocess.PIPE,
+                              stderr=subprocess.PIPE, text=True)
+    line = server.stdout.readline()  # "stp serve: open http://127.0.0.1:PORT/ in a browser ..."
+    if "http://" not in line:
+        server.kill()
+        fail("stp serve did not print its address: " + line + server.stderr.read())
+    return server, line.split("open ")[1].split(" ")[0]
+
+
+def main():
+    stp, dem, screenshot = sys.argv[1:4]
+    try:
+        from selenium import webdriver
+        from selenium.common.exceptions import WebDriverException
+        from selenium.webdriver.common.action_chains import ActionChains
+        from selenium.webdriver.common.by import By
+        from selenium.webdriver.support.ui import WebDriverWait
+    except ImportError:
+        skip("python3-selenium is not installed")
+    for program in ("/usr/bin/chromium", "/usr/bin/chromedriver"):
+        if not os.path.exists(program):
+            skip(program + " is not installed (Debian's chromium and chromium-driver)")
+
+    server, url = start_server(stp, dem)
+    profile = tempfile.TemporaryDirectory()
+    driver = None
+    try:
+        options = webdriver.ChromeOptions()
+        options.binary_location = "/usr/bin/chromium"
+        # As root, on a machine whose network is closed: no sandbox, no background connections.
+        for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                     "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                     "--disable-dev-shm-usage", "--window-size=1500,1000", "--user-data-dir=" + profile.name):
+            options.add_argument(flag)
+        try:
+            driver = webdriver.Chrome(service=webdriver.ChromeService("/usr/bin/chromedriver"), options=options)
+        except (WebDriverException, AttributeError) as e:
+            try:  # Selenium 4.0-4.5 (Debian 12) has no ChromeService export
+                from selenium.webdriver.chrome.service import Service
+                driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
+            except WebDriverException as e2:
+                skip("Chromium cannot start here: " + str(e2).splitlines()[0] + " / " + str(e).splitlines()[0])
+        driver.set_page_load_timeout(20)
+        driver.get(url)
+        wait = WebDriverWait(driver, 20)
+        wait.until(lambda d: d.execute_script("return document.body.dataset.ready === '1'"))
+        # Start and goal: valid loiter centres of the demo terrain, clicked where the map shows them.
+        info = json.load(urllib.request.urlopen(url + "api/map"))
+        x0, y0 = info["bounds"]["min_x"], info["bounds"]["min_y"]
+        map_element = driver.find_element(By.ID, "map")
+        size = map_element.size
+        shown = {}
+        for kind, (x, y) in (("start", (2600855.0, 1198315.0)), ("goal", (2603335.0, 1195145.0))):
+            point = driver.execute_script(
+                "const p = window.stpMap.latLngToContainerPoint(L.latLng(arguments[1], arguments[0]));"
+                "return [p.x, p.y];", x - x0, y - y0)
+            # Selenium 4 offsets are from the element's centre.
+            ActionChains(driver).move_to_element_with_offset(
+                map_element, int(point[0] - size["width"] / 2), int(point[1] - size["height"] / 2)).click().perform()
+            wait.until(lambda d, k=kind: d.find_element(By.ID, k + "Info").text != "not set")
+            shown[kind] = driver.find_element(By.ID, kind + "Info").text
+            print(kind + ": " + shown[kind])
+        plan = driver.find_element(By.ID, "plan")
+        wait.until(lambda d: plan.is_enabled())
+        plan.click()
+        WebDriverWait(driver, 30).until(lambda d: d.execute_script("return document.body.dataset.planned === '1'"))
+        status = driver.find_element(By.ID, "status").text
+        if not status.startswith("solved"):
+            fail("the plan did not solve: " + status)
+        segments = driver.execute_script(
+            "let n = 0; window.stpMap.eachLayer((l) => { if (l instanceof L.Polyline && !(l instanceof L.Polygon)"
+            " && l.getLatLngs().length === 2) n++; }); return n;")
+        if segments < 10:
+            fail("the path is drawn with %d segments" % segments)
+        drawn = driver.find_element(By.ID, "profile").get_attribute("data-drawn")
+        if not drawn or int(drawn) < 10:
+            fail("the altitude profile is not drawn: %r" % drawn)
+        links = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#downloads a")]
+        expected = set(info["files"])
+        if set(links) != expected:
+            fail("download links %s, expected %s" % (links, sorted(expected)))
+        for a in driver.find_elements(By.CSS_SELECTOR, "#downloads a"):
+            with urllib.request.urlopen(a.get_attribute("href")) as response:
+                if response.status != 200 or not response.read():
+                    fail("download " + a.text + " is empty")
+        summary = driver.find_element(By.ID, "summary").text
+        if "length" not in summary or "margins" not in summary:
+            fail("the summary lacks the length or the margins: " + summary)
+        continue_button = driver.find_element(By.ID, "continue")
+        if not continue_button.is_enabled():
+            fail("Continue from the goal is not offered")
+        time.sleep(0.3)  # the image overlays' last tiles
+        driver.save_screenshot(screenshot)
+        continue_button.click()
+        start_now = driver.find_element(By.ID, "startInfo").text
+        if start_now != shown["goal"]:
+            fail("Continue from the goal did not make the goal the start: " + start_now)
+        print("solved: %s; %d path segments, profile of %s samples, downloads %s; screenshot %s"
+              % (status, segments, drawn, ", ".join(links), screenshot))
+    finally:
+        if driver is not None:
+            driver.quit()
+        server.terminate()
+        try:
+            server.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            fail("stp serve did not stop on SIGTERM")
+        profile.cleanup()
+    if server.returncode != 0:
+        fail("stp serve exited with %d after SIGTERM" % server.returncode)
+
+
+if __name__ == "__main__":
+    main()
