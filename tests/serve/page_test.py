@@ -2,7 +2,10 @@
 and a goal on the map, plans, waits for the path, and checks that the path, the altitude profile
 and the download links appear; saves a screenshot.
 
-    python3 page_test.py STP DEM SCREENSHOT.png
+    python3 page_test.py STP DEM SCREENSHOT.png [START_X,START_Y GOAL_X,GOAL_Y [BUDGET]]
+
+Without a start and a goal it clicks at 30 % and 70 % of the map's width and height (the page
+snaps a click to the nearest valid loiter centre).
 
 Exits 77 (skipped, with the reason) only when Selenium, Chromium or its driver is missing or
 Chromium cannot start.
@@ -29,8 +32,8 @@ def fail(message):
     sys.exit(1)
 
 
-def start_server(stp, dem):
-    server = subprocess.Popen([stp, "serve", dem, "--port", "0", "--budget", "1"], stdout=subprocess.PIPE,
+def start_server(stp, dem, budget):
+    server = subprocess.Popen([stp, "serve", dem, "--port", "0", "--budget", budget], stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True)
     line = server.stdout.readline()  # "stp serve: open http://127.0.0.1:PORT/ in a browser ..."
     if "http://" not in line:
@@ -41,6 +44,8 @@ def start_server(stp, dem):
 
 def main():
     stp, dem, screenshot = sys.argv[1:4]
+    picks = [tuple(float(v) for v in a.split(",")) for a in sys.argv[4:6] if a]
+    budget = sys.argv[6] if len(sys.argv) > 6 else "1"
     try:
         from selenium import webdriver
         from selenium.common.exceptions import WebDriverException
@@ -53,7 +58,7 @@ def main():
         if not os.path.exists(program):
             skip(program + " is not installed (Debian's chromium and chromium-driver)")
 
-    server, url = start_server(stp, dem)
+    server, url = start_server(stp, dem, budget)
     profile = tempfile.TemporaryDirectory()
     driver = None
     try:
@@ -82,7 +87,11 @@ def main():
         map_element = driver.find_element(By.ID, "map")
         size = map_element.size
         shown = {}
-        for kind, (x, y) in (("start", (2600855.0, 1198315.0)), ("goal", (2603335.0, 1195145.0))):
+        b = info["bounds"]
+        if not picks:
+            picks = [(b["min_x"] + f * (b["max_x"] - b["min_x"]), b["min_y"] + f * (b["max_y"] - b["min_y"]))
+                     for f in (0.3, 0.7)]
+        for kind, (x, y) in zip(("start", "goal"), picks):
             point = driver.execute_script(
                 "const p = window.stpMap.latLngToContainerPoint(L.latLng(arguments[1], arguments[0]));"
                 "return [p.x, p.y];", x - x0, y - y0)
@@ -95,7 +104,7 @@ def main():
         plan = driver.find_element(By.ID, "plan")
         wait.until(lambda d: plan.is_enabled())
         plan.click()
-        WebDriverWait(driver, 30).until(lambda d: d.execute_script("return document.body.dataset.planned === '1'"))
+        WebDriverWait(driver, 30 + float(budget)).until(lambda d: d.execute_script("return document.body.dataset.planned === '1'"))
         status = driver.find_element(By.ID, "status").text
         if not status.startswith("solved"):
             fail("the plan did not solve: " + status)
