@@ -174,6 +174,19 @@ if(TARGET stp_serve)
               ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif ${CMAKE_CURRENT_BINARY_DIR}/serve_page.png
               2600855,1198315 2603335,1195145 1)
     set_tests_properties(serve.page_plans_a_path_in_headless_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+    add_test(NAME serve.process_warns_off_loopback_and_stops_on_signals
+      COMMAND ${STP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/serve/process_test.py $<TARGET_FILE:stp>
+              ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif)
+    set_tests_properties(serve.process_warns_off_loopback_and_stops_on_signals PROPERTIES TIMEOUT 60)
+  endif()
+  if(TARGET stp)
+    stp_cli_test(serve_needs_a_dem 2 "expected exactly one DEM file" serve)
+    stp_cli_test(serve_refuses_a_port_out_of_range 2 "--port expects a whole number in \\[0, 65535\\]"
+      serve ${_demo} --port 70000)
+    stp_cli_test(serve_refuses_a_missing_dem 3 "no such file" serve ${CMAKE_CURRENT_BINARY_DIR}/missing.tif)
+    stp_cli_test(serve_refuses_an_address_it_cannot_listen_on 3 "cannot listen on 203.0.113.7:0"
+      serve ${_demo} --port 0 --bind 203.0.113.7)
+    stp_cli_test(serve_refuses_a_zero_budget_cap 2 "--max-budget must be positive" serve ${_demo} --max-budget 0)
   endif()
 endif()
 

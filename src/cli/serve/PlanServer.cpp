@@ -488,6 +488,7 @@ class PlanServer::Impl {
           }
         }
         result["summary"] = summaryJson(settings_, run, true, names);
+        run.transform.reset();
       }
       if (run.result.solved()) result["path"] = pathSamples(run.result.path);
     } catch (const std::exception& e) {
