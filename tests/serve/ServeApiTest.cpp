@@ -287,16 +287,25 @@ TEST(ServeApi, BadPlanRequestsAre400WithTheLibrarysMessage) {
     EXPECT_TRUE(result);
     return result ? std::make_pair(result->status, Json::parse(result->body)) : std::make_pair(0, Json());
   };
-  for (
-      const std::string& body :
-      {std::string("{"), std::string("not json"), std::string("[1, 2]"),
-       std::string("{\"start\": {\"x\": 1}}"),
-       std::string(R"({"start": {"x": NaN, "y": 1}, "goal": {"x": 1, "y": 1}})"),
-       std::string(R"({"start": {"x": "2600855", "y": 1198315}, "goal": {"x": 2603335, "y": 1195145}})"),
-       std::string(
-           R"({"start": {"x": 2600855, "y": 1198315, "direction": "up"}, "goal": {"x": 2603335, "y": 1195145}})"),
-       planBody(kStartX, kStartY, kGoalX, kGoalY, 0.0), planBody(kStartX, kStartY, kGoalX, kGoalY, 31.0),
-       planBody(kStartX, kStartY, kGoalX, kGoalY, -1.0)}) {
+  const std::string centres =
+      R"("start": {"x": 2600855, "y": 1198315}, "goal": {"x": 2603335, "y": 1195145})";
+  const std::vector<std::string> bodies{
+      "{",
+      "not json",
+      "[1, 2]",
+      R"({"start": {"x": 1}})",
+      R"({"start": {"x": NaN, "y": 1}, "goal": {"x": 1, "y": 1}})",
+      R"({"start": {"x": "2600855", "y": 1198315}, "goal": {"x": 2603335, "y": 1195145}})",
+      R"({"start": {"x": 2600855, "y": 1198315, "direction": "up"}, "goal": {"x": 2603335, "y": 1195145}})",
+      planBody(kStartX, kStartY, kGoalX, kGoalY, 0.0),
+      planBody(kStartX, kStartY, kGoalX, kGoalY, 31.0),
+      planBody(kStartX, kStartY, kGoalX, kGoalY, -1.0),
+      "{" + centres + R"(, "budget_s": "1"})",
+      "{" + centres + R"(, "seed": -1})",
+      "{" + centres + R"(, "seed": 1.5})",
+      "{" + centres + R"(, "snap": "yes"})",
+  };
+  for (const std::string& body : bodies) {
     const auto [status, answer] = post(body);
     EXPECT_EQ(status, 400) << body;
     EXPECT_TRUE(answer.contains("error")) << body;

@@ -137,7 +137,7 @@ class PlanServer::Impl {
     dem_ = std::make_shared<const ElevationGrid>(readElevationGrid(settings_.dem));
     transform_.emplace(dem_->geometry(), settings_.output.heights, settings_.output.demVerticalCrs);
     map_ = std::make_shared<const SafetyMap>(*dem_, settings_.surfaces);
-    planner_ = std::make_unique<SafePlanner>(map_, settings_.limits, settings_.options);
+    planner_ = std::make_shared<const SafePlanner>(map_, settings_.limits, settings_.options);
     renderLayers();
     routes();
     reaper_ = std::thread([this] { reap(); });
@@ -394,13 +394,16 @@ class PlanServer::Impl {
       message << "budget_s must be in (0, " << limits_.maxBudgetSeconds << "] s";
       throw BadRequest(message.str());
     }
-    PlannerOptions options = settings_.options;
+    std::shared_ptr<const SafePlanner> planner = planner_;
     if (request.contains("seed")) {
       if (!request["seed"].is_number_unsigned()) throw BadRequest("seed must be a whole number >= 0");
+      PlannerOptions options = settings_.options;
       options.seed = request["seed"].get<std::uint64_t>();
+      planner = std::make_shared<const SafePlanner>(map_, settings_.limits, options);
     }
+    if (request.contains("snap") && !request["snap"].is_boolean())
+      throw BadRequest("snap must be true or false");
     const bool snap = request.value("snap", false);
-    auto planner = std::make_shared<const SafePlanner>(map_, settings_.limits, options);
     const auto loiter = [&](double x, double y, LoiterDirection direction) {
       try {
         return planner->makeLoiter(x, y, direction);
@@ -603,7 +606,7 @@ class PlanServer::Impl {
   std::optional<GeodeticTransform> transform_;
   mutable std::mutex projMutex_;
   std::shared_ptr<const SafetyMap> map_;
-  std::unique_ptr<SafePlanner> planner_;
+  std::shared_ptr<const SafePlanner> planner_;  ///< with the settings' seed
   std::string hillshadePng_;
   std::string validPng_;
 
