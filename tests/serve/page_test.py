@@ -91,13 +91,17 @@ def main():
         if not picks:
             picks = [(b["min_x"] + f * (b["max_x"] - b["min_x"]), b["min_y"] + f * (b["max_y"] - b["min_y"]))
                      for f in (0.3, 0.7)]
-        for kind, (x, y) in zip(("start", "goal"), picks):
+
+        def click(centre):
             point = driver.execute_script(
                 "const p = window.stpMap.latLngToContainerPoint(L.latLng(arguments[1], arguments[0]));"
-                "return [p.x, p.y];", x - x0, y - y0)
+                "return [p.x, p.y];", centre[0] - x0, centre[1] - y0)
             # Selenium 4 offsets are from the element's centre.
             ActionChains(driver).move_to_element_with_offset(
                 map_element, int(point[0] - size["width"] / 2), int(point[1] - size["height"] / 2)).click().perform()
+
+        for kind, centre in zip(("start", "goal"), picks):
+            click(centre)
             wait.until(lambda d, k=kind: d.find_element(By.ID, k + "Info").text != "not set")
             shown[kind] = driver.find_element(By.ID, kind + "Info").text
             print(kind + ": " + shown[kind])
@@ -130,12 +134,32 @@ def main():
         continue_button = driver.find_element(By.ID, "continue")
         if not continue_button.is_enabled():
             fail("Continue from the goal is not offered")
-        time.sleep(0.3)  # the image overlays' last tiles
-        driver.save_screenshot(screenshot)
         continue_button.click()
         start_now = driver.find_element(By.ID, "startInfo").text
         if start_now != shown["goal"]:
             fail("Continue from the goal did not make the goal the start: " + start_now)
+        # The second leg, back to the first start with a long budget, cancelled from the page.
+        click(picks[0])
+        wait.until(lambda d: d.find_element(By.ID, "goalInfo").text == shown["start"])
+        budget_input = driver.find_element(By.ID, "budget")
+        budget_input.clear()
+        budget_input.send_keys("20")
+        plan.click()
+        wait.until(lambda d: d.find_element(By.ID, "cancel").is_enabled())
+        time.sleep(0.5)
+        cancelled_at = time.monotonic()
+        driver.find_element(By.ID, "cancel").click()
+        wait.until(lambda d: "cancelled by the client" in d.find_element(By.ID, "status").text)
+        took = time.monotonic() - cancelled_at
+        if took > 5:
+            fail("the cancelled plan took %.1f s to end" % took)
+        legs = driver.find_elements(By.CSS_SELECTOR, "#legs li")
+        second = driver.find_element(By.ID, "status").text
+        if second.startswith("solved") != (len(legs) == 2):
+            fail("%d legs listed after the second plan ended %r" % (len(legs), second))
+        time.sleep(0.3)  # the image overlays' last pixels
+        driver.save_screenshot(screenshot)
+        print("second leg: " + second)
         print("solved: %s; %d path segments, profile of %s samples, downloads %s; screenshot %s"
               % (status, segments, drawn, ", ".join(links), screenshot))
     finally:
