@@ -380,6 +380,30 @@ TEST(ServeApi, PathTraversalNeverReachesTheFileSystem) {
   EXPECT_EQ(server.client().Get("/api/map")->status, 200);
 }
 
+TEST(ServeApi, RequestsForAnotherHostAndNonJsonPostsAreRefused) {
+  TestServer server;
+  const auto get = [&](const std::string& host) {
+    return rawStatus(rawRequest(server.port(),
+                                "GET /api/map HTTP/1.1\r\nHost: " + host + "\r\nConnection: close\r\n\r\n"));
+  };
+  const std::string port = ":" + std::to_string(server.port());
+  EXPECT_EQ(get("127.0.0.1" + port), 200);
+  EXPECT_EQ(get("localhost" + port), 200);
+  EXPECT_EQ(get("[::1]" + port), 200);
+  EXPECT_EQ(get("evil.example" + port), 403);     // DNS rebinding
+  EXPECT_EQ(get("127.0.0.1.evil.example"), 403);  // a name that begins like the address
+  EXPECT_EQ(rawStatus(rawRequest(server.port(), "GET /api/map HTTP/1.1\r\nConnection: close\r\n\r\n")), 403);
+  auto client = server.client();
+  const std::string body = planBody(kStartX, kStartY, kGoalX, kGoalY, 0.2);
+  for (const char* type : {"text/plain", "application/x-www-form-urlencoded"}) {
+    const auto result = client.Post("/api/plans", body, type);
+    ASSERT_TRUE(result);
+    EXPECT_EQ(result->status, 415) << type;
+  }
+  // httplib itself refuses a multipart body without a boundary.
+  EXPECT_EQ(client.Post("/api/plans", body, "multipart/form-data")->status, 400);
+}
+
 TEST(ServeApi, OversizedAndMalformedRequestsAreRefusedAndTheServerGoesOn) {
   ServeLimits limits;
   limits.maxBodyBytes = 4096;
@@ -391,15 +415,15 @@ TEST(ServeApi, OversizedAndMalformedRequestsAreRefusedAndTheServerGoesOn) {
   ASSERT_TRUE(tooLarge);
   EXPECT_EQ(tooLarge->status, 413);
   // A declared length far beyond the limit is refused before the body is read.
-  const std::string declared = rawRequest(
-      server.port(),
-      "POST /api/plans HTTP/1.1\r\nHost: x\r\nContent-Length: 1000000000\r\nConnection: close\r\n\r\n{");
+  const std::string declared = rawRequest(server.port(),
+                                          "POST /api/plans HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: "
+                                          "1000000000\r\nConnection: close\r\n\r\n{");
   EXPECT_EQ(rawStatus(declared), 413);
   EXPECT_EQ(rawStatus(rawRequest(server.port(), "GARBAGE\r\n\r\n")), 400);
-  EXPECT_EQ(
-      rawStatus(rawRequest(server.port(), "GET /api/map HTTP/9.9\r\nHost: x\r\nConnection: close\r\n\r\n")) /
-          100,
-      4);
+  EXPECT_EQ(rawStatus(rawRequest(server.port(),
+                                 "GET /api/map HTTP/9.9\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")) /
+                100,
+            4);
   EXPECT_EQ(client.Get("/api/map")->status, 200);
 }
 

@@ -50,7 +50,8 @@ def main():
         fail("the default address is " + url)
     body = json.dumps({"start": {"x": 2600855, "y": 1198315}, "goal": {"x": 2603335, "y": 1195145},
                        "budget_s": 25}).encode()
-    request = urllib.request.Request(url + "api/plans", data=body, method="POST")
+    request = urllib.request.Request(url + "api/plans", data=body, method="POST",
+                                     headers={"Content-Type": "application/json"})
     with urllib.request.urlopen(request) as response:
         if response.status != 202:
             fail("POST /api/plans answered %d" % response.status)

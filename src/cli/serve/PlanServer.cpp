@@ -164,6 +164,7 @@ class PlanServer::Impl {
     if (bound <= 0)
       throw IoError("cannot listen on " + host + ":" + std::to_string(port) +
                     " (in use, or not an address here)");
+    loopbackOnly_ = host == "127.0.0.1" || host == "localhost" || host == "::1";
     return bound;
   }
 
@@ -219,6 +220,20 @@ class PlanServer::Impl {
           sendError(res, 500, message);
         });
 
+    // On loopback, only requests addressed to this machine by name: a page of another site that
+    // points a DNS name at 127.0.0.1 (DNS rebinding) would otherwise reach the API.
+    const httplib::Server::HandlerWithResponse onRequest = [this](const httplib::Request& req,
+                                                                  httplib::Response& res) {
+      if (!loopbackOnly_) return httplib::Server::HandlerResponse::Unhandled;
+      const std::string host = req.get_header_value("Host");
+      const std::string name =
+          host.rfind('[', 0) == 0 ? host.substr(0, host.find(']') + 1) : host.substr(0, host.find(':'));
+      if (name == "127.0.0.1" || name == "localhost" || name == "[::1]")
+        return httplib::Server::HandlerResponse::Unhandled;
+      sendError(res, 403, "this server answers only requests addressed to 127.0.0.1 or localhost");
+      return httplib::Server::HandlerResponse::Handled;
+    };
+    http_.set_pre_routing_handler(onRequest);
     // A method the server has no route for, on any path.
     const auto notAllowed = [](const httplib::Request&, httplib::Response& res) {
       sendError(res, 405, "method not allowed");
@@ -246,6 +261,9 @@ class PlanServer::Impl {
       guarded(res, [&] { sendJson(res, 200, pointJson(queryNumber(req, "x"), queryNumber(req, "y"))); });
     });
     http_.Post("/api/plans", [this](const httplib::Request& req, httplib::Response& res) {
+      // JSON only: a form another site posts (which needs no CORS preflight) is refused.
+      if (req.get_header_value("Content-Type").rfind("application/json", 0) != 0)
+        return sendError(res, 415, "the body must be JSON (Content-Type: application/json)");
       guarded(res, [&] { startPlan(req.body, res); });
     });
     http_.Get(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
@@ -621,6 +639,7 @@ class PlanServer::Impl {
   httplib::Server http_;
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> inRun_{false};
+  bool loopbackOnly_ = true;  ///< bound to a loopback address: check the Host header
 };
 
 PlanServer::PlanServer(const PlanRequest& settings, const ServeLimits& limits, const std::string& leafletDir)
