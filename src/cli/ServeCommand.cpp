@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <csignal>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -50,6 +51,8 @@ int runServe(ServeArgs a) {
   sigaddset(&signals, SIGINT);
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // A client that goes away while its answer is written must not end the server.
+  std::signal(SIGPIPE, SIG_IGN);
 
   std::cerr << "stp serve: loading " << a.settings.dem << " and computing the safety layers...\n";
   serve::PlanServer server(a.settings, a.limits);

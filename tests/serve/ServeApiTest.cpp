@@ -487,6 +487,54 @@ TEST(ServeApi, APlanNobodyPollsIsCancelledWhenItsLeaseRunsOut) {
   EXPECT_LT(done["elapsed_s"].get<double>(), 3.0);
 }
 
+TEST(ServeApi, TheEventStreamReportsProgressUntilDone) {
+  TestServer server;
+  auto client = server.client();
+  const auto posted =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 0.8), "application/json");
+  ASSERT_TRUE(posted);
+  const long id = json(posted)["id"];
+  std::string stream;
+  const auto result =
+      client.Get("/api/plans/" + std::to_string(id) + "/events", [&](const char* data, std::size_t n) {
+        stream.append(data, n);
+        return true;
+      });
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 200);
+  EXPECT_EQ(result->get_header_value("Content-Type"), "text/event-stream");
+  std::vector<Json> events;
+  for (std::size_t at = 0; (at = stream.find("data: ", at)) != std::string::npos; at += 6)
+    events.push_back(Json::parse(stream.substr(at + 6, stream.find("\n\n", at) - at - 6)));
+  ASSERT_GE(events.size(), 2u);  // 0.8 s at one event every 250 ms
+  EXPECT_EQ(events.front()["state"], "running");
+  EXPECT_EQ(events.back()["state"], "done");
+  for (std::size_t i = 0; i + 1 < events.size(); ++i) EXPECT_EQ(events[i]["state"], "running");
+  EXPECT_EQ(json(client.Get("/api/plans/" + std::to_string(id)))["summary"]["status"], "solved");
+  EXPECT_EQ(client.Get("/api/plans/999/events")->status, 404);
+}
+
+TEST(ServeApi, AClientThatDisconnectsFromTheStreamCancelsItsPlan) {
+  TestServer server;
+  auto client = server.client();
+  const auto posted =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 20.0), "application/json");
+  ASSERT_TRUE(posted);
+  const long id = json(posted)["id"];
+  int events = 0;
+  // The receiver's false closes the connection after the first event, as a closed page does.
+  (void)client.Get("/api/plans/" + std::to_string(id) + "/events", [&](const char*, std::size_t) {
+    ++events;
+    return false;
+  });
+  EXPECT_EQ(events, 1);
+  auto other = server.client();
+  const Json done = waitForPlan(other, id, 3.0);
+  EXPECT_EQ(done["state"], "done");
+  EXPECT_EQ(done["cancelled_by"], "disconnect");
+  EXPECT_LT(done["elapsed_s"].get<double>(), 3.0);
+}
+
 TEST(ServeApi, ConcurrentQueriesAllGetTheLibrarysAnswers) {
   TestServer server;
   const stp::SafetyMap& map = server.map();

@@ -269,6 +269,9 @@ class PlanServer::Impl {
     http_.Get(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
       planStatus(std::stol(req.matches[1].str()), res);
     });
+    http_.Get(R"(/api/plans/(\d{1,12})/events)", [this](const httplib::Request& req, httplib::Response& res) {
+      planEvents(std::stol(req.matches[1].str()), res);
+    });
     http_.Delete(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
       cancelPlan(std::stol(req.matches[1].str()), res);
     });
@@ -521,6 +524,7 @@ class PlanServer::Impl {
     job->files = std::move(files);
     job->finished = true;
     --running_;
+    reaperWake_.notify_all();  // the plan's progress streams send their last event now
   }
 
   /// The path every few metres with the terrain and the band below it, for the page's colours
@@ -551,15 +555,22 @@ class PlanServer::Impl {
     if (it == jobs_.end()) return sendError(res, 404, "no plan " + std::to_string(id));
     Job& job = *it->second;
     job.lastPolled = Clock::now();
-    Json json = {{"id", job.id}, {"state", job.finished ? "done" : "running"}};
-    if (!job.cancelledBy.empty()) json["cancelled_by"] = job.cancelledBy;
+    Json json = progressJson(job);
     if (job.finished) {
       json.update(job.result);
       std::vector<std::string> links;
       for (const auto& [name, text] : job.files)
         links.push_back("/api/plans/" + std::to_string(id) + "/files/" + name);
       json["downloads"] = links;
-    } else {
+    }
+    sendJson(res, 200, json);
+  }
+
+  /// The state of a plan without its result; call with the jobs mutex held.
+  static Json progressJson(const Job& job) {
+    Json json = {{"id", job.id}, {"state", job.finished ? "done" : "running"}};
+    if (!job.cancelledBy.empty()) json["cancelled_by"] = job.cancelledBy;
+    if (!job.finished) {
       json["elapsed_s"] = secondsSince(job.started);
       json["budget_s"] = job.budgetSeconds;
       json["first_path_found"] = job.timeToFirstPath.has_value();
@@ -567,7 +578,54 @@ class PlanServer::Impl {
       json["best_length_m"] = optionalNumber(job.bestLength);
       json["improvements"] = job.improvements;
     }
-    sendJson(res, 200, json);
+    return json;
+  }
+
+  /// The plan's progress as server-sent events, every 250 ms until it is done (the last event
+  /// says "done"; the result is at GET /api/plans/{id}). The connection is the client's presence:
+  /// when it breaks while the plan runs, the plan is cancelled. At most as many streams as plans
+  /// may run, so that streams cannot take every one of httplib's threads.
+  void planEvents(long id, httplib::Response& res) {
+    std::shared_ptr<Job> job;
+    {
+      std::lock_guard<std::mutex> lock(jobsMutex_);
+      const auto it = jobs_.find(id);
+      if (it == jobs_.end()) return sendError(res, 404, "no plan " + std::to_string(id));
+      if (streams_ >= limits_.maxRunningPlans)
+        return sendError(res, 429, "too many progress streams; poll GET /api/plans/" + std::to_string(id));
+      ++streams_;
+      job = it->second;
+    }
+    res.set_header("Cache-Control", "no-cache");
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [this, job](std::size_t, httplib::DataSink& sink) {
+          std::string event;
+          bool finished = false;
+          {
+            std::lock_guard<std::mutex> lock(jobsMutex_);
+            job->lastPolled = Clock::now();
+            event = "data: " + progressJson(*job).dump() + "\n\n";
+            finished = job->finished;
+          }
+          if (stopRequested_ || !sink.write(event.data(), event.size())) return false;
+          if (finished) {
+            sink.done();
+            return true;
+          }
+          std::unique_lock<std::mutex> lock(jobsMutex_);
+          reaperWake_.wait_for(lock, std::chrono::milliseconds(250),
+                               [&] { return stopping_ || job->finished; });
+          return true;
+        },
+        [this, job](bool success) {
+          std::lock_guard<std::mutex> lock(jobsMutex_);
+          --streams_;
+          if (!success && !job->finished && job->cancelledBy.empty()) {
+            job->cancelledBy = "disconnect";
+            job->token.cancel();
+          }
+        });
   }
 
   void cancelPlan(long id, httplib::Response& res) {
@@ -633,6 +691,7 @@ class PlanServer::Impl {
   std::map<long, std::shared_ptr<Job>> jobs_;
   long nextId_ = 1;
   std::size_t running_ = 0;
+  std::size_t streams_ = 0;  ///< open progress streams
   bool stopping_ = false;
   std::thread reaper_;
 
