@@ -109,6 +109,8 @@ def main():
         wait.until(lambda d: plan.is_enabled())
         plan.click()
         WebDriverWait(driver, 30 + float(budget)).until(lambda d: d.execute_script("return document.body.dataset.planned === '1'"))
+        if driver.execute_script("return document.body.dataset.streamed") != "1":
+            fail("the page did not follow its plan on the event stream")
         status = driver.find_element(By.ID, "status").text
         if not status.startswith("solved"):
             fail("the plan did not solve: " + status)
