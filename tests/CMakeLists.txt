@@ -92,10 +92,49 @@ if(TARGET stp)
     simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --wind-speed nan)
   stp_cli_test(simulate_refuses_another_grid 3 "is not the grid .* was planned on"
     simulate ${_plan_out} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad --dem ${CMAKE_CURRENT_BINARY_DIR}/other_grid.tif)
+  # --mission flies mission.plan's waypoints (at the tolerance it records) with the chord follower.
+  add_test(NAME cli.simulate_mission_flies_the_exported_waypoints_within_the_bound_in_the_band
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp>
+            "-DARGS=simulate;${_plan_out};--mission;--out;${CMAKE_CURRENT_BINARY_DIR}/simulate_mission"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=mission: +[0-9]+ waypoints at a waypoint tolerance of 2.00 m \\(from .*mission.plan\\).*planned path: the flown track within [0-9.]+ m.*stayed in the band all the way"
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate_mission
+            "-DEXPECT_FILES=flight.csv;flight.png;flight_profile.png"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStpAndCheckFiles.cmake)
+  stp_cli_test(simulate_mission_json_says_mission_and_the_tolerance 0
+    "flown.: .mission.*waypoint_tolerance_m.: 2.0.*waypoint_tolerance_from.: .--waypoint-tolerance.*max_distance_to_planned_path_m.: [0-9]"
+    simulate ${_plan_out} --mission --waypoint-tolerance 2 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_mission_json --json)
+  stp_cli_test(simulate_waypoint_tolerance_needs_mission 2 "--waypoint-tolerance needs --mission"
+    simulate ${_plan_out} --waypoint-tolerance 2 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  stp_cli_test(simulate_mission_refuses_a_non_positive_tolerance 2 "--waypoint-tolerance must be positive"
+    simulate ${_plan_out} --mission --waypoint-tolerance 0 --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  # A folder whose mission.plan is not the one of its path.json, and one whose mission.plan stp
+  # did not write: --mission refuses both rather than fly other waypoints than the file holds.
+  set(_other_mission ${CMAKE_CURRENT_BINARY_DIR}/mission_of_another_plan)
+  set(_foreign_mission ${CMAKE_CURRENT_BINARY_DIR}/mission_of_another_tool)
+  file(WRITE ${_other_mission}/mission.plan
+       "{\"mission\": {\"items\": [{\"command\": 16}, {\"command\": 17}]}, \"stp\": {\"waypoint_tolerance_m\": 2}}\n")
+  file(WRITE ${_foreign_mission}/mission.plan "{\"fileType\": \"Plan\", \"mission\": {\"items\": []}}\n")
+  add_test(NAME cli.setup_mission_of_another_plan
+    COMMAND ${CMAKE_COMMAND} -E copy ${_plan_out}/path.json ${_other_mission})
+  add_test(NAME cli.setup_mission_of_another_tool
+    COMMAND ${CMAKE_COMMAND} -E copy ${_plan_out}/path.json ${_foreign_mission})
+  set_tests_properties(cli.setup_mission_of_another_plan cli.setup_mission_of_another_tool PROPERTIES
+    FIXTURES_REQUIRED plan_out FIXTURES_SETUP missions_beside)
+  stp_cli_test(simulate_mission_refuses_a_mission_plan_of_another_plan 3
+    "holds 1 waypoints, but the band-safe waypoints of .* are [0-9]+: the folder's files are not of one plan"
+    simulate ${_other_mission} --mission --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  stp_cli_test(simulate_mission_refuses_a_mission_plan_stp_did_not_write 3
+    "is not a mission stp plan wrote .*give the waypoint tolerance with --waypoint-tolerance"
+    simulate ${_foreign_mission} --mission --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
+  set_tests_properties(cli.simulate_mission_refuses_a_mission_plan_of_another_plan
+    cli.simulate_mission_refuses_a_mission_plan_stp_did_not_write PROPERTIES FIXTURES_REQUIRED missions_beside)
   set_tests_properties(cli.simulate_flies_the_plan_and_writes_the_flight_files
     cli.simulate_json_reports_the_errors_and_the_band cli.simulate_refuses_a_wind_at_the_airspeed
     cli.simulate_refuses_a_negative_gust_sigma cli.simulate_refuses_a_wind_that_is_not_a_number
-    cli.simulate_refuses_another_grid PROPERTIES FIXTURES_REQUIRED plan_out)
+    cli.simulate_refuses_another_grid
+    cli.simulate_mission_flies_the_exported_waypoints_within_the_bound_in_the_band
+    cli.simulate_mission_json_says_mission_and_the_tolerance cli.simulate_waypoint_tolerance_needs_mission
+    cli.simulate_mission_refuses_a_non_positive_tolerance PROPERTIES FIXTURES_REQUIRED plan_out)
   add_test(NAME cli.setup_other_grid COMMAND $<TARGET_FILE:stp> synth flat --cols 50 --rows 40
     --out ${CMAKE_CURRENT_BINARY_DIR}/other_grid.tif)
   set_tests_properties(cli.setup_other_grid PROPERTIES FIXTURES_SETUP other_grid)
@@ -120,6 +159,34 @@ if(TARGET stp)
     plan ${_plan_query} --out ${CMAKE_CURRENT_BINARY_DIR}/plan_bad --vertical-datum msl)
   stp_cli_test(plan_unknown_planner_is_a_usage_error 2
     "--planner expects rrtstar, rrtstar-unseeded, rrtconnect or rrt, got 'prm'" plan ${_plan_query} --planner prm)
+  # Wind-aware limits and the tracking margin: derived, used and reported; bad values refused.
+  stp_cli_test(plan_derives_and_reports_the_wind_aware_limits_and_keeps_the_tracking_margin 0
+    "limits: +turn radius 77.04 m, climb 5.61 deg, descent 5.61 deg, loiter radius 77.04 m.*wind-aware: +airspeed 15.00 m/s, bank <= 35.00 deg.*wind <= 8.00 m/s.*tracking: +planned in the band shrunk by 10.0 m.*margin: +>= [1-9][0-9]+[.][0-9] m above D-, >= [1-9][0-9]+[.][0-9] m below D[+]"
+    plan ${_plan_query} --airspeed 15 --max-bank-deg 35 --wind-max 8 --tracking-margin 10)
+  stp_cli_test(plan_json_reports_the_wind_aware_limits 0
+    "start.: [{][^}]*radius.: 77.038[^}]*[}].*tracking_margin_m.: 10.0.*wind_aware_limits.: [{][^}]*max_wind_mps.: 8.0[^}]*turn_radius_m.: 77.038"
+    plan ${_plan_query} --wind-max 8 --tracking-margin 10 --json)
+  stp_cli_test(plan_takes_a_more_conservative_turn_radius_and_loiter_radius 0
+    "limits: +turn radius 90.00 m, climb 5.61 deg, descent 5.61 deg, loiter radius 100.00 m.*minimum radius 77.04 m"
+    plan ${_plan_query} --wind-max 8 --turn-radius 90 --loiter-radius 100)
+  stp_cli_test(plan_refuses_a_turn_radius_below_the_wind_aware_minimum 3
+    "--turn-radius 60.00 m is below the wind-aware minimum 77.04 m" plan ${_plan_query} --wind-max 8 --turn-radius 60)
+  stp_cli_test(plan_refuses_a_loiter_radius_below_the_wind_aware_minimum 3
+    "--loiter-radius 70.00 m is below the wind-aware minimum 77.04 m" plan ${_plan_query} --wind-max 8 --loiter-radius 70)
+  stp_cli_test(plan_wind_at_the_airspeed_is_a_bad_input 3 "wind bound 12.00 m/s must be below the airspeed 12.00 m/s"
+    plan ${_plan_query} --airspeed 12 --wind-max 12)
+  stp_cli_test(plan_bank_of_90_degrees_is_a_bad_input 3 "bank limit .* must lie in [(]0, pi/2[)]"
+    plan ${_plan_query} --max-bank-deg 90)
+  stp_cli_test(plan_nan_wind_is_a_usage_error 2 "--wind-max expects a finite number, got 'nan'"
+    plan ${_plan_query} --wind-max nan)
+  stp_cli_test(plan_negative_tracking_margin_is_a_bad_input 3 "--tracking-margin must be >= 0 m, got -1"
+    plan ${_plan_query} --tracking-margin -1)
+  stp_cli_test(plan_tracking_margin_wider_than_the_loiter_band_is_refused 3
+    "does not fit in the band.*in the band shrunk by the tracking margin of 40.00 m" plan ${_plan_query} --tracking-margin 40)
+  add_test(NAME cli.plan_without_wind_options_reports_as_before
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp> "-DARGS=plan;${_plan_query};--json" -DEXPECT_EXIT=0
+            "-DEXPECT_OUTPUT=radius.: 66.67" "-DREJECT_OUTPUT=wind|tracking|turn_radius"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStp.cmake)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
   # An output path that cannot be written is refused before the DEM is even read (so before any
@@ -210,6 +277,7 @@ stp_add_test_module(planner safe_terrain_planner::safe_terrain_planner
   planner/PathShortcutTest.cpp
   planner/BandCorridorTest.cpp
   planner/SolutionKeeperTest.cpp
+  planner/TrackingMarginTest.cpp
 )
 # PathShortcutTest, BandCorridorTest and SolutionKeeperTest reach private headers of src/planner.
 target_include_directories(planner_test PRIVATE "${PROJECT_SOURCE_DIR}/src")
@@ -260,6 +328,8 @@ stp_add_test_module(sim safe_terrain_planner::core
   sim/PathGuidanceTest.cpp
   sim/FlightSimulationTest.cpp
   sim/FlightBandAuditTest.cpp
+  sim/WindAwareLimitsTest.cpp
+  sim/MissionFlightTest.cpp
 )
 
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
@@ -276,11 +346,14 @@ target_link_libraries(io_test PRIVATE GDAL::GDAL)
 target_link_libraries(io_test PRIVATE nlohmann_json::nlohmann_json)
 
 # The facade hides OMPL and GDAL: the umbrella header compiles with only the project's include
-# directories on the path.
+# directories and the core's public Eigen (header-only) on the path.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp "#include <stp/stp.hpp>\nint main() { return 0; }\n")
 add_test(NAME package.umbrella_header_needs_no_ompl_or_gdal
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
-                 -I${PROJECT_BINARY_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp)
+                 -I${PROJECT_BINARY_DIR}/include
+                 "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+                 ${CMAKE_CURRENT_BINARY_DIR}/umbrella_header.cpp
+         COMMAND_EXPAND_LISTS)
 # The components' includes run one way (core <- io, core <- ompl <- planner <- cli), and the check
 # itself refuses each kind of violation.
 add_test(NAME package.includes_run_down_the_components

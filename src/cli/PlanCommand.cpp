@@ -29,6 +29,7 @@
 #include "stp/io/PathFile.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/MissionWaypoints.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 
 namespace stp::cli {
 namespace {
@@ -62,7 +63,7 @@ struct PlanArgs {
   PlanRequest request;
   std::optional<CentreArg> start;
   std::optional<CentreArg> goal;
-  std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
+  PlanningArgs planning;
 };
 
 std::string outputFileNames();
@@ -76,9 +77,9 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
            [&a](const std::string& text) { a.goal = parseCentre(text, "--goal"); });
   addFlag(app, "relative", r.relative, "--start/--goal are offsets from the map centre [m]");
   addFlag(app, "snap", r.snap, "use the nearest valid loiter centre when a centre is not valid");
-  declarePlanningOptions(app, r, a.turnRadius);
+  declarePlanningOptions(app, r, a.planning);
   addText(app, "out", r.output.dir, "DIR", "write " + outputFileNames() + " into DIR (created)");
-  declareExportOptions(app, r.output);
+  declareExportOptions(app, r.output, a.planning);
   addFlag(app, "progress", r.progress, "show progress on stderr even when it is not a terminal");
   addFlag(app, "json", r.json, "print a machine-readable JSON summary");
 }
@@ -89,7 +90,7 @@ PlanRequest planRequest(const PlanArgs& a) {
   if (!a.start || !a.goal) throw UsageError("--start X,Y[,cw|ccw] and --goal X,Y are required");
   r.start = *a.start;
   r.goal = *a.goal;
-  r.limits.turnRadius = a.turnRadius.value_or(r.surfaces.loiterRadius);
+  resolvePlanningOptions(a.planning, r);
   checkExportOptions(r.output);
   return r;
 }
@@ -155,6 +156,27 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
   out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "
       << result.goal.altitude << " m, " << toString(result.goal.direction) << "\n";
   out << "status:       " << toString(result.status) << " (" << result.diagnostics.message << ")\n";
+  if (request.windAware) {
+    const WindAwareLimits& w = *request.windAware;
+    const AircraftParameters& aircraft = w.envelope.aircraft;
+    out << std::setprecision(2) << "limits:       turn radius " << request.limits.turnRadius << " m, climb "
+        << request.limits.maxClimbAngle * 180.0 / kPi << " deg, descent "
+        << request.limits.maxDescentAngle * 180.0 / kPi << " deg, loiter radius "
+        << request.surfaces.loiterRadius << " m\n";
+    out << "wind-aware:   airspeed " << aircraft.airspeed
+        << " m/s, bank <= " << aircraft.maxBank * 180.0 / kPi << " deg, air climb "
+        << aircraft.maxClimbAngle * 180.0 / kPi << " deg, air descent "
+        << aircraft.maxDescentAngle * 180.0 / kPi << " deg\n";
+    out << "              wind <= " << w.envelope.maxWindSpeed
+        << " m/s from any direction (ground speed <= " << w.maxGroundSpeed() << " m/s), "
+        << 100.0 * w.envelope.controlReserve
+        << " % of the bank and climb rate kept for guidance: minimum radius " << w.limits.turnRadius << " m\n"
+        << std::setprecision(1);
+  }
+  if (request.options.trackingMargin > 0.0) {
+    out << "tracking:     planned in the band shrunk by " << request.options.trackingMargin
+        << " m; the margins below are to the unshrunk band\n";
+  }
   if (result.solved()) {
     out << "length:       " << result.length << " m\n";
     out << std::setprecision(3) << "first path:   " << result.timeToFirstSolution.value_or(0.0)

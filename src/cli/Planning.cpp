@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <utility>
 
+#include "stp/Heading.hpp"
 #include "stp/io/PathFile.hpp"
 
 namespace stp::cli {
@@ -34,12 +37,57 @@ PlannedPathRecord pathRecord(const PlanRequest& request, const PlanRun& run) {
   record.limits = run.mission->limits;
   record.band = request.surfaces;
   record.dem = PlannedDem::of(request.dem, run.dem->geometry(), run.transform->demCrsName());
+  record.trackingMargin = request.options.trackingMargin;
+  record.windEnvelope = request.options.windEnvelope;
   return record;
+}
+
+/// The wind-aware limits of --airspeed, --max-bank-deg and --wind-max (with the aircraft's
+/// air-relative --climb-deg / --descent-deg) into the request: the derived turn radius, climb and
+/// descent angles and loiter radius. An explicit --turn-radius or --loiter-radius below the derived
+/// one is refused (InvalidArgumentError); a larger one is used as given. Without --loiter-radius the
+/// loiter radius is the larger of the derived one and the turn radius; without --cruise-speed the
+/// mission's cruise speed is the airspeed.
+void applyWindAwareLimits(const PlanningArgs& a, PlanRequest& r) {
+  WindEnvelope envelope;
+  envelope.aircraft.airspeed = a.airspeed.value_or(envelope.aircraft.airspeed);
+  envelope.aircraft.maxBank = a.maxBank.value_or(envelope.aircraft.maxBank);
+  envelope.aircraft.maxClimbAngle = r.limits.maxClimbAngle;
+  envelope.aircraft.maxDescentAngle = r.limits.maxDescentAngle;
+  envelope.maxWindSpeed = a.windMax.value_or(0.0);
+  envelope.controlReserve = a.controlReserve.value_or(envelope.controlReserve);
+  const WindAwareLimits derived = deriveWindAwareLimits(envelope);
+  auto atLeast = [&derived](double value, double minimum, const char* flag) {
+    if (!(value >= minimum)) {
+      std::ostringstream message;
+      message << std::fixed << std::setprecision(2) << flag << " " << value
+              << " m is below the wind-aware minimum " << minimum << " m for an airspeed of "
+              << derived.envelope.aircraft.airspeed << " m/s, a bank limit of "
+              << derived.envelope.aircraft.maxBank * 180.0 / kPi << " deg and wind up to "
+              << derived.envelope.maxWindSpeed << " m/s";
+      throw InvalidArgumentError(message.str());
+    }
+  };
+  r.limits.turnRadius = derived.limits.turnRadius;
+  if (a.turnRadius) {
+    atLeast(*a.turnRadius, derived.limits.turnRadius, "--turn-radius");
+    r.limits.turnRadius = *a.turnRadius;
+  }
+  r.limits.maxClimbAngle = derived.limits.maxClimbAngle;
+  r.limits.maxDescentAngle = derived.limits.maxDescentAngle;
+  if (a.loiterRadiusOption->count() > 0) {
+    atLeast(r.surfaces.loiterRadius, derived.loiterRadius, "--loiter-radius");
+  } else {
+    r.surfaces.loiterRadius = std::max(derived.loiterRadius, r.limits.turnRadius);
+  }
+  if (a.cruiseSpeedOption->count() == 0) r.output.cruiseSpeed = derived.envelope.aircraft.airspeed;
+  r.options.windEnvelope = envelope;
+  r.windAware = derived;
 }
 
 }  // namespace
 
-void declarePlanningOptions(CLI::App& app, PlanRequest& r, std::optional<double>& turnRadius) {
+void declarePlanningOptions(CLI::App& app, PlanRequest& r, PlanningArgs& a) {
   addNumber(app, "budget", r.budget.seconds, "SECONDS", "planning time");
   addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
   addInteger(app, "iterations", r.budget.maxIterations, 0, 1LL << 40,
@@ -50,13 +98,29 @@ void declarePlanningOptions(CLI::App& app, PlanRequest& r, std::optional<double>
   addChoice(app, "planner", r.options.planner, "NAME", "one of " + planners, plannerChoices());
   addNumber(app, "min-clearance", r.surfaces.minClearance, "M", "minimum distance to terrain");
   addNumber(app, "max-clearance", r.surfaces.maxClearance, "M", "maximum distance to terrain");
-  addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
-  addNumber(app, "turn-radius", turnRadius, "M", "minimum turn radius (default: the loiter radius)");
+  a.loiterRadiusOption =
+      addNumber(app, "loiter-radius", r.surfaces.loiterRadius, "M", "loiter circle radius");
+  addNumber(app, "turn-radius", a.turnRadius, "M", "minimum turn radius (default: the loiter radius)");
   addDegrees(app, "climb-deg", r.limits.maxClimbAngle, "steepest climb");
   addDegrees(app, "descent-deg", r.limits.maxDescentAngle, "steepest descent");
+  // Any of the three asks for wind-aware limits; the others then take the aircraft defaults.
+  const AircraftParameters aircraft;
+  addNumber(app, "airspeed", a.airspeed, "M/S",
+            "wind-aware limits: airspeed (default " + formatNumber(aircraft.airspeed) +
+                "); derives the turn radius, loiter radius and ground climb/descent angles (from "
+                "--climb-deg/--descent-deg as air-relative angles) flyable in any wind up to --wind-max");
+  addDegrees(app, "max-bank-deg", a.maxBank,
+             "wind-aware limits: bank limit (default " + formatNumber(aircraft.maxBank * 180.0 / kPi) + ")");
+  addNumber(app, "wind-max", a.windMax, "M/S",
+            "wind-aware limits: steady wind bound from any direction (default 0)");
+  addNumber(app, "control-reserve", a.controlReserve, "R",
+            "wind-aware limits: share in [0, 1) of the bank (tan) and climb rate left to guidance (default " +
+                formatNumber(WindEnvelope{}.controlReserve) + ")");
+  addNumber(app, "tracking-margin", r.options.trackingMargin, "M",
+            "plan in the band shrunk by M above D- and below D+; audit against the whole band");
 }
 
-void declareExportOptions(CLI::App& app, OutputRequest& o) {
+void declareExportOptions(CLI::App& app, OutputRequest& o, PlanningArgs& a) {
   addNumber(app, "step", o.step, "M", "CSV / GeoJSON / KML sample spacing along the path");
   addNumber(app, "waypoint-tolerance", o.waypointTolerance, "M",
             "largest distance of the true path to the mission's chords");
@@ -67,7 +131,17 @@ void declareExportOptions(CLI::App& app, OutputRequest& o) {
              {"ellipsoid", HeightReference::kEllipsoid}});
   addText(app, "dem-vertical-crs", o.demVerticalCrs, "DEF",
           "the DEM's vertical datum when the file does not say (e.g. EPSG:5728)");
-  addNumber(app, "cruise-speed", o.cruiseSpeed, "M/S", "cruise speed written into mission.plan");
+  a.cruiseSpeedOption = addNumber(app, "cruise-speed", o.cruiseSpeed, "M/S",
+                                  "cruise speed written into mission.plan (--airspeed when given)");
+}
+
+void resolvePlanningOptions(const PlanningArgs& a, PlanRequest& r) {
+  r.limits.turnRadius = a.turnRadius.value_or(r.surfaces.loiterRadius);
+  if (!(r.options.trackingMargin >= 0.0)) {
+    throw InvalidArgumentError("--tracking-margin must be >= 0 m, got " +
+                               formatNumber(r.options.trackingMargin));
+  }
+  if (a.airspeed || a.maxBank || a.windMax || a.controlReserve) applyWindAwareLimits(a, r);
 }
 
 void checkExportOptions(const OutputRequest& o) {
@@ -126,6 +200,24 @@ util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool desc
   if (result.solved()) {
     json["min_margin_to_min_surface_m"] = result.audit.minLowerMargin;
     json["min_margin_to_max_surface_m"] = result.audit.minUpperMargin;
+  }
+  if (request.options.trackingMargin > 0.0) json["tracking_margin_m"] = request.options.trackingMargin;
+  if (request.windAware) {
+    const WindAwareLimits& w = *request.windAware;
+    const AircraftParameters& aircraft = w.envelope.aircraft;
+    json["wind_aware_limits"] = {{"airspeed_mps", aircraft.airspeed},
+                                 {"max_bank_deg", aircraft.maxBank * 180.0 / kPi},
+                                 {"air_climb_deg", aircraft.maxClimbAngle * 180.0 / kPi},
+                                 {"air_descent_deg", aircraft.maxDescentAngle * 180.0 / kPi},
+                                 {"max_wind_mps", w.envelope.maxWindSpeed},
+                                 {"control_reserve", w.envelope.controlReserve},
+                                 {"max_ground_speed_mps", w.maxGroundSpeed()},
+                                 {"turn_radius_m", w.limits.turnRadius},
+                                 {"max_climb_deg", w.limits.maxClimbAngle * 180.0 / kPi},
+                                 {"max_descent_deg", w.limits.maxDescentAngle * 180.0 / kPi},
+                                 {"loiter_radius_m", w.loiterRadius}};
+    json["turn_radius_m"] = request.limits.turnRadius;
+    json["loiter_radius_m"] = request.surfaces.loiterRadius;
   }
   if (run.clearance) {
     json["min_height_above_terrain_m"] = run.clearance->min;

@@ -16,6 +16,7 @@
 #include "stp/io/MissionExport.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/MissionWaypoints.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp::cli {
@@ -49,19 +50,39 @@ struct PlanRequest {
   SurfaceParameters surfaces;
   DubinsAirplaneLimits limits;  ///< turnRadius: the loiter radius unless --turn-radius
   PlannerOptions options;
+  /// With --airspeed, --max-bank-deg or --wind-max: the limits derived for them, which `limits`
+  /// and `surfaces.loiterRadius` then follow (see resolvePlanningOptions).
+  std::optional<WindAwareLimits> windAware;
   PlanBudget budget;
   OutputRequest output;
   bool progress = false;
   bool json = false;
 };
 
-/// Declares the layer, planner, budget and aircraft options of `stp plan` on `app`, into
-/// `request` (and `turnRadius`, which defaults to the loiter radius once parsed).
-void declarePlanningOptions(CLI::App& app, PlanRequest& request, std::optional<double>& turnRadius);
+/// The planning options the request is derived from rather than filled by (resolvePlanningOptions).
+struct PlanningArgs {
+  std::optional<double> turnRadius;  ///< [m]; default: the loiter radius
+  std::optional<double> airspeed;    ///< [m/s]
+  std::optional<double> maxBank;     ///< [rad]
+  std::optional<double> windMax;     ///< [m/s]
+  std::optional<double> controlReserve;
+  // Whether these were given: the wind-aware limits decide them otherwise.
+  const CLI::Option* loiterRadiusOption = nullptr;
+  const CLI::Option* cruiseSpeedOption = nullptr;
+};
+
+/// Declares the layer, planner, budget, aircraft, wind-aware and tracking-margin options of
+/// `stp plan` on `app`, into `request` and `args`.
+void declarePlanningOptions(CLI::App& app, PlanRequest& request, PlanningArgs& args);
 
 /// Declares the options the mission's files are made with (sample step, waypoint tolerance,
-/// heights, cruise speed) into `output`.
-void declareExportOptions(CLI::App& app, OutputRequest& output);
+/// heights, cruise speed) into `output` (and whether --cruise-speed was given into `args`).
+void declareExportOptions(CLI::App& app, OutputRequest& output, PlanningArgs& args);
+
+/// After parsing: the turn radius (default: the loiter radius) and, with any of --airspeed,
+/// --max-bank-deg, --wind-max or --control-reserve, the wind-aware limits into `request`.
+/// Throws InvalidArgumentError for a negative tracking margin and as the wind-aware limits do.
+void resolvePlanningOptions(const PlanningArgs& args, PlanRequest& request);
 
 /// Throws UsageError when a parsed export option is out of range.
 void checkExportOptions(const OutputRequest& output);

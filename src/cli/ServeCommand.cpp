@@ -7,7 +7,6 @@
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <thread>
 
@@ -20,7 +19,7 @@ namespace {
 
 struct ServeArgs {
   PlanRequest settings;
-  std::optional<double> turnRadius;
+  PlanningArgs planning;
   int port = 8080;
   std::string bind = "127.0.0.1";
   serve::ServeLimits limits;
@@ -31,17 +30,17 @@ void declareServeArgs(CLI::App& app, ServeArgs& a) {
   addInteger(app, "port", a.port, 0, 65535, "TCP port (0: any free port)");
   addText(app, "bind", a.bind, "ADDRESS",
           "address to listen on (default 127.0.0.1: this machine only; 0.0.0.0: every network)");
-  declarePlanningOptions(app, a.settings, a.turnRadius);
+  declarePlanningOptions(app, a.settings, a.planning);
   addNumber(app, "max-budget", a.limits.maxBudgetSeconds, "SECONDS",
             "longest planning budget a page may ask for");
   addInteger(app, "max-plans", a.limits.maxRunningPlans, 1, 8, "plans running at once");
-  declareExportOptions(app, a.settings.output);
+  declareExportOptions(app, a.settings.output, a.planning);
 }
 
 /// Serves until SIGINT or SIGTERM. The signals are blocked in every thread and taken by one
 /// thread with sigwait, which stops the server outside any signal handler.
 int runServe(ServeArgs a) {
-  a.settings.limits.turnRadius = a.turnRadius.value_or(a.settings.surfaces.loiterRadius);
+  resolvePlanningOptions(a.planning, a.settings);
   checkExportOptions(a.settings.output);
   if (!(a.limits.maxBudgetSeconds > 0.0)) throw UsageError("--max-budget must be positive");
   if (!(a.settings.budget.seconds > 0.0)) throw UsageError("--budget must be positive");

@@ -2,6 +2,10 @@
 // sockets: every route, every error status, concurrency, cancellation, the plan lease, request
 // limits and path traversal; and the downloaded files against what the library writes.
 
+// First: the server's header brings Eigen, whose headers name a parameter _res, which <resolv.h>
+// (included by httplib.h) defines as a macro.
+#include "serve/PlanServer.hpp"
+
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -19,7 +23,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "serve/PlanServer.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/MissionExport.hpp"
 #include "stp/io/PathFile.hpp"
