@@ -23,8 +23,8 @@ struct BandExit {
 /// How a flown track sat in the altitude band D- < z < D+ of a SafetyMap (the unshrunk band: the
 /// one the safety layers define, whatever tracking margin the path was planned with).
 struct FlightBandReport {
-  std::size_t samples = 0;         ///< samples audited
-  std::size_t samplesOutside = 0;  ///< samples with z <= D-, z >= D+ or unknown terrain below
+  std::size_t samples = 0;                 ///< samples audited
+  std::size_t samplesOutside = 0;          ///< samples with z <= D-, z >= D+ or unknown terrain below
   std::size_t samplesOutsideOnLoiter = 0;  ///< those of them while the reference was on the goal loiter
   /// min over the samples of z - D- and of D+ - z [m] (over the samples with known terrain;
   /// negative: outside). Path and goal loiter apart, by where the reference was.
