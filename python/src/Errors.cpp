@@ -14,18 +14,6 @@ namespace {
 constexpr std::size_t kCodeCount = 8;
 std::array<PyObject*, kCodeCount> errorClasses{};
 
-const char* refusalName(LoiterRefusal reason) {
-  switch (reason) {
-    case LoiterRefusal::kOffMap:
-      return "off-map";
-    case LoiterRefusal::kUnknownTerrain:
-      return "unknown-terrain";
-    case LoiterRefusal::kBandTooNarrow:
-      return "band-too-narrow";
-  }
-  return "unknown";
-}
-
 // Raises `error` as the class of its code, with the library's message and the code as `code`;
 // a LoiterPlacementError also carries why (`reason`) and the nearest valid loiter.
 void raise(const Error& error, const LoiterPlacementError* placement) {
@@ -34,7 +22,7 @@ void raise(const Error& error, const LoiterPlacementError* placement) {
     py::object instance = py::reinterpret_borrow<py::object>(type)(error.what());
     instance.attr("code") = toString(error.code());
     if (placement != nullptr) {
-      instance.attr("reason") = refusalName(placement->reason());
+      instance.attr("reason") = toString(placement->reason());
       instance.attr("nearest_valid") =
           placement->nearestValid() ? py::cast(*placement->nearestValid()) : py::none();
     }

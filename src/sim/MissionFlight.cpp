@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "FlightRecording.hpp"
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
 #include "stp/sim/FixedWingModel.hpp"
@@ -293,43 +294,13 @@ MissionFlightLog simulateMission(const WaypointMission& mission, const AircraftP
       held = guidance.compute(state, update, steady, measured);
     }
 
-    FlightSample sample;
-    sample.time = time;
-    sample.position = state.position;
-    const TrackingReference& ref = update.reference;
-    sample.reference = Eigen::Vector3d(ref.position[0], ref.position[1], ref.position[2]);
-    sample.arcLength = ref.arcLength;
-    sample.onGoalLoiter = ref.onGoalLoiter;
-    sample.crossTrackError = update.crossTrackError;
-    sample.alongTrackError = update.alongTrackError;
-    sample.verticalError = update.altitudeError;
-    sample.heading = state.heading;
-    sample.bank = state.bank;
-    sample.bankCommand = held.command.bank;
-    sample.bankSaturated = held.bankSaturated;
-    sample.airspeed = state.airspeed;
-    sample.climbRate = state.climbRate;
-    sample.climbRateCommand = held.command.climbRate;
-    sample.climbSaturated = held.climbSaturated;
-    sample.wind = windHere;
+    const FlightSample sample = detail::flightSample(time, state, update, held, windHere);
     log.samples.push_back(sample);
     result.legs.push_back(leg);
 
-    const double crossTrack = std::fabs(sample.crossTrackError);
-    const double vertical = std::fabs(sample.verticalError);
-    if (sample.onGoalLoiter) {
-      summary.maxCrossTrackOnLoiter = std::max(summary.maxCrossTrackOnLoiter, crossTrack);
-      summary.maxVerticalOnLoiter = std::max(summary.maxVerticalOnLoiter, vertical);
-    } else {
-      summary.maxCrossTrackOnPath = std::max(summary.maxCrossTrackOnPath, crossTrack);
-      summary.maxVerticalOnPath = std::max(summary.maxVerticalOnPath, vertical);
-    }
-    summary.maxAbsBank = std::max(summary.maxAbsBank, std::fabs(sample.bank));
-    if (sample.bankSaturated) ++summary.bankSaturatedSamples;
-    if (sample.climbSaturated) ++summary.climbSaturatedSamples;
-    summary.duration = time;
+    detail::addToSummary(summary, sample);
 
-    if (loiter && ref.arcLength >= chordsLength + loiterLength) {
+    if (loiter && sample.arcLength >= chordsLength + loiterLength) {
       summary.completed = true;
       break;
     }

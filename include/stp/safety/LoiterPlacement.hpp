@@ -18,6 +18,19 @@ enum class LoiterRefusal {
   kBandTooNarrow,   ///< the circle does not fit between the loiter floor H- and ceiling H+
 };
 
+/// The refusal's name: "off-map", "unknown-terrain" or "band-too-narrow".
+inline const char* toString(LoiterRefusal reason) {
+  switch (reason) {
+    case LoiterRefusal::kOffMap:
+      return "off-map";
+    case LoiterRefusal::kUnknownTerrain:
+      return "unknown-terrain";
+    case LoiterRefusal::kBandTooNarrow:
+      return "band-too-narrow";
+  }
+  return "unknown";
+}
+
 /// A loiter centre without a safe circle: says why and where the nearest valid centre is.
 class LoiterPlacementError : public Error {
  public:

@@ -66,18 +66,6 @@ std::string readWholeFile(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-const char* toString(LoiterRefusal reason) {
-  switch (reason) {
-    case LoiterRefusal::kOffMap:
-      return "off-map";
-    case LoiterRefusal::kUnknownTerrain:
-      return "unknown-terrain";
-    case LoiterRefusal::kBandTooNarrow:
-      return "band-too-narrow";
-  }
-  return "unknown";
-}
-
 Json loiterCentreJson(const Loiter& loiter) {
   return {{"x", loiter.centreX}, {"y", loiter.centreY}, {"altitude", loiter.altitude}};
 }
