@@ -10,6 +10,7 @@
 #include "stp/Heading.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/sim/FlightSimulation.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 #include "support/Figures.hpp"
 
 namespace stp {
@@ -293,6 +294,43 @@ TEST(FlightSimulation, FliesPathsPlannedWithWindAwareLimitsInSteadyWindFromEvery
       test::recordFigure(name + "bank_saturated_share", share);
     }
   }
+}
+
+TEST(FlightSimulation, WithAControlReserveTheTightestTurnAndSteepestClimbNeverSaturate) {
+  // The wind-aware limits for 8 m/s with a 20 % control reserve, flown by the aircraft they were
+  // derived for, in 8 m/s from 8 directions: the loiter at their radius, and a climbing turn at
+  // their radius and steepest climb angle. Neither the bank nor the climb rate ever saturates.
+  WindEnvelope envelope;
+  envelope.maxWindSpeed = 8.0;
+  envelope.controlReserve = 0.2;
+  const WindAwareLimits derived = deriveWindAwareLimits(envelope);
+  const double radius = derived.limits.turnRadius;
+  const double gamma = derived.limits.maxClimbAngle;
+  const DubinsPath::SegmentSpec climb{DubinsSegmentKind::kHelix, kTwoPi * radius / std::cos(gamma),
+                                      1.0 / radius, gamma};
+  FlightPath helix;
+  helix.append(DubinsPath(DubinsState{0.0, 0.0, kAltitude, 0.0}, &climb, 1));
+  const Loiter goal = loiterAfter(helix.endState(), radius, LoiterDirection::kCounterClockwise);
+  double worstCross = 0.0, worstVertical = 0.0, largestBank = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    WindParameters wind;
+    wind.horizontal = windBlowingTowards(envelope.maxWindSpeed, i * kPi / 4.0);
+    FlightSimulationOptions options;
+    options.goalLoiterTurns = 2.0;
+    const FlightLog log = simulateFlight(helix, goal, envelope.aircraft, wind, options);
+    ASSERT_TRUE(log.summary.completed) << i;
+    EXPECT_EQ(log.summary.bankSaturatedSamples, 0u) << "wind towards " << 45 * i << " deg";
+    EXPECT_EQ(log.summary.climbSaturatedSamples, 0u) << "wind towards " << 45 * i << " deg";
+    worstCross = std::max({worstCross, log.summary.maxCrossTrackOnPath, log.summary.maxCrossTrackOnLoiter});
+    worstVertical = std::max({worstVertical, log.summary.maxVerticalOnPath, log.summary.maxVerticalOnLoiter});
+    largestBank = std::max(largestBank, log.summary.maxAbsBank);
+  }
+  EXPECT_LT(largestBank, envelope.aircraft.maxBank);
+  EXPECT_LT(worstCross, 2.0);
+  EXPECT_LT(worstVertical, 2.0);
+  test::recordFigure("reserve_20pct_max_cross_track_m", worstCross);
+  test::recordFigure("reserve_20pct_max_vertical_m", worstVertical);
+  test::recordFigure("reserve_20pct_max_bank_deg", largestBank / kDeg);
 }
 
 TEST(FlightSimulation, TheFeedForwardPreviewCutsTheLagAtSlopeSteps) {
