@@ -62,29 +62,18 @@
 #include "stp/io/GeoTiff.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/BandCertifier.hpp"
+#include "support/ErrorChecks.hpp"
 #include "support/TestData.hpp"
 
 namespace stp {
 namespace {
 
+using test::expectErrorNaming;
+
 constexpr double kDeg = kPi / 180.0;
 const DubinsAirplaneLimits kLimits{66.67, 8.6 * kDeg, 8.6 * kDeg};
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// Runs `f`, which must throw an stp::Error of type E whose message contains `needle`.
-template <typename E, typename F>
-void expectErrorNaming(F&& f, const std::string& needle, const std::string& what) {
-  try {
-    f();
-    ADD_FAILURE() << what << ": no exception";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
-        << what << ": the message '" << e.what() << "' does not name '" << needle << "'";
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << what << ": wrong exception type: " << e.what();
-  }
-}
 
 std::shared_ptr<const SafetyMap> mapOf(FloatGrid heights, const SurfaceParameters& p = {}) {
   return std::make_shared<const SafetyMap>(ElevationGrid(std::move(heights)), p);

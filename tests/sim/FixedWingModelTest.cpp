@@ -14,10 +14,13 @@
 
 #include "stp/Heading.hpp"
 #include "stp/sim/WindModel.hpp"
+#include "support/ErrorChecks.hpp"
 #include "support/Figures.hpp"
 
 namespace stp {
 namespace {
+
+using test::expectErrorNaming;
 
 constexpr double kDeg = kPi / 180.0;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
@@ -424,26 +427,16 @@ TEST(AircraftState, AirVelocityHasTheAirspeedTheHeadingAndTheClimbRate) {
       1e-14);
 }
 
-template <class F>
-void expectInvalid(F&& call, const std::string& fragment) {
-  try {
-    call();
-    ADD_FAILURE() << "no error, expected one mentioning '" << fragment << "'";
-  } catch (const InvalidArgumentError& e) {
-    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
-
 TEST(FixedWingModel, RefusesInvalidParametersStatesCommandsWindsAndSteps) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   AircraftParameters bad;
   bad.maxBank = 1.6;
-  expectInvalid([&] { FixedWingModel m(bad); }, "bank limit [rad] must lie in (0, pi/2)");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(bad); },
+                                          "bank limit [rad] must lie in (0, pi/2)");
   bad = AircraftParameters{};
   bad.rollTimeConstant = nan;
-  expectInvalid([&] { FixedWingModel m(bad); }, "roll time constant");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(bad); }, "roll time constant");
   // Each of the aircraft's parameters, through the model's constructor.
   const std::vector<std::pair<std::function<void(AircraftParameters&)>, std::string>> parameterCases{
       {[&](AircraftParameters& q) { q.airspeed = 0.0; }, "airspeed [m/s] must be finite and positive"},
@@ -460,16 +453,19 @@ TEST(FixedWingModel, RefusesInvalidParametersStatesCommandsWindsAndSteps) {
   for (const auto& [change, fragment] : parameterCases) {
     AircraftParameters q;
     change(q);
-    expectInvalid([&] { FixedWingModel m(q); }, fragment);
+    expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(q); }, fragment);
   }
   const AircraftParameters p;
-  expectInvalid([&] { FixedWingModel m(p, 0.0, 20.0); },
-                "minimum airspeed [m/s] must be finite and positive, got 0");
-  expectInvalid([&] { FixedWingModel m(p, nan, 20.0); },
-                "minimum airspeed [m/s] must be finite and positive");
-  expectInvalid([&] { FixedWingModel m(p, 10.0, inf); }, "maximum airspeed [m/s] must be finite, got inf");
-  expectInvalid([&] { FixedWingModel m(p, 16.0, 20.0); }, "must not exceed the cruise airspeed 15, got 16");
-  expectInvalid([&] { FixedWingModel m(p, 10.0, 14.0); }, "must not be below the cruise airspeed 15, got 14");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(p, 0.0, 20.0); },
+                                          "minimum airspeed [m/s] must be finite and positive, got 0");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(p, nan, 20.0); },
+                                          "minimum airspeed [m/s] must be finite and positive");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(p, 10.0, inf); },
+                                          "maximum airspeed [m/s] must be finite, got inf");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(p, 16.0, 20.0); },
+                                          "must not exceed the cruise airspeed 15, got 16");
+  expectErrorNaming<InvalidArgumentError>([&] { FixedWingModel m(p, 10.0, 14.0); },
+                                          "must not be below the cruise airspeed 15, got 14");
 
   const FixedWingModel model{p};
   const AircraftCommand command;
@@ -479,49 +475,59 @@ TEST(FixedWingModel, RefusesInvalidParametersStatesCommandsWindsAndSteps) {
   };
   AircraftState s = levelState(0.0);
   s.position.y() = nan;
-  expectInvalid(stepFrom(s), "state position [m] must be finite");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s), "state position [m] must be finite");
   s = levelState(inf);
-  expectInvalid(stepFrom(s), "state heading [rad] must be finite");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s), "state heading [rad] must be finite");
   s = levelState(0.0, 0.0);
-  expectInvalid(stepFrom(s), "state airspeed [m/s] must be finite and positive, got 0");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s),
+                                          "state airspeed [m/s] must be finite and positive, got 0");
   s = levelState(0.0, nan);
-  expectInvalid(stepFrom(s), "state airspeed");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s), "state airspeed");
   s = levelState(0.0);
   s.bank = -0.7;
-  expectInvalid(stepFrom(s), "state bank [rad] must be finite and within +-0.610865238, got -0.7");
+  expectErrorNaming<InvalidArgumentError>(
+      stepFrom(s), "state bank [rad] must be finite and within +-0.610865238, got -0.7");
   s.bank = nan;
-  expectInvalid(stepFrom(s), "state bank");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s), "state bank");
   s = levelState(0.0);
   s.climbRate = 2.5;
-  expectInvalid(stepFrom(s),
-                "state climb rate [m/s] must be finite and within [-2.24303015, 2.24303015] at its airspeed "
-                "15, got 2.5");
+  expectErrorNaming<InvalidArgumentError>(
+      stepFrom(s),
+      "state climb rate [m/s] must be finite and within [-2.24303015, 2.24303015] at its airspeed "
+      "15, got 2.5");
   s.climbRate = -2.5;
-  expectInvalid(stepFrom(s), "state climb rate");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s), "state climb rate");
   s.climbRate = nan;
-  expectInvalid(stepFrom(s), "state climb rate");
+  expectErrorNaming<InvalidArgumentError>(stepFrom(s), "state climb rate");
 
   const AircraftState ok = levelState(0.0);
-  expectInvalid([&] { model.step(ok, {nan, 15.0, 0.0}, still, 0.02); }, "bank command [rad] must be finite");
-  expectInvalid(
+  expectErrorNaming<InvalidArgumentError>(
+      [&] {
+        model.step(ok, {nan, 15.0, 0.0}, still, 0.02);
+      },
+      "bank command [rad] must be finite");
+  expectErrorNaming<InvalidArgumentError>(
       [&] {
         model.step(ok, {0.0, inf, 0.0}, still, 0.02);
       },
       "airspeed command [m/s] must be finite");
-  expectInvalid(
+  expectErrorNaming<InvalidArgumentError>(
       [&] {
         model.step(ok, {0.0, 15.0, nan}, still, 0.02);
       },
       "climb-rate command [m/s] must be finite");
-  expectInvalid([&] { model.step(ok, command, Eigen::Vector3d(0.0, nan, 0.0), 0.02); },
-                "wind [m/s] must be finite");
-  expectInvalid([&] { model.step(ok, command, still, 0.0); },
-                "time step [s] must be positive and at most the smallest time constant 0.5, got 0");
-  expectInvalid([&] { model.step(ok, command, still, -0.01); }, "time step");
-  expectInvalid([&] { model.step(ok, command, still, nan); }, "time step");
-  expectInvalid([&] { model.step(ok, command, still, 0.6); },
-                "time step [s] must be positive and at most the smallest time constant 0.5, got 0.6");
-  expectInvalid([&] { model.saturated(command, 0.0); }, "airspeed [m/s] must be finite and positive, got 0");
+  expectErrorNaming<InvalidArgumentError>(
+      [&] { model.step(ok, command, Eigen::Vector3d(0.0, nan, 0.0), 0.02); }, "wind [m/s] must be finite");
+  expectErrorNaming<InvalidArgumentError>(
+      [&] { model.step(ok, command, still, 0.0); },
+      "time step [s] must be positive and at most the smallest time constant 0.5, got 0");
+  expectErrorNaming<InvalidArgumentError>([&] { model.step(ok, command, still, -0.01); }, "time step");
+  expectErrorNaming<InvalidArgumentError>([&] { model.step(ok, command, still, nan); }, "time step");
+  expectErrorNaming<InvalidArgumentError>(
+      [&] { model.step(ok, command, still, 0.6); },
+      "time step [s] must be positive and at most the smallest time constant 0.5, got 0.6");
+  expectErrorNaming<InvalidArgumentError>([&] { model.saturated(command, 0.0); },
+                                          "airspeed [m/s] must be finite and positive, got 0");
   // The limits themselves are valid states.
   AircraftState edge = levelState(0.0);
   edge.bank = p.maxBank;

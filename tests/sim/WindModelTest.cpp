@@ -10,10 +10,13 @@
 
 #include "stp/Error.hpp"
 #include "stp/Heading.hpp"
+#include "support/ErrorChecks.hpp"
 #include "support/Figures.hpp"
 
 namespace stp {
 namespace {
+
+using test::expectErrorNaming;
 
 constexpr double kDeg = kPi / 180.0;
 
@@ -187,17 +190,6 @@ TEST(WindModel, GustsAreDeterministicPerSeedAndIndependentPerAxis) {
   EXPECT_EQ(differentSeedDiffers, 5000);
 }
 
-template <class F>
-void expectInvalid(F&& call, const std::string& fragment) {
-  try {
-    call();
-    ADD_FAILURE() << "no error, expected one mentioning '" << fragment << "'";
-  } catch (const InvalidArgumentError& e) {
-    EXPECT_EQ(e.code(), ErrorCode::kInvalidArgument);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
-
 TEST(WindModel, RefusesInvalidParametersAndSteps) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -206,33 +198,43 @@ TEST(WindModel, RefusesInvalidParametersAndSteps) {
     change(p);
     return [p] { WindModel w(p); };
   };
-  expectInvalid(withWind([&](WindParameters& p) { p.horizontal.x() = nan; }),
-                "steady x component [m/s] must be finite");
-  expectInvalid(withWind([&](WindParameters& p) { p.horizontal.y() = inf; }),
-                "steady y component [m/s] must be finite, got inf");
-  expectInvalid(withWind([&](WindParameters& p) { p.vertical = nan; }),
-                "steady vertical component [m/s] must be finite");
-  expectInvalid(withWind([&](WindParameters& p) { p.horizontalGusts.sigma = -1.0; }),
-                "horizontal gust sigma [m/s] must be finite and >= 0, got -1");
-  expectInvalid(withWind([&](WindParameters& p) { p.horizontalGusts.sigma = nan; }), "horizontal gust sigma");
-  expectInvalid(withWind([&](WindParameters& p) { p.verticalGusts.sigma = inf; }), "vertical gust sigma");
-  expectInvalid(withWind([&](WindParameters& p) { p.horizontalGusts.correlationTime = 0.0; }),
-                "horizontal gust correlation time [s] must be finite and positive, got 0");
-  expectInvalid(withWind([&](WindParameters& p) { p.verticalGusts.correlationTime = -2.0; }),
-                "vertical gust correlation time [s] must be finite and positive, got -2");
-  expectInvalid(withWind([&](WindParameters& p) { p.verticalGusts.correlationTime = inf; }),
-                "vertical gust correlation time");
+  expectErrorNaming<InvalidArgumentError>(withWind([&](WindParameters& p) { p.horizontal.x() = nan; }),
+                                          "steady x component [m/s] must be finite");
+  expectErrorNaming<InvalidArgumentError>(withWind([&](WindParameters& p) { p.horizontal.y() = inf; }),
+                                          "steady y component [m/s] must be finite, got inf");
+  expectErrorNaming<InvalidArgumentError>(withWind([&](WindParameters& p) { p.vertical = nan; }),
+                                          "steady vertical component [m/s] must be finite");
+  expectErrorNaming<InvalidArgumentError>(
+      withWind([&](WindParameters& p) { p.horizontalGusts.sigma = -1.0; }),
+      "horizontal gust sigma [m/s] must be finite and >= 0, got -1");
+  expectErrorNaming<InvalidArgumentError>(withWind([&](WindParameters& p) { p.horizontalGusts.sigma = nan; }),
+                                          "horizontal gust sigma");
+  expectErrorNaming<InvalidArgumentError>(withWind([&](WindParameters& p) { p.verticalGusts.sigma = inf; }),
+                                          "vertical gust sigma");
+  expectErrorNaming<InvalidArgumentError>(
+      withWind([&](WindParameters& p) { p.horizontalGusts.correlationTime = 0.0; }),
+      "horizontal gust correlation time [s] must be finite and positive, got 0");
+  expectErrorNaming<InvalidArgumentError>(
+      withWind([&](WindParameters& p) { p.verticalGusts.correlationTime = -2.0; }),
+      "vertical gust correlation time [s] must be finite and positive, got -2");
+  expectErrorNaming<InvalidArgumentError>(
+      withWind([&](WindParameters& p) { p.verticalGusts.correlationTime = inf; }),
+      "vertical gust correlation time");
   WindModel wind{WindParameters{}};
-  expectInvalid([&] { wind.advance(0.0); }, "wind: time step [s] must be finite and positive, got 0");
-  expectInvalid([&] { wind.advance(-1.0); }, "time step");
-  expectInvalid([&] { wind.advance(nan); }, "time step");
-  expectInvalid([&] { wind.advance(inf); }, "time step");
+  expectErrorNaming<InvalidArgumentError>([&] { wind.advance(0.0); },
+                                          "wind: time step [s] must be finite and positive, got 0");
+  expectErrorNaming<InvalidArgumentError>([&] { wind.advance(-1.0); }, "time step");
+  expectErrorNaming<InvalidArgumentError>([&] { wind.advance(nan); }, "time step");
+  expectErrorNaming<InvalidArgumentError>([&] { wind.advance(inf); }, "time step");
   EXPECT_EQ(wind.time(), 0.0);
-  expectInvalid([] { windBlowingTowards(-1.0, 0.0); },
-                "windBlowingTowards: wind speed [m/s] must be finite and >= 0, got -1");
-  expectInvalid([&] { windComingFrom(nan, 0.0); }, "windComingFrom: wind speed");
-  expectInvalid([&] { windComingFrom(3.0, inf); }, "windComingFrom: wind heading [rad] must be finite");
-  expectInvalid([&] { windBlowingTowards(3.0, nan); }, "windBlowingTowards: wind heading");
+  expectErrorNaming<InvalidArgumentError>(
+      [] { windBlowingTowards(-1.0, 0.0); },
+      "windBlowingTowards: wind speed [m/s] must be finite and >= 0, got -1");
+  expectErrorNaming<InvalidArgumentError>([&] { windComingFrom(nan, 0.0); }, "windComingFrom: wind speed");
+  expectErrorNaming<InvalidArgumentError>([&] { windComingFrom(3.0, inf); },
+                                          "windComingFrom: wind heading [rad] must be finite");
+  expectErrorNaming<InvalidArgumentError>([&] { windBlowingTowards(3.0, nan); },
+                                          "windBlowingTowards: wind heading");
 }
 
 }  // namespace
