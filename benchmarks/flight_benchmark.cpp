@@ -22,6 +22,15 @@
 //   len_cost_pct   (wind_aware) mean extra length over the queries both modes solved [%]
 //   solved_of_still_air_pct  (wind_aware) share of the still-air-solved queries it solves [%]
 //
+// mission/<dem>/<mode>/<wind> flies the waypoint mission `stp plan` exports from each solved plan
+// (bandSafeWaypoints at a 2 m tolerance, MissionExport's chords) with the autopilot's chord
+// follower (simulateMission: turn anticipation), in the same 8 directions and gusts, plus `calm`
+// (no wind, no gusts): the case whose error bound MissionFlight.hpp documents:
+//   in_band_pct, worst_exc_m, min_margin_m   as above
+//   within_bound_pct  flights whose largest horizontal distance to the planned path stays within
+//                     the waypoint tolerance plus the follower's bound (waypointFollowerErrorBound)
+//   max_dist_m        the largest horizontal distance of a flown track to its planned path [m]
+//
 // --calibrate flies the wind_aware plans of a second, disjoint set of pairs and gust seeds with the
 // margin set to 0 and prints, per DEM, the deepest excursion: the tracking margin those flights
 // would have needed. The recommended margin is the largest of them rounded up (README).
@@ -56,9 +65,11 @@
 #include "stp/io/GeoTiff.hpp"
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/LoiterPlacement.hpp"
+#include "stp/safety/MissionWaypoints.hpp"
 #include "stp/sim/FixedWingModel.hpp"
 #include "stp/sim/FlightBandAudit.hpp"
 #include "stp/sim/FlightSimulation.hpp"
+#include "stp/sim/MissionFlight.hpp"
 #include "stp/sim/WindAwareLimits.hpp"
 #include "stp/sim/WindModel.hpp"
 #include "support/BenchmarkDems.hpp"
@@ -85,6 +96,19 @@ constexpr double kWindSpeeds[] = {0.0, 4.0, 8.0};
 constexpr int kDirections = 8;
 constexpr double kLoiterTurns = 3.0;
 constexpr double kMinPairDistance = 1000.0;
+constexpr double kWaypointTolerance = 2.0;  // stp plan's default
+
+/// The winds a mission is flown in: every flyability wind speed with gusts, and calm air.
+struct MissionWind {
+  std::string name;
+  double speed;
+  double gustSigma;
+};
+std::vector<MissionWind> missionWinds() {
+  std::vector<MissionWind> winds{{"calm", 0.0, 0.0}};
+  for (const double w : kWindSpeeds) winds.push_back({"W" + std::to_string(static_cast<int>(w)), w, -1.0});
+  return winds;
+}
 
 enum class Mode { kStillAir, kWindAware };
 const char* modeName(Mode m) { return m == Mode::kStillAir ? "still_air" : "wind_aware"; }
@@ -112,6 +136,15 @@ struct Flight {
   double worstExcursion = 0.0;
   double minMargin = 0.0;
   double maxCrossTrack = 0.0;
+};
+
+/// One flight of an exported mission.
+struct MissionOutcome {
+  bool inBand = false;
+  bool withinBound = false;
+  double worstExcursion = 0.0;
+  double minMargin = 0.0;
+  double maxDistance = 0.0;  ///< largest horizontal distance to the planned path [m]
 };
 
 /// Runs `work(i)` for i in [0, n) on every core.
@@ -171,6 +204,7 @@ struct DemExperiment {
   std::vector<Query> queries;  ///< the paper scenario first
   std::map<Mode, std::vector<Planned>> planned;
   std::map<std::pair<Mode, double>, std::vector<Flight>> flights;
+  std::map<std::pair<Mode, std::string>, std::vector<MissionOutcome>> missions;
   WindAwareLimits windAware;
 };
 
@@ -234,6 +268,45 @@ std::vector<Flight> flyAll(const SafetyMap& band, const std::vector<Planned>& pl
   return flights;
 }
 
+/// Flies the exported mission of every solved query in every direction in `wind` (gusts of
+/// `wind.gustSigma`, or of --gust-sigma when it is negative), seeds as flyAll's.
+std::vector<MissionOutcome> flyMissions(const SafetyMap& band, const std::vector<Planned>& planned,
+                                        const MissionWind& wind, std::uint64_t seedBase) {
+  std::vector<std::pair<std::size_t, int>> jobs;  // (query, direction)
+  for (std::size_t q = 0; q < planned.size(); ++q)
+    if (planned[q].solved)
+      for (int d = 0; d < kDirections; ++d) jobs.push_back({q, d});
+  std::vector<MissionOutcome> outcomes(jobs.size());
+  const double gustSigma = wind.gustSigma < 0.0 ? settings.gustSigma : wind.gustSigma;
+  MissionFlightOptions options;
+  options.goalLoiterTurns = kLoiterTurns;
+  const AircraftParameters aircraft;
+  parallelFor(jobs.size(), [&](std::size_t j) {
+    const auto [query, direction] = jobs[j];
+    const Planned& p = planned[query];
+    const MissionWaypoints waypoints = bandSafeWaypoints(p.path, band, kWaypointTolerance);
+    const WaypointMission mission = WaypointMission::fromSamples(waypoints.waypoints, p.goal);
+    const double from = kTwoPi * direction / kDirections;
+    const std::uint64_t seed = seedBase + 1000 * query + static_cast<std::uint64_t>(direction);
+    const WindParameters air =
+        steadyWindWithGusts(windComingFrom(wind.speed, headingFromYaw(from)), gustSigma, seed);
+    const MissionFlightLog log = simulateMission(mission, aircraft, air, options);
+    const FlightBandReport r = auditFlightInBand(band, log.flight.samples);
+    const std::vector<double> distance = horizontalDistanceToPath(p.path, p.goal, log.flight.samples);
+    MissionOutcome& o = outcomes[j];
+    for (std::size_t k = 0; k < distance.size(); ++k)
+      if (!log.flight.samples[k].onGoalLoiter) o.maxDistance = std::max(o.maxDistance, distance[k]);
+    double bound = 0.0;
+    for (const LegSwitch& s : log.switches)
+      bound = std::max(bound, waypointFollowerErrorBound(s.courseChange, aircraft.airspeed, aircraft));
+    o.inBand = r.stayedInBand() && log.flight.summary.completed;
+    o.withinBound = o.maxDistance <= kWaypointTolerance + bound;
+    o.worstExcursion = r.worstExcursion;
+    o.minMargin = std::min(r.minLowerMargin(), r.minUpperMargin());
+  });
+  return outcomes;
+}
+
 DemExperiment runExperiment(const std::string& demPath) {
   DemExperiment e;
   try {
@@ -259,6 +332,9 @@ DemExperiment runExperiment(const std::string& demPath) {
     for (const auto& [mode, planned] : e.planned) {
       const SafetyMap& band = mode == Mode::kStillAir ? *paper.map : *windMap;
       for (const double w : kWindSpeeds) e.flights[{mode, w}] = flyAll(band, planned, w, seedBase);
+      if (!settings.calibrate)
+        for (const MissionWind& wind : missionWinds())
+          e.missions[{mode, wind.name}] = flyMissions(band, planned, wind, seedBase);
     }
   } catch (const std::exception& ex) {
     e.error = ex.what();
@@ -353,6 +429,36 @@ void flyability(benchmark::State& state, const std::string& demPath, Mode mode, 
     state.counters["climb_deg"] = e->windAware.limits.maxClimbAngle * 180.0 / kPi;
     state.counters["margin_m"] = settings.calibrate ? 0.0 : settings.margin;
   }
+}
+
+void missionFlyability(benchmark::State& state, const std::string& demPath, Mode mode,
+                       const std::string& wind) {
+  DemExperiment* e = nullptr;
+  for (auto _ : state) e = &experiment(demPath);
+  if (!e->error.empty()) {
+    state.SkipWithError(e->error.c_str());
+    return;
+  }
+  const std::vector<MissionOutcome>& outcomes = e->missions.at({mode, wind});
+  std::size_t inBand = 0, withinBound = 0;
+  double worst = 0.0, maxDistance = 0.0;
+  double minMargin = std::numeric_limits<double>::infinity();
+  for (const MissionOutcome& o : outcomes) {
+    inBand += o.inBand;
+    withinBound += o.withinBound;
+    worst = std::max(worst, o.worstExcursion);
+    minMargin = std::min(minMargin, o.minMargin);
+    maxDistance = std::max(maxDistance, o.maxDistance);
+  }
+  const auto percent = [&](std::size_t n) {
+    return outcomes.empty() ? 0.0 : 100.0 * static_cast<double>(n) / static_cast<double>(outcomes.size());
+  };
+  state.counters["flights"] = static_cast<double>(outcomes.size());
+  state.counters["in_band_pct"] = percent(inBand);
+  state.counters["within_bound_pct"] = percent(withinBound);
+  state.counters["worst_exc_m"] = worst;
+  state.counters["min_margin_m"] = minMargin;
+  state.counters["max_dist_m"] = maxDistance;
 }
 
 /// A 10 km path of straights, turns and a climbing helix at 66.67 m radius.
@@ -454,6 +560,17 @@ void registerAll() {
                                  "/W" + std::to_string(static_cast<int>(w));
         benchmark::RegisterBenchmark(name.c_str(),
                                      [path, mode, w](benchmark::State& s) { flyability(s, path, mode, w); })
+            ->Iterations(1)
+            ->Unit(benchmark::kSecond);
+      }
+      if (settings.calibrate) continue;
+      for (const MissionWind& wind : missionWinds()) {
+        const std::string name =
+            std::string("mission/") + bench::demName(path) + "/" + modeName(mode) + "/" + wind.name;
+        const std::string windName = wind.name;
+        benchmark::RegisterBenchmark(
+            name.c_str(),
+            [path, mode, windName](benchmark::State& s) { missionFlyability(s, path, mode, windName); })
             ->Iterations(1)
             ->Unit(benchmark::kSecond);
       }
