@@ -231,7 +231,8 @@ endif()
 # and the page in headless Chromium (skipped, with the reason, where Chromium cannot start).
 if(TARGET stp_serve)
   stp_add_test_module(serve stp_serve serve/ServeApiTest.cpp)
-  target_link_libraries(serve_test PRIVATE PkgConfig::CPP_HTTPLIB)
+  # GDAL: the test reads the layer images back.
+  target_link_libraries(serve_test PRIVATE PkgConfig::CPP_HTTPLIB GDAL::GDAL)
   target_compile_definitions(serve_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   # Debian's python3, for which python3-selenium is installed (another python3 may come first on PATH).
   find_program(STP_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -203,19 +203,7 @@ util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool desc
   }
   if (request.options.trackingMargin > 0.0) json["tracking_margin_m"] = request.options.trackingMargin;
   if (request.windAware) {
-    const WindAwareLimits& w = *request.windAware;
-    const AircraftParameters& aircraft = w.envelope.aircraft;
-    json["wind_aware_limits"] = {{"airspeed_mps", aircraft.airspeed},
-                                 {"max_bank_deg", aircraft.maxBank * 180.0 / kPi},
-                                 {"air_climb_deg", aircraft.maxClimbAngle * 180.0 / kPi},
-                                 {"air_descent_deg", aircraft.maxDescentAngle * 180.0 / kPi},
-                                 {"max_wind_mps", w.envelope.maxWindSpeed},
-                                 {"control_reserve", w.envelope.controlReserve},
-                                 {"max_ground_speed_mps", w.maxGroundSpeed()},
-                                 {"turn_radius_m", w.limits.turnRadius},
-                                 {"max_climb_deg", w.limits.maxClimbAngle * 180.0 / kPi},
-                                 {"max_descent_deg", w.limits.maxDescentAngle * 180.0 / kPi},
-                                 {"loiter_radius_m", w.loiterRadius}};
+    json["wind_aware_limits"] = windAwareLimitsJson(*request.windAware);
     json["turn_radius_m"] = request.limits.turnRadius;
     json["loiter_radius_m"] = request.surfaces.loiterRadius;
   }
@@ -246,6 +234,21 @@ util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool desc
     json["files"] = files;
   }
   return json;
+}
+
+util::Json windAwareLimitsJson(const WindAwareLimits& w) {
+  const AircraftParameters& aircraft = w.envelope.aircraft;
+  return {{"airspeed_mps", aircraft.airspeed},
+          {"max_bank_deg", aircraft.maxBank * 180.0 / kPi},
+          {"air_climb_deg", aircraft.maxClimbAngle * 180.0 / kPi},
+          {"air_descent_deg", aircraft.maxDescentAngle * 180.0 / kPi},
+          {"max_wind_mps", w.envelope.maxWindSpeed},
+          {"control_reserve", w.envelope.controlReserve},
+          {"max_ground_speed_mps", w.maxGroundSpeed()},
+          {"turn_radius_m", w.limits.turnRadius},
+          {"max_climb_deg", w.limits.maxClimbAngle * 180.0 / kPi},
+          {"max_descent_deg", w.limits.maxDescentAngle * 180.0 / kPi},
+          {"loiter_radius_m", w.loiterRadius}};
 }
 
 const std::vector<std::string>& missionTextFileNames() {

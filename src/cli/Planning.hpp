@@ -117,6 +117,10 @@ void describeSolvedRun(const PlanRequest& request, PlanRun& run);
 util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool describeFiles,
                        const std::vector<std::string>& files);
 
+/// The wind-aware limits as `stp plan --json` reports them (angles in degrees, speeds in m/s,
+/// lengths in m).
+util::Json windAwareLimitsJson(const WindAwareLimits& limits);
+
 /// The mission's text files, in the order they are written and listed.
 const std::vector<std::string>& missionTextFileNames();
 

@@ -7,6 +7,8 @@
 #include "serve/PlanServer.hpp"
 
 #include <arpa/inet.h>
+#include <cpl_vsi.h>
+#include <gdal.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <netinet/in.h>
@@ -42,13 +44,32 @@ constexpr double kGoalX = 2603335.0, kGoalY = 1195145.0;
 // A cell centre that is not a valid loiter centre.
 constexpr double kInvalidX = 2604255.0, kInvalidY = 1197495.0;
 
+/// The settings `stp serve DEMO OPTIONS` resolves its command line to.
+stp::cli::PlanRequest serveSettings(const std::string& options = "") {
+  CLI::App app;
+  stp::cli::PlanRequest settings;
+  stp::cli::PlanningArgs args;
+  stp::cli::declarePlanningOptions(app, settings, args);
+  stp::cli::declareExportOptions(app, settings.output, args);
+  app.parse(options, false);
+  stp::cli::resolvePlanningOptions(args, settings);
+  settings.dem = kDem;
+  return settings;
+}
+
+// The options the lead found the page snapping to centres the planner refused with.
+const std::string kWindAndMargin = "--wind-max 8 --control-reserve 0.2 --tracking-margin 8";
+
+/// A planner as the server's: over `map` (not owned) with the settings' limits and options.
+stp::SafePlanner plannerLike(const stp::SafetyMap& map, const stp::cli::PlanRequest& settings) {
+  return stp::SafePlanner(std::shared_ptr<const stp::SafetyMap>(&map, [](const stp::SafetyMap*) {}),
+                          settings.limits, settings.options);
+}
+
 /// A server on the demo DEM on a free loopback port, serving on its own thread.
 class TestServer {
  public:
-  explicit TestServer(ServeLimits limits = {}) {
-    stp::cli::PlanRequest settings;
-    settings.dem = kDem;
-    settings.limits.turnRadius = settings.surfaces.loiterRadius;
+  explicit TestServer(ServeLimits limits = {}, const stp::cli::PlanRequest& settings = serveSettings()) {
     server_ = std::make_unique<PlanServer>(settings, limits);
     port_ = server_->bind("127.0.0.1", 0);
     thread_ = std::thread([this] { server_->run(); });
@@ -111,6 +132,50 @@ int rawStatus(const std::string& answer) {
 
 Json json(const httplib::Result& result) { return Json::parse(result->body); }
 
+/// What the valid-loiter overlay shows, pixel by pixel (one pixel per cell of the demo DEM).
+struct OverlayCounts {
+  std::size_t pixels = 0;
+  std::size_t accepted = 0;    ///< green: the planner accepts the centre
+  std::size_t marginOnly = 0;  ///< amber: valid in the band, refused for the tracking margin
+  std::size_t refused = 0;     ///< red
+};
+
+/// Classifies the overlay's pixels by their tint over the grey hillshade: green raises green
+/// over red by about 56, amber lowers it by about 25, red by about 56.
+OverlayCounts countOverlay(const std::string& png) {
+  GDALAllRegister();
+  const std::string path = "/vsimem/serve_test_overlay.png";
+  VSIFCloseL(VSIFileFromMemBuffer(path.c_str(), reinterpret_cast<GByte*>(const_cast<char*>(png.data())),
+                                  static_cast<vsi_l_offset>(png.size()), FALSE));
+  GDALDatasetH ds = GDALOpen(path.c_str(), GA_ReadOnly);
+  OverlayCounts counts;
+  if (ds == nullptr) {
+    ADD_FAILURE() << "GDAL cannot read the overlay";
+    VSIUnlink(path.c_str());
+    return counts;
+  }
+  const int w = GDALGetRasterXSize(ds), h = GDALGetRasterYSize(ds);
+  std::vector<std::uint8_t> red(static_cast<std::size_t>(w) * h), green(red.size());
+  EXPECT_EQ(GDALRasterIO(GDALGetRasterBand(ds, 1), GF_Read, 0, 0, w, h, red.data(), w, h, GDT_Byte, 0, 0),
+            CE_None);
+  EXPECT_EQ(GDALRasterIO(GDALGetRasterBand(ds, 2), GF_Read, 0, 0, w, h, green.data(), w, h, GDT_Byte, 0, 0),
+            CE_None);
+  GDALClose(ds);
+  VSIUnlink(path.c_str());
+  for (std::size_t i = 0; i < red.size(); ++i) {
+    const int lift = int{green[i]} - int{red[i]};
+    ++counts.pixels;
+    if (lift > 40) {
+      ++counts.accepted;
+    } else if (lift > -40) {
+      ++counts.marginOnly;
+    } else {
+      ++counts.refused;
+    }
+  }
+  return counts;
+}
+
 std::string planBody(double sx, double sy, double gx, double gy, double budget) {
   return Json{{"start", {{"x", sx}, {"y", sy}, {"direction", "ccw"}}},
               {"goal", {{"x", gx}, {"y", gy}}},
@@ -152,6 +217,112 @@ TEST(ServeApi, MapDescribesTheDemTheBandAndTheLimits) {
   EXPECT_EQ(map["valid_loiter_share"], server.map().validLoiterShare());
   EXPECT_EQ(map["limits"]["max_running_plans"], ServeLimits{}.maxRunningPlans);
   EXPECT_EQ(map["files"].size(), 6u);
+  EXPECT_EQ(map["tracking_margin_m"], 0.0);
+  EXPECT_TRUE(map["wind_aware_limits"].is_null());
+  EXPECT_EQ(map["valid_loiter_share_without_margin"], server.map().validLoiterShare());
+}
+
+TEST(ServeApi, MapReportsTheTrackingMarginAndTheWindAwareLimits) {
+  const stp::cli::PlanRequest settings = serveSettings(kWindAndMargin);
+  ASSERT_TRUE(settings.windAware);
+  TestServer server({}, settings);
+  const stp::SafePlanner planner = plannerLike(server.map(), settings);
+  const Json map = json(server.client().Get("/api/map"));
+  EXPECT_EQ(map["tracking_margin_m"], 8.0);
+  EXPECT_EQ(map["valid_loiter_share"], planner.planningMap().validLoiterShare());
+  EXPECT_EQ(map["valid_loiter_share_without_margin"], server.map().validLoiterShare());
+  EXPECT_LT(planner.planningMap().validLoiterShare(), server.map().validLoiterShare());
+  const Json& wind = map["wind_aware_limits"];
+  EXPECT_EQ(wind["max_wind_mps"], 8.0);
+  EXPECT_EQ(wind["control_reserve"], 0.2);
+  EXPECT_EQ(wind["turn_radius_m"], settings.windAware->limits.turnRadius);
+  EXPECT_EQ(wind["loiter_radius_m"], settings.windAware->loiterRadius);
+  // The band and the aircraft the planner uses are the wind-aware ones.
+  EXPECT_EQ(map["band"]["loiter_radius_m"], server.map().parameters().loiterRadius);
+  EXPECT_GE(server.map().parameters().loiterRadius, settings.windAware->loiterRadius);
+  EXPECT_EQ(map["aircraft"]["turn_radius_m"], planner.limits().turnRadius);
+  EXPECT_DOUBLE_EQ(map["aircraft"]["max_climb_deg"].get<double>(),
+                   settings.windAware->limits.maxClimbAngle * 180.0 / stp::kPi);
+}
+
+TEST(ServeApi, WithATrackingMarginPointsAndSnapsAreThePlannersOwn) {
+  const stp::cli::PlanRequest settings = serveSettings(kWindAndMargin);
+  TestServer server({}, settings);
+  const stp::SafePlanner planner = plannerLike(server.map(), settings);
+  const stp::GridGeometry& g = server.map().geometry();
+  // The cells the margin makes invalid: valid in the band, not in the band shrunk by 8 m.
+  std::vector<stp::CellIndex> marginOnly;
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r)
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c)
+      if (server.map().validLoiterMask()(c, r) != 0 && planner.planningMap().validLoiterMask()(c, r) == 0)
+        marginOnly.push_back({c, r});
+  ASSERT_GT(marginOnly.size(), 20u);
+  auto client = server.client();
+  std::vector<Json> snapped;
+  for (std::size_t i = 0; i < marginOnly.size(); i += marginOnly.size() / 20) {
+    const double x = g.cellCentreX(marginOnly[i].col), y = g.cellCentreY(marginOnly[i].row);
+    const Json point = json(client.Get("/api/point?x=" + std::to_string(x) + "&y=" + std::to_string(y)));
+    EXPECT_FALSE(point["valid"]) << x << ", " << y;
+    EXPECT_TRUE(point["valid_without_tracking_margin"]);
+    EXPECT_EQ(point["message"].get<std::string>().rfind(
+                  "valid in the band but not in the band shrunk by the tracking margin of 8 m", 0),
+              0u)
+        << point["message"];
+    EXPECT_EQ(point["shrunk_band"]["loiter_floor_m"],
+              planner.planningMap().loiterFloorLayer()(marginOnly[i].col, marginOnly[i].row));
+    try {
+      (void)planner.makeLoiter(x, y, stp::LoiterDirection::kCounterClockwise);
+      ADD_FAILURE() << "the planner accepts (" << x << ", " << y << ")";
+    } catch (const stp::LoiterPlacementError& e) {
+      EXPECT_EQ(point["reason"], stp::toString(e.reason()));
+      ASSERT_TRUE(e.nearestValid());
+      EXPECT_EQ(point["nearest_valid"]["x"], e.nearestValid()->centreX);
+      EXPECT_EQ(point["nearest_valid"]["y"], e.nearestValid()->centreY);
+      EXPECT_EQ(point["nearest_valid"]["altitude"], e.nearestValid()->altitude);
+    }
+    snapped.push_back(point["nearest_valid"]);
+  }
+  // Every point of a coarse grid over the map: valid exactly where the planner places a loiter.
+  for (int i = 0; i < 15; ++i) {
+    for (int j = 0; j < 15; ++j) {
+      const double x = g.bounds().minX + (i + 0.5) * g.bounds().width() / 15;
+      const double y = g.bounds().minY + (j + 0.5) * g.bounds().height() / 15;
+      const Json point = json(client.Get("/api/point?x=" + std::to_string(x) + "&y=" + std::to_string(y)));
+      EXPECT_EQ(point["valid"], planner.planningMap().isValidLoiterCentre(x, y)) << x << ", " << y;
+    }
+  }
+  // A plan between two snapped centres, as the page sends them (no snap): accepted as they are.
+  ASSERT_GE(snapped.size(), 2u);
+  const Json& a = snapped.front();
+  const Json& b = snapped.back();
+  const auto posted =
+      client.Post("/api/plans", planBody(a["x"], a["y"], b["x"], b["y"], 0.2), "application/json");
+  ASSERT_TRUE(posted);
+  ASSERT_EQ(posted->status, 202) << posted->body;
+  const Json done = waitForPlan(client, json(posted)["id"]);
+  EXPECT_EQ(done["summary"]["start"]["x"], a["x"]);
+  EXPECT_EQ(done["summary"]["start"]["altitude"], a["altitude"]);
+  EXPECT_EQ(done["summary"]["goal"]["y"], b["y"]);
+  EXPECT_EQ(done["summary"]["tracking_margin_m"], 8.0);
+}
+
+TEST(ServeApi, TheOverlayShowsTheCentresThePlannerAccepts) {
+  const stp::cli::PlanRequest settings = serveSettings(kWindAndMargin);
+  TestServer server({}, settings);
+  const stp::SafePlanner planner = plannerLike(server.map(), settings);
+  const OverlayCounts margin = countOverlay(server.client().Get("/api/layers/valid.png")->body);
+  const auto cells =
+      static_cast<std::size_t>(server.map().geometry().cols() * server.map().geometry().rows());
+  ASSERT_EQ(margin.pixels, cells);  // one pixel per cell
+  EXPECT_EQ(margin.accepted, planner.planningMap().validLoiterCount());
+  EXPECT_EQ(margin.marginOnly, server.map().validLoiterCount() - planner.planningMap().validLoiterCount());
+  EXPECT_GT(margin.marginOnly, 0u);
+  EXPECT_EQ(margin.refused, cells - server.map().validLoiterCount());
+
+  TestServer plain;  // no margin: green where the band's loiters are valid, nothing amber
+  const OverlayCounts none = countOverlay(plain.client().Get("/api/layers/valid.png")->body);
+  EXPECT_EQ(none.accepted, plain.map().validLoiterCount());
+  EXPECT_EQ(none.marginOnly, 0u);
 }
 
 TEST(ServeApi, PageLeafletAndLayersAreServedFromMemory) {

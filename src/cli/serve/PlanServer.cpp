@@ -29,6 +29,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using util::Json;
 
+// The valid-loiter overlay's colours over the hillshade (the page's legend names them).
+constexpr render::Rgb kAcceptedColour{40, 200, 60};
+constexpr render::Rgb kMarginColour{235, 165, 0};
+constexpr render::Rgb kRefusedColour{220, 60, 40};
+constexpr double kOverlayAlpha = 0.35;
+
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// A request the client must fix: answered with 400 and the message.
@@ -174,11 +180,26 @@ class PlanServer::Impl {
  private:
   // --- Start-up ---------------------------------------------------------------------------
 
+  /// The hillshade, and over it the loiter centres the planner accepts (green) and those it
+  /// refuses (red); with a tracking margin, the centres valid in the band but not in the band
+  /// shrunk by the margin are amber: the planner refuses them too.
   void renderLayers() {
     render::MapView view(dem_->geometry(), limits_.layerPixels, 1);
     view.drawHillshade(dem_->heights());
     hillshadePng_ = io::encodePng(view.image());
-    view.drawMask(map_->validLoiterMask(), {40, 200, 60}, {220, 60, 40}, 0.35);
+    const MaskGrid& accepted = planner_->planningMap().validLoiterMask();
+    const MaskGrid& inBand = map_->validLoiterMask();
+    const GridGeometry& g = accepted.geometry();
+    for (int py = 0; py < view.image().height(); ++py) {
+      for (int px = 0; px < view.image().width(); ++px) {
+        const auto cell = g.cellAt(view.worldX(px), view.worldY(py));
+        if (!cell) continue;
+        const render::Rgb colour = accepted(cell->col, cell->row) != 0 ? kAcceptedColour
+                                   : inBand(cell->col, cell->row) != 0 ? kMarginColour
+                                                                       : kRefusedColour;
+        view.image().blend(px, py, colour, kOverlayAlpha);
+      }
+    }
     validPng_ = io::encodePng(view.image());
   }
 
@@ -312,7 +333,12 @@ class PlanServer::Impl {
     json["band"] = {{"min_clearance_m", p.minClearance},   {"max_clearance_m", p.maxClearance},
                     {"loiter_radius_m", p.loiterRadius},   {"map_edge", stp::toString(p.mapEdge)},
                     {"terrain", stp::toString(p.terrain)}, {"loiter_test", stp::toString(p.loiterTest)}};
-    json["valid_loiter_share"] = map_->validLoiterShare();
+    // What the planner accepts: with a tracking margin, the band shrunk by it.
+    json["tracking_margin_m"] = settings_.options.trackingMargin;
+    json["valid_loiter_share"] = planner_->planningMap().validLoiterShare();
+    json["valid_loiter_share_without_margin"] = map_->validLoiterShare();
+    json["wind_aware_limits"] =
+        settings_.windAware ? windAwareLimitsJson(*settings_.windAware) : Json(nullptr);
     const DubinsAirplaneLimits& l = settings_.limits;
     json["aircraft"] = {{"turn_radius_m", l.turnRadius},
                         {"max_climb_deg", l.maxClimbAngle * 180.0 / kPi},
@@ -336,6 +362,8 @@ class PlanServer::Impl {
     json["terrain_m"] = optionalNumber(dem_->tryHeight(x, y));
     json["d_min_m"] = optionalNumber(map_->tryMinSurface(x, y));
     json["d_max_m"] = optionalNumber(map_->tryMaxSurface(x, y));
+    const SafetyMap& planning = planner_->planningMap();
+    const double margin = settings_.options.trackingMargin;
     if (const auto cell = dem_->geometry().cellAt(x, y)) {
       const auto layer = [&](const FloatGrid& grid) {
         const double v = grid(cell->col, cell->row);
@@ -345,9 +373,17 @@ class PlanServer::Impl {
                              {"y", dem_->geometry().cellCentreY(cell->row)}};
       json["loiter_floor_m"] = layer(map_->loiterFloorLayer());
       json["loiter_ceiling_m"] = layer(map_->loiterCeilingLayer());
+      if (margin > 0.0) {
+        json["shrunk_band"] = {{"d_min_m", optionalNumber(planning.tryMinSurface(x, y))},
+                               {"d_max_m", optionalNumber(planning.tryMaxSurface(x, y))},
+                               {"loiter_floor_m", layer(planning.loiterFloorLayer())},
+                               {"loiter_ceiling_m", layer(planning.loiterCeilingLayer())}};
+      }
     }
+    // The planner's own answer (in the band shrunk by the tracking margin), so that the page
+    // shows and snaps to exactly the centres a plan accepts.
     try {
-      const Loiter loiter = placeLoiter(*map_, x, y, LoiterDirection::kCounterClockwise);
+      const Loiter loiter = planner_->makeLoiter(x, y, LoiterDirection::kCounterClockwise);
       json["valid"] = true;
       json["loiter_altitude_m"] = loiter.altitude;
       json["reason"] = nullptr;
@@ -358,8 +394,13 @@ class PlanServer::Impl {
       json["loiter_altitude_m"] = nullptr;
       json["reason"] = toString(e.reason());
       json["message"] = e.what();
+      if (margin > 0.0 && map_->isValidLoiterCentre(x, y)) {
+        json["message"] = "valid in the band but not in the band shrunk by the tracking margin of " +
+                          formatNumber(margin) + " m, which plans use: " + e.what();
+      }
       json["nearest_valid"] = e.nearestValid() ? loiterCentreJson(*e.nearestValid()) : Json(nullptr);
     }
+    if (margin > 0.0) json["valid_without_tracking_margin"] = map_->isValidLoiterCentre(x, y);
     std::lock_guard<std::mutex> lock(projMutex_);
     try {
       const GeodeticPoint p = transform_->toWgs84(x, y, 0.0);
