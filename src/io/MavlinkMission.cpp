@@ -40,12 +40,46 @@ std::vector<MissionItem> missionItems(const MissionDescription& mission, const G
   return items;
 }
 
+/// The items of legs flown in order, after checking that each starts on the previous one's goal.
+std::vector<MissionItem> legItems(const std::vector<MissionDescription>& legs,
+                                  const GeodeticTransform& transform) {
+  if (legs.empty()) throw InvalidArgumentError("mission export: no legs");
+  std::vector<MissionItem> items;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    if (i > 0) {
+      const Loiter& goal = legs[i - 1].goal;
+      const Loiter& start = legs[i].start;
+      if (start.centreX != goal.centreX || start.centreY != goal.centreY || start.altitude != goal.altitude ||
+          start.radius != goal.radius || start.direction != goal.direction) {
+        throw InvalidArgumentError(detail::format(
+            "mission export: leg %zu starts on the loiter about (%.1f, %.1f) at %.1f m, not on leg %zu's "
+            "goal "
+            "loiter about (%.1f, %.1f) at %.1f m (same centre, altitude, radius and direction)",
+            i + 1, start.centreX, start.centreY, start.altitude, i, goal.centreX, goal.centreY,
+            goal.altitude));
+      }
+    }
+    const std::vector<MissionItem> leg = missionItems(legs[i], transform);
+    items.insert(items.end(), leg.begin(), leg.end());
+  }
+  return items;
+}
+
 }  // namespace
 
 std::string qgcPlan(const MissionDescription& mission, const GeodeticTransform& transform) {
+  return qgcPlanOfLegs({mission}, transform);
+}
+
+std::string mavlinkWaypointList(const MissionDescription& mission, const GeodeticTransform& transform) {
+  return mavlinkWaypointListOfLegs({mission}, transform);
+}
+
+std::string qgcPlanOfLegs(const std::vector<MissionDescription>& legs, const GeodeticTransform& transform) {
   using util::Json;
   using util::significantDigits;
-  const std::vector<MissionItem> items = missionItems(mission, transform);
+  const std::vector<MissionItem> items = legItems(legs, transform);
+  const MissionDescription& mission = legs.front();
   const GeodeticPoint home =
       transform.toWgs84(mission.start.centreX, mission.start.centreY, mission.homeHeight);
   // QGC's order: [latitude, longitude, altitude]; 1e-9 deg is 0.1 mm, altitudes to the millimetre.
@@ -94,8 +128,10 @@ std::string qgcPlan(const MissionDescription& mission, const GeodeticTransform& 
   return util::jsonText(plan);
 }
 
-std::string mavlinkWaypointList(const MissionDescription& mission, const GeodeticTransform& transform) {
-  const std::vector<MissionItem> items = missionItems(mission, transform);
+std::string mavlinkWaypointListOfLegs(const std::vector<MissionDescription>& legs,
+                                      const GeodeticTransform& transform) {
+  const std::vector<MissionItem> items = legItems(legs, transform);
+  const MissionDescription& mission = legs.front();
   const GeodeticPoint home =
       transform.toWgs84(mission.start.centreX, mission.start.centreY, mission.homeHeight);
   std::string text = "QGC WPL 110\n";

@@ -250,6 +250,46 @@ TEST(MissionFiles, NeedWaypoints) {
   EXPECT_THROW(mavlinkWaypointList(mission, transform), InvalidArgumentError);
 }
 
+TEST(MissionLegs, AreEachLegsItemsInOrderAndMustJoin) {
+  const GeodeticTransform transform(test::lv03Geometry(), HeightReference::kDem);
+  const MissionDescription out = test::lv03Mission();
+  MissionDescription back = out;  // from the first leg's goal loiter to its start
+  back.start = out.goal;
+  back.goal = out.start;
+  back.waypoints = chordWaypoints(out.path, 1.0);
+  const auto items = [](const std::string& list) {  // the lines after the home, without their index
+    std::vector<std::string> lines = splitLines(list);
+    lines.erase(lines.begin(), lines.begin() + 2);
+    for (std::string& line : lines) line = line.substr(line.find('\t'));
+    return lines;
+  };
+  std::vector<std::string> expected = items(mavlinkWaypointList(out, transform));
+  const std::vector<std::string> second = items(mavlinkWaypointList(back, transform));
+  expected.insert(expected.end(), second.begin(), second.end());
+  const std::string both = mavlinkWaypointListOfLegs({out, back}, transform);
+  EXPECT_EQ(items(both), expected);
+  const std::vector<std::string> lines = splitLines(both);
+  EXPECT_EQ(lines[1], splitLines(mavlinkWaypointList(out, transform))[1]);  // the first leg's home
+  for (std::size_t i = 1; i < lines.size(); ++i) EXPECT_EQ(std::stoul(split(lines[i], '\t')[0]), i - 1);
+  // One leg is that leg's own file.
+  EXPECT_EQ(qgcPlanOfLegs({out}, transform), qgcPlan(out, transform));
+  EXPECT_EQ(mavlinkWaypointListOfLegs({back}, transform), mavlinkWaypointList(back, transform));
+
+  EXPECT_THROW(qgcPlanOfLegs({}, transform), InvalidArgumentError);
+  EXPECT_THROW(mavlinkWaypointListOfLegs({out, out}, transform), InvalidArgumentError);  // not joined
+  for (int change = 0; change < 4; ++change) {
+    MissionDescription off = back;
+    if (change == 0) off.start.centreX += 1.0;
+    if (change == 1) off.start.altitude += 0.5;
+    if (change == 2) off.start.radius += 1.0;
+    if (change == 3)
+      off.start.direction = off.start.direction == LoiterDirection::kClockwise
+                                ? LoiterDirection::kCounterClockwise
+                                : LoiterDirection::kClockwise;
+    EXPECT_THROW(qgcPlanOfLegs({out, off}, transform), InvalidArgumentError) << change;
+  }
+}
+
 TEST(WriteTextFile, RefusesAFolderThatDoesNotExist) {
   EXPECT_THROW(writeTextFile("/nonexistent-folder/x.csv", "x"), IoError);
 }

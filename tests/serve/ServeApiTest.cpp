@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -451,6 +452,96 @@ TEST(ServeApi, PlanSolvesAndItsFilesAreWhatTheLibraryWritesForThePath) {
 
   EXPECT_EQ(client.Get(prefix + "summary.png")->status, 404);  // not in the list
   EXPECT_EQ(client.Get(prefix + "..%2f..%2fetc%2fpasswd")->status, 404);
+}
+
+/// The fields of a "QGC WPL 110" line after its index.
+std::vector<std::string> waypointLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) lines.push_back(line.substr(line.find('\t')));
+  return lines;
+}
+
+TEST(ServeApi, TheMissionOfSeveralLegsIsTheirMissionsInOrder) {
+  TestServer server;
+  auto client = server.client();
+  // Out and back, the second leg from the first one's goal loiter as "Continue from the goal" sends it.
+  const auto first =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 0.3), "application/json");
+  ASSERT_TRUE(first);
+  const long id1 = json(first)["id"];
+  const Json leg1 = waitForPlan(client, id1);
+  ASSERT_EQ(leg1["summary"]["status"], "solved");
+  const Json& goal = leg1["summary"]["goal"];
+  const std::string back = Json{
+      {"start", {{"x", goal["x"]}, {"y", goal["y"]}, {"direction", goal["direction"]}}},
+      {"goal", {{"x", kStartX}, {"y", kStartY}}},
+      {"budget_s", 0.3}}.dump();
+  const auto second = client.Post("/api/plans", back, "application/json");
+  ASSERT_TRUE(second);
+  ASSERT_EQ(second->status, 202) << second->body;
+  const long id2 = json(second)["id"];
+  ASSERT_EQ(waitForPlan(client, id2)["summary"]["status"], "solved");
+  const std::string ids = std::to_string(id1) + "," + std::to_string(id2);
+  const auto file = [&](long id, const std::string& name) {
+    return client.Get("/api/plans/" + std::to_string(id) + "/files/" + name)->body;
+  };
+
+  const auto both = client.Get("/api/missions/mission.plan?plans=" + ids);
+  ASSERT_TRUE(both);
+  ASSERT_EQ(both->status, 200) << both->body;
+  EXPECT_EQ(both->get_header_value("Content-Disposition"), "attachment; filename=\"mission_2_legs.plan\"");
+  const Json plan = Json::parse(both->body);
+  const Json plan1 = Json::parse(file(id1, "mission.plan"));
+  const Json plan2 = Json::parse(file(id2, "mission.plan"));
+  EXPECT_EQ(plan["mission"]["plannedHomePosition"], plan1["mission"]["plannedHomePosition"]);
+  Json expected = plan1["mission"]["items"];
+  for (const Json& item : plan2["mission"]["items"]) expected.push_back(item);
+  const Json& items = plan["mission"]["items"];
+  ASSERT_EQ(items.size(), expected.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    EXPECT_EQ(items[i]["doJumpId"], i + 1);
+    Json a = items[i], b = expected[i];
+    a.erase("doJumpId");
+    b.erase("doJumpId");
+    EXPECT_EQ(a, b) << "item " << i;
+  }
+  // The first leg ends on its goal loiter, where the second leg begins.
+  const std::size_t goalItem = plan1["mission"]["items"].size() - 1;
+  EXPECT_EQ(items[goalItem]["command"], 17);  // MAV_CMD_NAV_LOITER_UNLIM
+  EXPECT_EQ(items.back()["command"], 17);
+
+  const auto list = client.Get("/api/missions/mission.waypoints?plans=" + ids);
+  ASSERT_TRUE(list);
+  ASSERT_EQ(list->status, 200);
+  std::vector<std::string> lines1 = waypointLines(file(id1, "mission.waypoints"));
+  const std::vector<std::string> lines2 = waypointLines(file(id2, "mission.waypoints"));
+  lines1.insert(lines1.end(), lines2.begin() + 1, lines2.end());  // one home, the first leg's
+  EXPECT_EQ(waypointLines(list->body), lines1);
+  EXPECT_EQ(list->body.rfind("QGC WPL 110\n0\t", 0), 0u);
+  // Indices count on across the legs.
+  EXPECT_NE(list->body.find("\n" + std::to_string(lines1.size() - 1) + "\t"), std::string::npos);
+
+  // One leg is that plan's own file.
+  EXPECT_EQ(client.Get("/api/missions/mission.plan?plans=" + std::to_string(id1))->body,
+            file(id1, "mission.plan"));
+  // Legs that do not join (the first leg twice), unknown plans and bad lists are refused.
+  const auto twice =
+      client.Get("/api/missions/mission.plan?plans=" + std::to_string(id1) + "," + std::to_string(id1));
+  EXPECT_EQ(twice->status, 400);
+  EXPECT_NE(json(twice)["error"].get<std::string>().find("not on leg 1's goal loiter"), std::string::npos);
+  EXPECT_EQ(client.Get("/api/missions/mission.plan?plans=" + std::to_string(id1) + ",999")->status, 404);
+  for (const char* bad : {"", "?plans=", "?plans=1,,2", "?plans=1;2", "?plans=-1", "?plans=1,"})
+    EXPECT_EQ(client.Get(std::string("/api/missions/mission.plan") + bad)->status, 400) << bad;
+  EXPECT_EQ(client.Get("/api/missions/path.kml?plans=" + std::to_string(id1))->status, 404);
+  const auto running =
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 20.0), "application/json");
+  const long id3 = json(running)["id"];
+  EXPECT_EQ(client.Get("/api/missions/mission.plan?plans=" + std::to_string(id3))->status, 409);
+  client.Delete("/api/plans/" + std::to_string(id3));
+  waitForPlan(client, id3);
 }
 
 TEST(ServeApi, BadPlanRequestsAre400WithTheLibrarysMessage) {

@@ -59,6 +59,19 @@ std::string qgcPlan(const MissionDescription& mission, const GeodeticTransform& 
 /// home position), as read by QGroundControl, Mission Planner and MAVProxy.
 std::string mavlinkWaypointList(const MissionDescription& mission, const GeodeticTransform& transform);
 
+/// One QGroundControl plan for legs flown one after the other (as `stp serve`'s "Continue from the
+/// goal" makes them): each leg's items as qgcPlan writes them, in order, so every intermediate goal
+/// is a MAV_CMD_NAV_LOITER_UNLIM on which the aircraft circles safely until the operator advances
+/// the mission to the next leg's first waypoint. Home, cruise speed and labels are the first leg's;
+/// one leg gives qgcPlan's file. Throws InvalidArgumentError for no legs, a leg with fewer than 2
+/// waypoints, or a leg whose start is not the previous leg's goal loiter (same centre, altitude,
+/// radius and direction).
+std::string qgcPlanOfLegs(const std::vector<MissionDescription>& legs, const GeodeticTransform& transform);
+
+/// The same legs as one MAVLink waypoint list (mavlinkWaypointList's format; one leg gives its file).
+std::string mavlinkWaypointListOfLegs(const std::vector<MissionDescription>& legs,
+                                      const GeodeticTransform& transform);
+
 /// The MAVLink loiter radius [m] of a loiter: + clockwise, - counter-clockwise.
 inline double mavlinkLoiterRadius(const Loiter& loiter) {
   return loiter.direction == LoiterDirection::kClockwise ? loiter.radius : -loiter.radius;

@@ -110,6 +110,7 @@ struct Job {
   std::string cancelledBy;  ///< "client" or "lease"; empty when not cancelled
   Json result;              ///< when finished
   std::map<std::string, std::string> files;
+  std::optional<MissionDescription> mission;  ///< when solved: what its mission files describe
 };
 
 }  // namespace
@@ -284,6 +285,10 @@ class PlanServer::Impl {
     http_.Delete(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
       cancelPlan(std::stol(req.matches[1].str()), res);
     });
+    http_.Get(R"(/api/missions/(mission\.plan|mission\.waypoints))",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] { legsMission(req, req.matches[1].str(), res); });
+              });
     http_.Get(R"(/api/plans/(\d{1,12})/files/([A-Za-z0-9_.-]{1,64}))",
               [this](const httplib::Request& req, httplib::Response& res) {
                 planFile(std::stol(req.matches[1].str()), req.matches[2].str(), res);
@@ -522,6 +527,7 @@ class PlanServer::Impl {
     };
     Json result;
     std::map<std::string, std::string> files;
+    std::optional<MissionDescription> mission;
     try {
       PlanRun run;
       run.dem = dem_;
@@ -541,6 +547,7 @@ class PlanServer::Impl {
           }
         }
         result["summary"] = summaryJson(settings_, run, true, names);
+        mission = run.mission;
         run.transform.reset();
       }
       if (run.result.solved()) result["path"] = pathSamples(run.result.path);
@@ -551,6 +558,7 @@ class PlanServer::Impl {
     result["elapsed_s"] = secondsSince(job->started);
     job->result = std::move(result);
     job->files = std::move(files);
+    job->mission = std::move(mission);
     job->finished = true;
     --running_;
     reaperWake_.notify_all();  // the plan's progress streams send their last event now
@@ -687,6 +695,51 @@ class PlanServer::Impl {
                                                       : "text/plain";
     res.set_header("Content-Disposition", "attachment; filename=\"" + name + "\"");
     res.set_content(file->second, type);
+  }
+
+  /// One mission (mission.plan or mission.waypoints) of the solved plans `?plans=ID,ID,...` flown
+  /// in that order, each starting on the previous one's goal loiter.
+  void legsMission(const httplib::Request& req, const std::string& name, httplib::Response& res) {
+    if (!req.has_param("plans")) throw BadRequest("the query needs plans=ID,ID,... (the legs in order)");
+    const std::string list = req.get_param_value("plans");
+    std::vector<long> ids;
+    for (std::size_t at = 0; at <= list.size();) {
+      const std::size_t comma = std::min(list.find(',', at), list.size());
+      const std::string id = list.substr(at, comma - at);
+      if (id.empty() || id.size() > 12 || id.find_first_not_of("0123456789") != std::string::npos)
+        throw BadRequest("plans must be plan ids separated by commas, got '" + list + "'");
+      ids.push_back(std::stol(id));
+      at = comma + 1;
+    }
+    if (ids.size() > limits_.maxKeptPlans)
+      throw BadRequest("at most " + std::to_string(limits_.maxKeptPlans) +
+                       " legs (the plans the server keeps)");
+    std::vector<MissionDescription> legs;
+    {
+      std::lock_guard<std::mutex> lock(jobsMutex_);
+      for (const long id : ids) {
+        const auto it = jobs_.find(id);
+        if (it == jobs_.end())
+          return sendError(res, 404,
+                           "no plan " + std::to_string(id) + " (the server keeps the last " +
+                               std::to_string(limits_.maxKeptPlans) + ")");
+        if (!it->second->finished)
+          return sendError(res, 409, "plan " + std::to_string(id) + " is still running");
+        if (!it->second->mission) return sendError(res, 404, "plan " + std::to_string(id) + " found no path");
+        legs.push_back(*it->second->mission);
+      }
+    }
+    std::string text;
+    {
+      std::lock_guard<std::mutex> lock(projMutex_);
+      text = name == "mission.plan" ? qgcPlanOfLegs(legs, *transform_)
+                                    : mavlinkWaypointListOfLegs(legs, *transform_);
+    }
+    // Named apart from one plan's file of the same kind.
+    const bool plan = name == "mission.plan";
+    res.set_header("Content-Disposition", "attachment; filename=\"mission_" + std::to_string(legs.size()) +
+                                              "_legs." + (plan ? "plan" : "waypoints") + "\"");
+    res.set_content(text, plan ? "application/json" : "text/plain");
   }
 
   /// Cancels the running plans whose lease ran out, until the server stops.
