@@ -240,7 +240,7 @@ if(TARGET stp_serve)
     add_test(NAME serve.page_plans_a_path_in_headless_chromium
       COMMAND ${STP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/serve/page_test.py $<TARGET_FILE:stp>
               ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif ${CMAKE_CURRENT_BINARY_DIR}/serve_page.png
-              2600855,1198315 2603335,1195145 1)
+              2600855,1198315 2603335,1195145 1 2604255,1197495)
     set_tests_properties(serve.page_plans_a_path_in_headless_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
     add_test(NAME serve.process_warns_off_loopback_and_stops_on_signals
       COMMAND ${STP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/serve/process_test.py $<TARGET_FILE:stp>

@@ -2,10 +2,11 @@
 and a goal on the map, plans, waits for the path, and checks that the path, the altitude profile
 and the download links appear; saves a screenshot.
 
-    python3 page_test.py STP DEM SCREENSHOT.png [START_X,START_Y GOAL_X,GOAL_Y [BUDGET]]
+    python3 page_test.py STP DEM SCREENSHOT.png [START_X,START_Y GOAL_X,GOAL_Y [BUDGET [INVALID_X,INVALID_Y]]]
 
 Without a start and a goal it clicks at 30 % and 70 % of the map's width and height (the page
-snaps a click to the nearest valid loiter centre).
+snaps a click to the nearest valid loiter centre). With INVALID, it first clicks there for the goal
+and checks that the page snaps it with a note (not an error).
 
 Exits 77 (skipped, with the reason) only when Selenium, Chromium or its driver is missing or
 Chromium cannot start.
@@ -46,6 +47,7 @@ def main():
     stp, dem, screenshot = sys.argv[1:4]
     picks = [tuple(float(v) for v in a.split(",")) for a in sys.argv[4:6] if a]
     budget = sys.argv[6] if len(sys.argv) > 6 else "1"
+    invalid = tuple(float(v) for v in sys.argv[7].split(",")) if len(sys.argv) > 7 else None
     try:
         from selenium import webdriver
         from selenium.common.exceptions import WebDriverException
@@ -101,8 +103,19 @@ def main():
                 map_element, int(point[0] - size["width"] / 2), int(point[1] - size["height"] / 2)).click().perform()
 
         for kind, centre in zip(("start", "goal"), picks):
+            if kind == "goal" and invalid:
+                # A click on an invalid centre is snapped, with a neutral note that says how far and why.
+                click(invalid)
+                wait.until(lambda d: d.find_element(By.ID, "goalInfo").text != "not set")
+                note = driver.find_element(By.ID, "pickMessage")
+                if note.get_attribute("class") != "note" or " m to the nearest valid centre" not in note.text \
+                        or "not valid: " not in note.text:
+                    fail("the snapped goal is not shown as a note of how far and why: %r (class %r)"
+                         % (note.text, note.get_attribute("class")))
+                print("snap note: " + note.text)
+            before = driver.find_element(By.ID, kind + "Info").text
             click(centre)
-            wait.until(lambda d, k=kind: d.find_element(By.ID, k + "Info").text != "not set")
+            wait.until(lambda d, k=kind, b=before: d.find_element(By.ID, k + "Info").text != b)
             shown[kind] = driver.find_element(By.ID, kind + "Info").text
             print(kind + ": " + shown[kind])
         plan = driver.find_element(By.ID, "plan")
@@ -122,6 +135,14 @@ def main():
         drawn = driver.find_element(By.ID, "profile").get_attribute("data-drawn")
         if not drawn or int(drawn) < 10:
             fail("the altitude profile is not drawn: %r" % drawn)
+        # The profile and its legend are in view without scrolling (the window is 1500 x 1000).
+        bottom, height = driver.execute_script(
+            "return [document.getElementById('profile').getBoundingClientRect().bottom, window.innerHeight];")
+        if bottom > height:
+            fail("the altitude profile ends at %d px, below the window's %d px" % (bottom, height))
+        legend = driver.find_element(By.ID, "profileLegend").text
+        if not all(word in legend for word in ("path", "D-", "D+", "terrain")):
+            fail("the profile's legend does not name the path, D-, D+ and the terrain: %r" % legend)
         links = [a.text for a in driver.find_elements(By.CSS_SELECTOR, "#downloads a")]
         expected = set(info["files"])
         if set(links) != expected:
@@ -140,9 +161,26 @@ def main():
         start_now = driver.find_element(By.ID, "startInfo").text
         if start_now != shown["goal"]:
             fail("Continue from the goal did not make the goal the start: " + start_now)
-        # The second leg, back to the first start with a long budget, cancelled from the page.
+        # The second leg, back to the first start: two legs, and one mission of both.
         click(picks[0])
         wait.until(lambda d: d.find_element(By.ID, "goalInfo").text == shown["start"])
+        plan.click()
+        WebDriverWait(driver, 30 + float(budget)).until(
+            lambda d: d.execute_script("return document.body.dataset.planned === '2'"))
+        legs = driver.find_elements(By.CSS_SELECTOR, "#legs li")
+        if len(legs) != 2:
+            fail("%d legs listed after two joined plans" % len(legs))
+        leg_links = driver.find_elements(By.CSS_SELECTOR, "#legDownloads a")
+        if sorted(a.text for a in leg_links) != ["mission.plan", "mission.waypoints"]:
+            fail("the two legs' mission is not offered: %s" % [a.text for a in leg_links])
+        for a in leg_links:
+            with urllib.request.urlopen(a.get_attribute("href")) as response:
+                if response.status != 200 or not response.read():
+                    fail("the legs' " + a.text + " is empty")
+        # A third plan with a long budget, cancelled from the page.
+        driver.find_element(By.ID, "continue").click()
+        click(picks[1])
+        wait.until(lambda d: d.find_element(By.ID, "goalInfo").text == shown["goal"])
         budget_input = driver.find_element(By.ID, "budget")
         budget_input.clear()
         budget_input.send_keys("20")
@@ -157,11 +195,11 @@ def main():
             fail("the cancelled plan took %.1f s to end" % took)
         legs = driver.find_elements(By.CSS_SELECTOR, "#legs li")
         second = driver.find_element(By.ID, "status").text
-        if second.startswith("solved") != (len(legs) == 2):
-            fail("%d legs listed after the second plan ended %r" % (len(legs), second))
+        if second.startswith("solved") != (len(legs) == 3):
+            fail("%d legs listed after the third plan ended %r" % (len(legs), second))
         time.sleep(0.3)  # the image overlays' last pixels
         driver.save_screenshot(screenshot)
-        print("second leg: " + second)
+        print("third leg: " + second)
         print("solved: %s; %d path segments, profile of %s samples, downloads %s; screenshot %s"
               % (status, segments, drawn, ", ".join(links), screenshot))
     finally:
