@@ -33,6 +33,19 @@ def fail(message):
     sys.exit(1)
 
 
+def chromium_says(flags):
+    """What Chromium prints when it is started alone with `flags`: the reason for a start the driver
+    reports only as a crash (a missing library, /dev/shm, a sandbox)."""
+    try:
+        run = subprocess.run(["/usr/bin/chromium", *flags, "--dump-dom", "about:blank"], capture_output=True,
+                             text=True, timeout=30)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        return str(e)
+    # Without a session bus Chromium logs D-Bus errors that say nothing about the failure.
+    lines = [line for line in (run.stderr + run.stdout).splitlines() if line.strip() and "dbus/" not in line]
+    return "exit %d: %s" % (run.returncode, " | ".join(lines[-6:]) or "no output")
+
+
 def start_server(stp, dem, budget):
     server = subprocess.Popen([stp, "serve", dem, "--port", "0", "--budget", budget], stdout=subprocess.PIPE,
                               stderr=subprocess.PIPE, text=True)
@@ -67,9 +80,10 @@ def main():
         options = webdriver.ChromeOptions()
         options.binary_location = "/usr/bin/chromium"
         # As root, on a machine whose network is closed: no sandbox, no background connections.
-        for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                     "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                     "--disable-dev-shm-usage", "--window-size=1500,1000", "--user-data-dir=" + profile.name):
+        flags = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--disable-dev-shm-usage", "--window-size=1500,1000", "--user-data-dir=" + profile.name)
+        for flag in flags:
             options.add_argument(flag)
         try:
             driver = webdriver.Chrome(service=webdriver.ChromeService("/usr/bin/chromedriver"), options=options)
@@ -78,7 +92,8 @@ def main():
                 from selenium.webdriver.chrome.service import Service
                 driver = webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=options)
             except WebDriverException as e2:
-                skip("Chromium cannot start here: " + str(e2).splitlines()[0] + " / " + str(e).splitlines()[0])
+                skip("Chromium cannot start here: " + str(e2).splitlines()[0] + " / " + str(e).splitlines()[0] +
+                     "; chromium alone says: " + chromium_says(flags))
         driver.set_page_load_timeout(20)
         driver.get(url)
         wait = WebDriverWait(driver, 20)
