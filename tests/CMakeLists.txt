@@ -231,7 +231,8 @@ endif()
 # and the page in headless Chromium (skipped, with the reason, where Chromium cannot start).
 if(TARGET stp_serve)
   stp_add_test_module(serve stp_serve serve/ServeApiTest.cpp)
-  target_link_libraries(serve_test PRIVATE PkgConfig::CPP_HTTPLIB)
+  # GDAL: the test reads the layer images back.
+  target_link_libraries(serve_test PRIVATE PkgConfig::CPP_HTTPLIB GDAL::GDAL)
   target_compile_definitions(serve_test PRIVATE STP_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   # Debian's python3, for which python3-selenium is installed (another python3 may come first on PATH).
   find_program(STP_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -239,7 +240,7 @@ if(TARGET stp_serve)
     add_test(NAME serve.page_plans_a_path_in_headless_chromium
       COMMAND ${STP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/serve/page_test.py $<TARGET_FILE:stp>
               ${PROJECT_SOURCE_DIR}/data/demo_alpine.tif ${CMAKE_CURRENT_BINARY_DIR}/serve_page.png
-              2600855,1198315 2603335,1195145 1)
+              2600855,1198315 2603335,1195145 1 2604255,1197495)
     set_tests_properties(serve.page_plans_a_path_in_headless_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
     add_test(NAME serve.process_warns_off_loopback_and_stops_on_signals
       COMMAND ${STP_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/serve/process_test.py $<TARGET_FILE:stp>

@@ -29,6 +29,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using util::Json;
 
+// The valid-loiter overlay's colours over the hillshade (the page's legend names them).
+constexpr render::Rgb kAcceptedColour{40, 200, 60};
+constexpr render::Rgb kMarginColour{235, 165, 0};
+constexpr render::Rgb kRefusedColour{220, 60, 40};
+constexpr double kOverlayAlpha = 0.35;
+
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// A request the client must fix: answered with 400 and the message.
@@ -104,6 +110,7 @@ struct Job {
   std::string cancelledBy;  ///< "client" or "lease"; empty when not cancelled
   Json result;              ///< when finished
   std::map<std::string, std::string> files;
+  std::optional<MissionDescription> mission;  ///< when solved: what its mission files describe
 };
 
 }  // namespace
@@ -174,11 +181,26 @@ class PlanServer::Impl {
  private:
   // --- Start-up ---------------------------------------------------------------------------
 
+  /// The hillshade, and over it the loiter centres the planner accepts (green) and those it
+  /// refuses (red); with a tracking margin, the centres valid in the band but not in the band
+  /// shrunk by the margin are amber: the planner refuses them too.
   void renderLayers() {
     render::MapView view(dem_->geometry(), limits_.layerPixels, 1);
     view.drawHillshade(dem_->heights());
     hillshadePng_ = io::encodePng(view.image());
-    view.drawMask(map_->validLoiterMask(), {40, 200, 60}, {220, 60, 40}, 0.35);
+    const MaskGrid& accepted = planner_->planningMap().validLoiterMask();
+    const MaskGrid& inBand = map_->validLoiterMask();
+    const GridGeometry& g = accepted.geometry();
+    for (int py = 0; py < view.image().height(); ++py) {
+      for (int px = 0; px < view.image().width(); ++px) {
+        const auto cell = g.cellAt(view.worldX(px), view.worldY(py));
+        if (!cell) continue;
+        const render::Rgb colour = accepted(cell->col, cell->row) != 0 ? kAcceptedColour
+                                   : inBand(cell->col, cell->row) != 0 ? kMarginColour
+                                                                       : kRefusedColour;
+        view.image().blend(px, py, colour, kOverlayAlpha);
+      }
+    }
     validPng_ = io::encodePng(view.image());
   }
 
@@ -263,6 +285,10 @@ class PlanServer::Impl {
     http_.Delete(R"(/api/plans/(\d{1,12}))", [this](const httplib::Request& req, httplib::Response& res) {
       cancelPlan(std::stol(req.matches[1].str()), res);
     });
+    http_.Get(R"(/api/missions/(mission\.plan|mission\.waypoints))",
+              [this](const httplib::Request& req, httplib::Response& res) {
+                guarded(res, [&] { legsMission(req, req.matches[1].str(), res); });
+              });
     http_.Get(R"(/api/plans/(\d{1,12})/files/([A-Za-z0-9_.-]{1,64}))",
               [this](const httplib::Request& req, httplib::Response& res) {
                 planFile(std::stol(req.matches[1].str()), req.matches[2].str(), res);
@@ -312,7 +338,12 @@ class PlanServer::Impl {
     json["band"] = {{"min_clearance_m", p.minClearance},   {"max_clearance_m", p.maxClearance},
                     {"loiter_radius_m", p.loiterRadius},   {"map_edge", stp::toString(p.mapEdge)},
                     {"terrain", stp::toString(p.terrain)}, {"loiter_test", stp::toString(p.loiterTest)}};
-    json["valid_loiter_share"] = map_->validLoiterShare();
+    // What the planner accepts: with a tracking margin, the band shrunk by it.
+    json["tracking_margin_m"] = settings_.options.trackingMargin;
+    json["valid_loiter_share"] = planner_->planningMap().validLoiterShare();
+    json["valid_loiter_share_without_margin"] = map_->validLoiterShare();
+    json["wind_aware_limits"] =
+        settings_.windAware ? windAwareLimitsJson(*settings_.windAware) : Json(nullptr);
     const DubinsAirplaneLimits& l = settings_.limits;
     json["aircraft"] = {{"turn_radius_m", l.turnRadius},
                         {"max_climb_deg", l.maxClimbAngle * 180.0 / kPi},
@@ -336,6 +367,8 @@ class PlanServer::Impl {
     json["terrain_m"] = optionalNumber(dem_->tryHeight(x, y));
     json["d_min_m"] = optionalNumber(map_->tryMinSurface(x, y));
     json["d_max_m"] = optionalNumber(map_->tryMaxSurface(x, y));
+    const SafetyMap& planning = planner_->planningMap();
+    const double margin = settings_.options.trackingMargin;
     if (const auto cell = dem_->geometry().cellAt(x, y)) {
       const auto layer = [&](const FloatGrid& grid) {
         const double v = grid(cell->col, cell->row);
@@ -345,9 +378,17 @@ class PlanServer::Impl {
                              {"y", dem_->geometry().cellCentreY(cell->row)}};
       json["loiter_floor_m"] = layer(map_->loiterFloorLayer());
       json["loiter_ceiling_m"] = layer(map_->loiterCeilingLayer());
+      if (margin > 0.0) {
+        json["shrunk_band"] = {{"d_min_m", optionalNumber(planning.tryMinSurface(x, y))},
+                               {"d_max_m", optionalNumber(planning.tryMaxSurface(x, y))},
+                               {"loiter_floor_m", layer(planning.loiterFloorLayer())},
+                               {"loiter_ceiling_m", layer(planning.loiterCeilingLayer())}};
+      }
     }
+    // The planner's own answer (in the band shrunk by the tracking margin), so that the page
+    // shows and snaps to exactly the centres a plan accepts.
     try {
-      const Loiter loiter = placeLoiter(*map_, x, y, LoiterDirection::kCounterClockwise);
+      const Loiter loiter = planner_->makeLoiter(x, y, LoiterDirection::kCounterClockwise);
       json["valid"] = true;
       json["loiter_altitude_m"] = loiter.altitude;
       json["reason"] = nullptr;
@@ -358,8 +399,13 @@ class PlanServer::Impl {
       json["loiter_altitude_m"] = nullptr;
       json["reason"] = toString(e.reason());
       json["message"] = e.what();
+      if (margin > 0.0 && map_->isValidLoiterCentre(x, y)) {
+        json["message"] = "valid in the band but not in the band shrunk by the tracking margin of " +
+                          formatNumber(margin) + " m, which plans use: " + e.what();
+      }
       json["nearest_valid"] = e.nearestValid() ? loiterCentreJson(*e.nearestValid()) : Json(nullptr);
     }
+    if (margin > 0.0) json["valid_without_tracking_margin"] = map_->isValidLoiterCentre(x, y);
     std::lock_guard<std::mutex> lock(projMutex_);
     try {
       const GeodeticPoint p = transform_->toWgs84(x, y, 0.0);
@@ -481,6 +527,7 @@ class PlanServer::Impl {
     };
     Json result;
     std::map<std::string, std::string> files;
+    std::optional<MissionDescription> mission;
     try {
       PlanRun run;
       run.dem = dem_;
@@ -500,6 +547,7 @@ class PlanServer::Impl {
           }
         }
         result["summary"] = summaryJson(settings_, run, true, names);
+        mission = run.mission;
         run.transform.reset();
       }
       if (run.result.solved()) result["path"] = pathSamples(run.result.path);
@@ -510,6 +558,7 @@ class PlanServer::Impl {
     result["elapsed_s"] = secondsSince(job->started);
     job->result = std::move(result);
     job->files = std::move(files);
+    job->mission = std::move(mission);
     job->finished = true;
     --running_;
     reaperWake_.notify_all();  // the plan's progress streams send their last event now
@@ -646,6 +695,51 @@ class PlanServer::Impl {
                                                       : "text/plain";
     res.set_header("Content-Disposition", "attachment; filename=\"" + name + "\"");
     res.set_content(file->second, type);
+  }
+
+  /// One mission (mission.plan or mission.waypoints) of the solved plans `?plans=ID,ID,...` flown
+  /// in that order, each starting on the previous one's goal loiter.
+  void legsMission(const httplib::Request& req, const std::string& name, httplib::Response& res) {
+    if (!req.has_param("plans")) throw BadRequest("the query needs plans=ID,ID,... (the legs in order)");
+    const std::string list = req.get_param_value("plans");
+    std::vector<long> ids;
+    for (std::size_t at = 0; at <= list.size();) {
+      const std::size_t comma = std::min(list.find(',', at), list.size());
+      const std::string id = list.substr(at, comma - at);
+      if (id.empty() || id.size() > 12 || id.find_first_not_of("0123456789") != std::string::npos)
+        throw BadRequest("plans must be plan ids separated by commas, got '" + list + "'");
+      ids.push_back(std::stol(id));
+      at = comma + 1;
+    }
+    if (ids.size() > limits_.maxKeptPlans)
+      throw BadRequest("at most " + std::to_string(limits_.maxKeptPlans) +
+                       " legs (the plans the server keeps)");
+    std::vector<MissionDescription> legs;
+    {
+      std::lock_guard<std::mutex> lock(jobsMutex_);
+      for (const long id : ids) {
+        const auto it = jobs_.find(id);
+        if (it == jobs_.end())
+          return sendError(res, 404,
+                           "no plan " + std::to_string(id) + " (the server keeps the last " +
+                               std::to_string(limits_.maxKeptPlans) + ")");
+        if (!it->second->finished)
+          return sendError(res, 409, "plan " + std::to_string(id) + " is still running");
+        if (!it->second->mission) return sendError(res, 404, "plan " + std::to_string(id) + " found no path");
+        legs.push_back(*it->second->mission);
+      }
+    }
+    std::string text;
+    {
+      std::lock_guard<std::mutex> lock(projMutex_);
+      text = name == "mission.plan" ? qgcPlanOfLegs(legs, *transform_)
+                                    : mavlinkWaypointListOfLegs(legs, *transform_);
+    }
+    // Named apart from one plan's file of the same kind.
+    const bool plan = name == "mission.plan";
+    res.set_header("Content-Disposition", "attachment; filename=\"mission_" + std::to_string(legs.size()) +
+                                              "_legs." + (plan ? "plan" : "waypoints") + "\"");
+    res.set_content(text, plan ? "application/json" : "text/plain");
   }
 
   /// Cancels the running plans whose lease ran out, until the server stops.
