@@ -53,8 +53,7 @@ std::vector<MissionItem> legItems(const std::vector<MissionDescription>& legs,
           start.radius != goal.radius || start.direction != goal.direction) {
         throw InvalidArgumentError(detail::format(
             "mission export: leg %zu starts on the loiter about (%.1f, %.1f) at %.1f m, not on leg %zu's "
-            "goal "
-            "loiter about (%.1f, %.1f) at %.1f m (same centre, altitude, radius and direction)",
+            "goal loiter about (%.1f, %.1f) at %.1f m (same centre, altitude, radius and direction)",
             i + 1, start.centreX, start.centreY, start.altitude, i, goal.centreX, goal.centreY,
             goal.altitude));
       }
