@@ -1,10 +1,14 @@
 """Type stub of safe_terrain_planner._core, written by python/tools/generate_stubs.py."""
 
-from typing import Callable, ClassVar, Iterator, List, Optional, Tuple, Union, overload
+from typing import Any, Callable, ClassVar, Dict, Iterator, List, Optional, Tuple, Union, overload
 
 import numpy
+import numpy.typing
 
 __version__: str
+
+# The metaclass of every pybind11 class (pybind11_builtins.pybind11_type); private to the stub.
+class _pybind11_type(type): ...
 
 class Error(RuntimeError):
     """Base of every error the library raises on misuse or bad input (stp::Error).
@@ -49,7 +53,32 @@ class UnsupportedFormatError(Error):
     """A readable file that is not a raster or path file the library accepts."""
     code: str
 
-class AircraftParameters:
+class AircraftCommand(metaclass=_pybind11_type):
+    """what guidance asks of the inner loops: bank [rad, + left], airspeed [m/s],
+    climb rate [m/s, + up]; saturated at the aircraft's limits before they act
+    """
+    def __init__(self, *, bank: float = ..., airspeed: float = ..., climb_rate: float = ...) -> None:
+        ...
+    @property
+    def bank(self) -> float:
+        """[rad], + left"""
+        ...
+    @bank.setter
+    def bank(self, value: float) -> None: ...
+    @property
+    def airspeed(self) -> float:
+        """[m/s]"""
+        ...
+    @airspeed.setter
+    def airspeed(self, value: float) -> None: ...
+    @property
+    def climb_rate(self) -> float:
+        """[m/s], + up"""
+        ...
+    @climb_rate.setter
+    def climb_rate(self, value: float) -> None: ...
+
+class AircraftParameters(metaclass=_pybind11_type):
     """a small fixed-wing aircraft as the simulator models it (m, s, rad)"""
     def __init__(self, *, airspeed: float = ..., max_bank: float = ..., max_climb_angle: float = ..., max_descent_angle: float = ..., roll_time_constant: float = ..., airspeed_time_constant: float = ..., climb_rate_time_constant: float = ...) -> None:
         ...
@@ -95,10 +124,58 @@ class AircraftParameters:
         ...
     @climb_rate_time_constant.setter
     def climb_rate_time_constant(self, value: float) -> None: ...
+    def max_climb_rate(self, airspeed: float) -> float:
+        """largest climb rate [m/s] at `airspeed` [m/s]: airspeed sin(max_climb_angle)"""
+        ...
+    def max_sink_rate(self, airspeed: float) -> float:
+        """largest sink rate [m/s, a magnitude] at `airspeed` [m/s]: airspeed sin(max_descent_angle)"""
+        ...
     def validate(self) -> None:
+        """raises InvalidArgumentError out of the domain"""
         ...
 
-class AlpineTerrain:
+class AircraftState(metaclass=_pybind11_type):
+    """the simulated aircraft's state, map frame (x east, y north, z up; m, s, rad)"""
+    def __init__(self, *, position: numpy.typing.ArrayLike = ..., heading: float = ..., airspeed: float = ..., bank: float = ..., climb_rate: float = ...) -> None:
+        ...
+    @property
+    def position(self) -> numpy.typing.NDArray[numpy.float64]:
+        """(x, y, z) [m], map frame"""
+        ...
+    @position.setter
+    def position(self, value: numpy.typing.NDArray[numpy.float64]) -> None: ...
+    @property
+    def heading(self) -> float:
+        """air-relative heading [rad from east, ccw] in [-pi, pi): where it flies through the air"""
+        ...
+    @heading.setter
+    def heading(self, value: float) -> None: ...
+    @property
+    def airspeed(self) -> float:
+        """true airspeed [m/s] > 0"""
+        ...
+    @airspeed.setter
+    def airspeed(self, value: float) -> None: ...
+    @property
+    def bank(self) -> float:
+        """[rad], + left (a counter-clockwise turn)"""
+        ...
+    @bank.setter
+    def bank(self, value: float) -> None: ...
+    @property
+    def climb_rate(self) -> float:
+        """air-relative [m/s], + up"""
+        ...
+    @climb_rate.setter
+    def climb_rate(self, value: float) -> None: ...
+    def flight_path_angle(self) -> float:
+        """air-relative [rad], + climbing"""
+        ...
+    def air_velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """velocity relative to the air mass [m/s], map frame"""
+        ...
+
+class AlpineTerrain(metaclass=_pybind11_type):
     """a seeded procedural alpine landscape (valley floor, relief [m])"""
     def __init__(self, seed: int = ..., valley_floor_height: float = ..., relief: float = ...) -> None:
         ...
@@ -118,7 +195,7 @@ class AlpineTerrain:
     @relief.setter
     def relief(self, value: float) -> None: ...
 
-class AltitudeCase:
+class AltitudeCase(metaclass=_pybind11_type):
     """how far the altitude change is from what the 2D path can climb
 
     Members:
@@ -132,6 +209,7 @@ class AltitudeCase:
     LOW: ClassVar[AltitudeCase]
     MEDIUM: ClassVar[AltitudeCase]
     HIGH: ClassVar[AltitudeCase]
+    __members__: ClassVar[Dict[str, AltitudeCase]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -140,7 +218,7 @@ class AltitudeCase:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class AuditReport:
+class AuditReport(metaclass=_pybind11_type):
     """the independent audit of a path"""
     @property
     def passed(self) -> bool:
@@ -160,7 +238,7 @@ class AuditReport:
     def violations(self) -> List[str]:
         ...
 
-class CancellationToken:
+class CancellationToken(metaclass=_pybind11_type):
     """stops a running plan() from another thread: plan() then returns promptly
     with CANCELLED, or SOLVED when a safe path already exists
     """
@@ -172,7 +250,7 @@ class CancellationToken:
     def cancelled(self) -> bool:
         ...
 
-class Cone:
+class Cone(metaclass=_pybind11_type):
     """h = max(base_height, peak_height - tan(slope) r) [m; rad]"""
     def __init__(self, base_height: float = ..., peak_height: float = ..., slope: float = ...) -> None:
         ...
@@ -192,7 +270,7 @@ class Cone:
     @slope.setter
     def slope(self, value: float) -> None: ...
 
-class DubinsAirplane:
+class DubinsAirplane(metaclass=_pybind11_type):
     """Shortest Dubins airplane paths (Owen, Beard & McLain 2014) between states in the map
     frame. Raises InvalidArgumentError for bad limits or states.
     """
@@ -207,11 +285,23 @@ class DubinsAirplane:
     def solve(self, start: DubinsState, goal: DubinsState) -> DubinsAirplaneSolution:
         """the shortest path itself"""
         ...
+    def plan(self, start: DubinsState, goal: DubinsState) -> DubinsAirplanePlan:
+        """the compact plan behind distance() and solve() (what a caller that needs both keeps)"""
+        ...
+    def path_of(self, plan: DubinsAirplanePlan, start: DubinsState, goal: DubinsState) -> DubinsAirplaneSolution:
+        """the path of a plan this airplane made for the pair: solve(a, b) is path_of(plan(a, b), a, b)"""
+        ...
+    @property
+    def medium_mode(self) -> MediumAltitudeMode:
+        ...
+    @property
+    def word_search(self) -> PlanarWordSearch:
+        ...
     def planar_distance(self, start: DubinsState, goal: DubinsState) -> float:
         """shortest planar Dubins length [m] between the horizontal projections"""
         ...
 
-class DubinsAirplaneLimits:
+class DubinsAirplaneLimits(metaclass=_pybind11_type):
     """turn_radius R [m] > 0; max_climb_angle and max_descent_angle [rad] in (0, pi/2)
     (magnitudes). Defaults: the paper's vehicle, 66.67 m and 8.6 deg.
     """
@@ -233,7 +323,60 @@ class DubinsAirplaneLimits:
     @max_descent_angle.setter
     def max_descent_angle(self, value: float) -> None: ...
 
-class DubinsAirplaneSolution:
+class DubinsAirplanePlan(metaclass=_pybind11_type):
+    """The shortest path of a pair in compact form (DubinsAirplane.plan): the horizontal pieces in flight
+    order, flown at one flight-path angle, and the lengths; DubinsAirplane.path_of builds the path.
+    """
+    @property
+    def pieces(self) -> List[DubinsAirplanePlanPiece]:
+        """the pieces (at most 6)"""
+        ...
+    @property
+    def horizontal_length(self) -> float:
+        """sum of the pieces' [m]"""
+        ...
+    @property
+    def dz(self) -> float:
+        """goal minus start altitude [m]"""
+        ...
+    @property
+    def length(self) -> float:
+        """3D length [m] of path_of's path"""
+        ...
+    @property
+    def distance(self) -> float:
+        """DubinsAirplane.distance of the pair [m], the same bits"""
+        ...
+    @property
+    def altitude_case(self) -> AltitudeCase:
+        ...
+    @property
+    def medium_fallback(self) -> bool:
+        ...
+    @property
+    def helix_turns(self) -> int:
+        ...
+
+class DubinsAirplanePlanPiece(metaclass=_pybind11_type):
+    """one horizontal piece of a DubinsAirplanePlan, lengths and radii in units of the turn radius R"""
+    @property
+    def turn(self) -> int:
+        """+1 left (ccw), -1 right, 0 straight"""
+        ...
+    @property
+    def helix(self) -> bool:
+        """whole turns that only change the altitude"""
+        ...
+    @property
+    def length(self) -> float:
+        """horizontal length [R] >= 0"""
+        ...
+    @property
+    def radius(self) -> float:
+        """turn radius [R]: 1 for an arc or a straight, >= 1 for a helix"""
+        ...
+
+class DubinsAirplaneSolution(metaclass=_pybind11_type):
     """the shortest path and how it was found"""
     @property
     def path(self) -> DubinsPath:
@@ -248,7 +391,7 @@ class DubinsAirplaneSolution:
     def helix_turns(self) -> int:
         ...
 
-class DubinsPath:
+class DubinsPath(metaclass=_pybind11_type):
     """an exact Dubins airplane path of at most 6 segments"""
     @property
     def length(self) -> float:
@@ -272,7 +415,7 @@ class DubinsPath:
     def flight_path_angle_at(self, s: float) -> float:
         """[rad], + climbing"""
         ...
-    def states_at(self, s: numpy.ndarray) -> PathSamples:
+    def states_at(self, s: numpy.typing.ArrayLike) -> PathSamples:
         """exact states at every arc length of the array s [m], as PathSamples (segment None)"""
         ...
     def to_flight_path(self) -> FlightPath:
@@ -282,7 +425,7 @@ class DubinsPath:
         """samples every `step` m plus every segment boundary and the end (of to_flight_path())"""
         ...
 
-class DubinsSegment:
+class DubinsSegment(metaclass=_pybind11_type):
     """one piece of constant signed curvature [1/m, + left] and flight-path angle
     [rad, + climbing]; length is the 3D arc length [m]
     """
@@ -310,7 +453,7 @@ class DubinsSegment:
         ...
     def __repr__(self) -> str: ...
 
-class DubinsSegmentKind:
+class DubinsSegmentKind(metaclass=_pybind11_type):
     """what a segment does in the horizontal plane
 
     Members:
@@ -327,6 +470,7 @@ class DubinsSegmentKind:
     RIGHT_ARC: ClassVar[DubinsSegmentKind]
     STRAIGHT: ClassVar[DubinsSegmentKind]
     HELIX: ClassVar[DubinsSegmentKind]
+    __members__: ClassVar[Dict[str, DubinsSegmentKind]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -335,7 +479,7 @@ class DubinsSegmentKind:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class DubinsState:
+class DubinsState(metaclass=_pybind11_type):
     """A Dubins airplane state: x east, y north, z up [m] in the DEM's CRS and datum;
     heading [rad] from +x (east) counter-clockwise.
     """
@@ -365,16 +509,16 @@ class DubinsState:
     def __iter__(self) -> Iterator[float]: ...
     def __repr__(self) -> str: ...
 
-class ElevationGrid:
+class ElevationGrid(metaclass=_pybind11_type):
     """Terrain heights [m, the DEM's vertical datum] on a north-up grid; unknown cells are NaN. Immutable."""
-    def __init__(self, heights: numpy.ndarray, geometry: GridGeometry) -> None:
+    def __init__(self, heights: numpy.typing.ArrayLike, geometry: GridGeometry) -> None:
         """A grid from an array of heights [m] of shape (rows, cols), row 0 north (copied as float32)."""
         ...
     @property
     def geometry(self) -> GridGeometry:
         ...
     @property
-    def heights(self) -> numpy.ndarray:
+    def heights(self) -> numpy.typing.NDArray[numpy.float32]:
         """the heights [m] as a read-only float32 array (rows, cols) without a copy; NaN = unknown"""
         ...
     @property
@@ -389,14 +533,14 @@ class ElevationGrid:
     def height(self, x: float, y: float) -> float:
         """bilinear height at (x, y) [m]; raises OffMapError off the grid, NodataError next to unknown cells"""
         ...
-    def height_at_points(self, x: numpy.ndarray, y: numpy.ndarray) -> numpy.ndarray:
+    def height_at_points(self, x: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """bilinear heights [m] at every (x[i], y[i]) [m] of two arrays, NaN off the grid or next to unknown cells"""
         ...
     def try_height(self, x: float, y: float) -> Optional[float]:
         """bilinear height at (x, y) [m], or None off the grid or next to unknown cells"""
         ...
 
-class ElevationStats:
+class ElevationStats(metaclass=_pybind11_type):
     """Height range [m] and data coverage of an elevation layer."""
     @property
     def min_height(self) -> float:
@@ -414,7 +558,46 @@ class ElevationStats:
     def nodata_share(self) -> float:
         ...
 
-class FlatTerrain:
+class FixedWingModel(metaclass=_pybind11_type):
+    """The simulator's aircraft: a point mass in coordinated flight through the moving air mass, its
+    roll, airspeed and climb-rate loops first-order responses to saturated commands; step() is one
+    RK4 step (stp::FixedWingModel). Default airspeed band: 0.8 to 1.3 times the cruise airspeed.
+    """
+    @overload
+    def __init__(self, parameters: AircraftParameters) -> None:
+        ...
+    @overload
+    def __init__(self, parameters: AircraftParameters, min_airspeed: float, max_airspeed: float) -> None:
+        """an explicit airspeed band [m/s], min_airspeed <= parameters.airspeed <= max_airspeed"""
+        ...
+    @property
+    def parameters(self) -> AircraftParameters:
+        ...
+    @property
+    def min_airspeed(self) -> float:
+        """[m/s]"""
+        ...
+    @property
+    def max_airspeed(self) -> float:
+        """[m/s]"""
+        ...
+    def saturated(self, command: AircraftCommand, airspeed: float) -> AircraftCommand:
+        """the command clamped to the limits at `airspeed` [m/s]"""
+        ...
+    def validate_state(self, state: AircraftState) -> None:
+        """raises InvalidArgumentError unless this model can fly `state`"""
+        ...
+    def step(self, state: AircraftState, command: AircraftCommand, wind: numpy.typing.ArrayLike, dt: float) -> AircraftState:
+        """the state after dt [s] (0 < dt <= the smallest time constant) under `command`, in the wind
+        (east, north, up) [m/s] held over the step
+        """
+        ...
+    @staticmethod
+    def ground_velocity(state: AircraftState, wind: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
+        """air velocity + wind [m/s], map frame"""
+        ...
+
+class FlatTerrain(metaclass=_pybind11_type):
     """h = height [m]"""
     def __init__(self, height: float = ...) -> None:
         ...
@@ -424,7 +607,7 @@ class FlatTerrain:
     @height.setter
     def height(self, value: float) -> None: ...
 
-class FlightBandReport:
+class FlightBandReport(metaclass=_pybind11_type):
     """whether and where the flown track left the band [m]"""
     @property
     def samples(self) -> int:
@@ -445,7 +628,7 @@ class FlightBandReport:
     def min_upper_margin(self) -> float:
         ...
 
-class FlightLog:
+class FlightLog(metaclass=_pybind11_type):
     """A simulated flight: one sample per step. Each column is a new numpy array (m, s, rad,
     m/s; map frame; errors signed: cross-track + left, vertical + above the path).
     """
@@ -454,96 +637,96 @@ class FlightLog:
         ...
     def __len__(self) -> int: ...
     @property
-    def time(self) -> numpy.ndarray:
+    def time(self) -> numpy.typing.NDArray[numpy.float64]:
         """[s]"""
         ...
     @property
-    def x(self) -> numpy.ndarray:
+    def x(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def y(self) -> numpy.ndarray:
+    def y(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def z(self) -> numpy.ndarray:
+    def z(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def reference_x(self) -> numpy.ndarray:
+    def reference_x(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def reference_y(self) -> numpy.ndarray:
+    def reference_y(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def reference_z(self) -> numpy.ndarray:
+    def reference_z(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def arc_length(self) -> numpy.ndarray:
+    def arc_length(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def on_goal_loiter(self) -> numpy.ndarray:
+    def on_goal_loiter(self) -> numpy.typing.NDArray[numpy.bool_]:
         ...
     @property
-    def cross_track_error(self) -> numpy.ndarray:
+    def cross_track_error(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def along_track_error(self) -> numpy.ndarray:
+    def along_track_error(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def vertical_error(self) -> numpy.ndarray:
+    def vertical_error(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m]"""
         ...
     @property
-    def heading(self) -> numpy.ndarray:
+    def heading(self) -> numpy.typing.NDArray[numpy.float64]:
         """air-relative [rad]"""
         ...
     @property
-    def bank(self) -> numpy.ndarray:
+    def bank(self) -> numpy.typing.NDArray[numpy.float64]:
         """[rad], + left"""
         ...
     @property
-    def bank_command(self) -> numpy.ndarray:
+    def bank_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """[rad]"""
         ...
     @property
-    def bank_saturated(self) -> numpy.ndarray:
+    def bank_saturated(self) -> numpy.typing.NDArray[numpy.bool_]:
         ...
     @property
-    def airspeed(self) -> numpy.ndarray:
+    def airspeed(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m/s]"""
         ...
     @property
-    def climb_rate(self) -> numpy.ndarray:
+    def climb_rate(self) -> numpy.typing.NDArray[numpy.float64]:
         """air-relative [m/s]"""
         ...
     @property
-    def climb_rate_command(self) -> numpy.ndarray:
+    def climb_rate_command(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m/s]"""
         ...
     @property
-    def climb_saturated(self) -> numpy.ndarray:
+    def climb_saturated(self) -> numpy.typing.NDArray[numpy.bool_]:
         ...
     @property
-    def wind_x(self) -> numpy.ndarray:
+    def wind_x(self) -> numpy.typing.NDArray[numpy.float64]:
         """the air's velocity [m/s]"""
         ...
     @property
-    def wind_y(self) -> numpy.ndarray:
+    def wind_y(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m/s]"""
         ...
     @property
-    def wind_z(self) -> numpy.ndarray:
+    def wind_z(self) -> numpy.typing.NDArray[numpy.float64]:
         """[m/s]"""
         ...
 
-class FlightPath:
+class FlightPath(metaclass=_pybind11_type):
     """A whole flyable path: exact constant-curvature, constant-angle segments end to end.
     Arc length s [m] is the 3D length from the start state.
     """
@@ -587,16 +770,16 @@ class FlightPath:
         ...
     def max_vertical_slope(self) -> float:
         ...
-    def states_at(self, s: numpy.ndarray) -> PathSamples:
+    def states_at(self, s: numpy.typing.ArrayLike) -> PathSamples:
         """exact states at every arc length of the array s [m], as PathSamples (segment None)"""
         ...
     def sample(self, step: float = ...) -> PathSamples:
         """stp::samplePath: every `step` m from 0, plus every segment boundary and the end"""
         ...
 
-class FlightSimulationOptions:
+class FlightSimulationOptions(metaclass=_pybind11_type):
     """how simulate_flight flies (s)"""
-    def __init__(self, *, step: float = ..., steps_per_guidance_update: int = ..., goal_loiter_turns: float = ..., max_duration: float = ..., curvature_preview: float = ..., slope_preview: float = ..., measured_ground_velocity: bool = ..., tracker: PathTrackerOptions = ...) -> None:
+    def __init__(self, *, step: float = ..., steps_per_guidance_update: int = ..., goal_loiter_turns: float = ..., max_duration: float = ..., curvature_preview: float = ..., slope_preview: float = ..., measured_ground_velocity: bool = ..., tracker: PathTrackerOptions = ..., guidance: PathGuidanceOptions = ..., initial_state: Optional[AircraftState] = ...) -> None:
         ...
     @property
     def step(self) -> float:
@@ -606,11 +789,13 @@ class FlightSimulationOptions:
     def step(self, value: float) -> None: ...
     @property
     def steps_per_guidance_update(self) -> int:
+        """>= 1: guidance runs every this many steps, its command held in between"""
         ...
     @steps_per_guidance_update.setter
     def steps_per_guidance_update(self, value: int) -> None: ...
     @property
     def goal_loiter_turns(self) -> float:
+        """turns [>= 0] flown on the goal loiter after the path"""
         ...
     @goal_loiter_turns.setter
     def goal_loiter_turns(self, value: float) -> None: ...
@@ -622,26 +807,43 @@ class FlightSimulationOptions:
     def max_duration(self, value: float) -> None: ...
     @property
     def curvature_preview(self) -> float:
+        """feed-forward lead of the curvature, in roll time constants (>= 0)"""
         ...
     @curvature_preview.setter
     def curvature_preview(self, value: float) -> None: ...
     @property
     def slope_preview(self) -> float:
+        """feed-forward lead of the flight-path angle, in climb-rate time constants (>= 0)"""
         ...
     @slope_preview.setter
     def slope_preview(self, value: float) -> None: ...
     @property
     def measured_ground_velocity(self) -> bool:
+        """guidance uses the measured ground velocity (gusts included); else air + steady wind"""
         ...
     @measured_ground_velocity.setter
     def measured_ground_velocity(self, value: bool) -> None: ...
     @property
     def tracker(self) -> PathTrackerOptions:
+        """the reference's options; its airspeed is replaced by the aircraft's"""
         ...
     @tracker.setter
     def tracker(self, value: PathTrackerOptions) -> None: ...
+    @property
+    def guidance(self) -> PathGuidanceOptions:
+        ...
+    @guidance.setter
+    def guidance(self, value: PathGuidanceOptions) -> None: ...
+    @property
+    def initial_state(self) -> Optional[AircraftState]:
+        """the state at time 0, or None: at the path's start, in trim for it (crabbed into the
+        steady wind, bank and climb rate at guidance's command)
+        """
+        ...
+    @initial_state.setter
+    def initial_state(self, value: Optional[AircraftState]) -> None: ...
 
-class FlightSummary:
+class FlightSummary(metaclass=_pybind11_type):
     """worst figures of a flight [m, s, rad]"""
     @property
     def completed(self) -> bool:
@@ -674,14 +876,14 @@ class FlightSummary:
     def climb_saturated_samples(self) -> int:
         ...
 
-class GeodeticTransform:
+class GeodeticTransform(metaclass=_pybind11_type):
     """From the DEM's CRS and vertical datum to WGS 84 longitude, latitude [deg] and a
     height [m] in the chosen reference; raises GeoreferenceError when PROJ cannot do it
     properly (ballpark operations are refused).
     """
     def __init__(self, geometry: GridGeometry, target: HeightReference = ..., dem_vertical_crs: str = ...) -> None:
         ...
-    def to_wgs84(self, x: float, y: float, z: float) -> tuple:
+    def to_wgs84(self, x: float, y: float, z: float) -> Tuple[float, float, float]:
         """(longitude [deg], latitude [deg], height [m])"""
         ...
     @property
@@ -697,7 +899,7 @@ class GeodeticTransform:
     def dem_crs_name(self) -> str:
         ...
 
-class GridGeometry:
+class GridGeometry(metaclass=_pybind11_type):
     """Georeference of a north-up grid of square cells. (origin_x, origin_y) [m] is the
     north-west corner; column c grows east, row r south; a cell's value is a sample
     at its centre; storage is row-major, row 0 north. crs_wkt is the CRS as WKT.
@@ -723,14 +925,14 @@ class GridGeometry:
     def rows(self) -> int:
         ...
     @property
-    def shape(self) -> tuple:
+    def shape(self) -> Tuple[int, int]:
         """(rows, cols): the shape of every layer's array"""
         ...
     @property
     def crs_wkt(self) -> str:
         ...
     @property
-    def bounds(self) -> tuple:
+    def bounds(self) -> Tuple[float, float, float, float]:
         """outer edges (min_x, min_y, max_x, max_y) [m]"""
         ...
     @property
@@ -741,10 +943,10 @@ class GridGeometry:
     def centre_y(self) -> float:
         """[m]"""
         ...
-    def cell_centre(self, col: int, row: int) -> tuple:
+    def cell_centre(self, col: int, row: int) -> Tuple[float, float]:
         """(x, y) [m] of the centre of cell (col, row), on the grid or not"""
         ...
-    def cell_at(self, x: float, y: float) -> object:
+    def cell_at(self, x: float, y: float) -> Optional[Tuple[int, int]]:
         """(col, row) of the cell containing (x, y) [m], or None off the grid"""
         ...
     def contains(self, x: float, y: float) -> bool:
@@ -753,7 +955,44 @@ class GridGeometry:
     def __eq__(self, other: object) -> bool: ...
     def __repr__(self) -> str: ...
 
-class GustParameters:
+class GuidanceOutput(metaclass=_pybind11_type):
+    """PathGuidance's command and the figures behind it (m, s, rad)"""
+    @property
+    def command(self) -> AircraftCommand:
+        """saturated at the aircraft's limits"""
+        ...
+    @property
+    def unsaturated_bank(self) -> float:
+        """[rad] before the bank limit"""
+        ...
+    @property
+    def unsaturated_climb(self) -> float:
+        """[m/s] before the climb limits"""
+        ...
+    @property
+    def track_error_bound(self) -> float:
+        """e_b [m]"""
+        ...
+    @property
+    def bearing(self) -> float:
+        """desired ground course [rad]"""
+        ...
+    @property
+    def course(self) -> float:
+        """ground course assumed [rad]"""
+        ...
+    @property
+    def ground_speed(self) -> float:
+        """horizontal [m/s]"""
+        ...
+    @property
+    def bank_saturated(self) -> bool:
+        ...
+    @property
+    def climb_saturated(self) -> bool:
+        ...
+
+class GustParameters(metaclass=_pybind11_type):
     """one axis' Gauss-Markov gusts: sigma [m/s], correlation time [s]"""
     def __init__(self, sigma: float = ..., correlation_time: float = ...) -> None:
         ...
@@ -768,7 +1007,7 @@ class GustParameters:
     @correlation_time.setter
     def correlation_time(self, value: float) -> None: ...
 
-class HeightReference:
+class HeightReference(metaclass=_pybind11_type):
     """which heights an export carries
 
     Members:
@@ -782,6 +1021,7 @@ class HeightReference:
     DEM: ClassVar[HeightReference]
     EGM96: ClassVar[HeightReference]
     ELLIPSOID: ClassVar[HeightReference]
+    __members__: ClassVar[Dict[str, HeightReference]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -790,7 +1030,7 @@ class HeightReference:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class InclinedPlane:
+class InclinedPlane(metaclass=_pybind11_type):
     """h = height_at_centre + tan(slope) * offset along uphill_heading [m; rad from east, ccw]"""
     def __init__(self, height_at_centre: float = ..., slope: float = ..., uphill_heading: float = ...) -> None:
         ...
@@ -810,7 +1050,7 @@ class InclinedPlane:
     @uphill_heading.setter
     def uphill_heading(self, value: float) -> None: ...
 
-class Loiter:
+class Loiter(metaclass=_pybind11_type):
     """A level loiter circle: centre [m] in the DEM's CRS, altitude [m] in its datum, radius [m]."""
     def __init__(self, centre_x: float, centre_y: float, altitude: float, radius: float, direction: LoiterDirection = ...) -> None:
         ...
@@ -851,7 +1091,7 @@ class Loiter:
         ...
     def __repr__(self) -> str: ...
 
-class LoiterDirection:
+class LoiterDirection(metaclass=_pybind11_type):
     """which way an aircraft circles, seen from above
 
     Members:
@@ -862,6 +1102,7 @@ class LoiterDirection:
     """
     CCW: ClassVar[LoiterDirection]
     CW: ClassVar[LoiterDirection]
+    __members__: ClassVar[Dict[str, LoiterDirection]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -870,7 +1111,7 @@ class LoiterDirection:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class LoiterTest:
+class LoiterTest(metaclass=_pybind11_type):
     """which cells a loiter circle is checked against
 
     Members:
@@ -881,6 +1122,7 @@ class LoiterTest:
     """
     DISK: ClassVar[LoiterTest]
     RING: ClassVar[LoiterTest]
+    __members__: ClassVar[Dict[str, LoiterTest]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -889,7 +1131,7 @@ class LoiterTest:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class MapEdge:
+class MapEdge(metaclass=_pybind11_type):
     """what off-map and nodata ground means for the layers
 
     Members:
@@ -900,6 +1142,7 @@ class MapEdge:
     """
     FORBID: ClassVar[MapEdge]
     IGNORE: ClassVar[MapEdge]
+    __members__: ClassVar[Dict[str, MapEdge]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -908,7 +1151,7 @@ class MapEdge:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class MediumAltitudeMode:
+class MediumAltitudeMode(metaclass=_pybind11_type):
     """the medium-altitude construction: optimal, or the paper's extra turn
 
     Members:
@@ -919,6 +1162,7 @@ class MediumAltitudeMode:
     """
     OPTIMAL: ClassVar[MediumAltitudeMode]
     SUB_OPTIMAL: ClassVar[MediumAltitudeMode]
+    __members__: ClassVar[Dict[str, MediumAltitudeMode]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -927,7 +1171,7 @@ class MediumAltitudeMode:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class MissionDescription:
+class MissionDescription(metaclass=_pybind11_type):
     """a planned mission as the exports describe it (m, rad; DEM CRS and datum)"""
     def __init__(self) -> None:
         ...
@@ -995,7 +1239,7 @@ class MissionDescription:
     @waypoint_tolerance.setter
     def waypoint_tolerance(self, value: float) -> None: ...
 
-class MissionWaypoints:
+class MissionWaypoints(metaclass=_pybind11_type):
     """waypoints whose straight chords are certified in the band"""
     @property
     def waypoints(self) -> List[PathSample]:
@@ -1013,7 +1257,48 @@ class MissionWaypoints:
         """certified bound of D+ - z [m]"""
         ...
 
-class PathSample:
+class PathGuidance(metaclass=_pybind11_type):
+    """Guidance that flies PathTracker's reference: NPFG's lateral law (Stastny & Siegwart 2019) and a
+    vertical loop (stp::PathGuidance). Stateless.
+    """
+    def __init__(self, aircraft: AircraftParameters, options: PathGuidanceOptions = ...) -> None:
+        ...
+    @property
+    def aircraft(self) -> AircraftParameters:
+        ...
+    @property
+    def options(self) -> PathGuidanceOptions:
+        ...
+    def compute(self, state: AircraftState, update: TrackingUpdate, wind: numpy.typing.ArrayLike, ground_velocity: Optional[numpy.typing.ArrayLike] = ...) -> GuidanceOutput:
+        """the command for `state` given the tracker's `update`, the steady wind (east, north, up)
+        [m/s] and, when given, the measured ground velocity [m/s] (GNSS), map frame
+        """
+        ...
+
+class PathGuidanceOptions(metaclass=_pybind11_type):
+    """tuning of PathGuidance (NPFG lateral law, proportional altitude loop)"""
+    def __init__(self, *, period: float = ..., damping: float = ..., altitude_gain: float = ...) -> None:
+        ...
+    @property
+    def period(self) -> float:
+        """P [s] > 0 of the linearised cross-track response"""
+        ...
+    @period.setter
+    def period(self, value: float) -> None: ...
+    @property
+    def damping(self) -> float:
+        """zeta > 0 of the cross-track response"""
+        ...
+    @damping.setter
+    def damping(self, value: float) -> None: ...
+    @property
+    def altitude_gain(self) -> float:
+        """k_h [1/s] > 0: climb-rate command per metre of altitude error"""
+        ...
+    @altitude_gain.setter
+    def altitude_gain(self, value: float) -> None: ...
+
+class PathSample(metaclass=_pybind11_type):
     """one state of a path at arc length s [m]: x, y, z [m, DEM CRS and datum], heading
     [rad from east, ccw], curvature [1/m, + left], flight_path_angle [rad], segment index
     """
@@ -1042,39 +1327,39 @@ class PathSample:
     def segment(self) -> int:
         ...
 
-class PathSamples:
+class PathSamples(metaclass=_pybind11_type):
     """A path sampled to numpy float64 arrays of equal length: s (3D arc length [m]), x, y,
     z [m, DEM CRS and datum], heading [rad from east, ccw, in [-pi, pi)], curvature
     [1/m, + left], flight_path_angle [rad, + climbing]; segment (int64 index of the
     FlightPath segment, or None for states_at of a DubinsPath).
     """
     @property
-    def s(self) -> numpy.ndarray:
+    def s(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def x(self) -> numpy.ndarray:
+    def x(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def y(self) -> numpy.ndarray:
+    def y(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def z(self) -> numpy.ndarray:
+    def z(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def heading(self) -> numpy.ndarray:
+    def heading(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def curvature(self) -> numpy.ndarray:
+    def curvature(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def flight_path_angle(self) -> numpy.ndarray:
+    def flight_path_angle(self) -> numpy.typing.NDArray[numpy.float64]:
         ...
     @property
-    def segment(self) -> object:
+    def segment(self) -> Optional[numpy.typing.NDArray[numpy.int64]]:
         ...
     def __len__(self) -> int: ...
 
-class PathTracker:
+class PathTracker(metaclass=_pybind11_type):
     """The tracking reference for following a FlightPath (and then circling the goal loiter).
     update() is stateful (the progress); the other queries are not.
     """
@@ -1115,7 +1400,7 @@ class PathTracker:
     def set_progress(self, s: float) -> None:
         ...
 
-class PathTrackerOptions:
+class PathTrackerOptions(metaclass=_pybind11_type):
     """lengths [m] along the path (3D arc length)"""
     def __init__(self, *, airspeed: float = ..., blend_length: float = ..., forward_window: float = ..., backward_window: float = ...) -> None:
         ...
@@ -1144,7 +1429,7 @@ class PathTrackerOptions:
     @backward_window.setter
     def backward_window(self, value: float) -> None: ...
 
-class PlanBudget:
+class PlanBudget(metaclass=_pybind11_type):
     """what a query may spend"""
     def __init__(self, seconds: float = ..., max_iterations: int = ..., stop_at_first_solution: bool = ...) -> None:
         ...
@@ -1166,7 +1451,7 @@ class PlanBudget:
     @stop_at_first_solution.setter
     def stop_at_first_solution(self, value: bool) -> None: ...
 
-class PlanDiagnostics:
+class PlanDiagnostics(metaclass=_pybind11_type):
     """why a query went the way it did"""
     @property
     def message(self) -> str:
@@ -1190,7 +1475,7 @@ class PlanDiagnostics:
     def direct_climb_within_limit(self) -> bool:
         ...
 
-class PlanResult:
+class PlanResult(metaclass=_pybind11_type):
     """the outcome of SafePlanner.plan"""
     @property
     def status(self) -> PlanStatus:
@@ -1239,7 +1524,7 @@ class PlanResult:
     def diagnostics(self) -> PlanDiagnostics:
         ...
 
-class PlanStatus:
+class PlanStatus(metaclass=_pybind11_type):
     """how a planning query ended (never an exception)
 
     Members:
@@ -1262,6 +1547,7 @@ class PlanStatus:
     INVALID_GOAL: ClassVar[PlanStatus]
     CANCELLED: ClassVar[PlanStatus]
     REJECTED_BY_AUDIT: ClassVar[PlanStatus]
+    __members__: ClassVar[Dict[str, PlanStatus]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -1270,7 +1556,7 @@ class PlanStatus:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class PlanarWordSearch:
+class PlanarWordSearch(metaclass=_pybind11_type):
     """how the planar Dubins word is chosen (same lengths)
 
     Members:
@@ -1281,6 +1567,7 @@ class PlanarWordSearch:
     """
     CLASSIFIED: ClassVar[PlanarWordSearch]
     EXHAUSTIVE: ClassVar[PlanarWordSearch]
+    __members__: ClassVar[Dict[str, PlanarWordSearch]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -1289,7 +1576,7 @@ class PlanarWordSearch:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class PlannedDem:
+class PlannedDem(metaclass=_pybind11_type):
     """the DEM a path was planned on: its name and grid"""
     def __init__(self) -> None:
         ...
@@ -1334,7 +1621,7 @@ class PlannedDem:
     def same_grid(self, geometry: GridGeometry) -> bool:
         ...
 
-class PlannedPathRecord:
+class PlannedPathRecord(metaclass=_pybind11_type):
     """everything path.json holds"""
     def __init__(self) -> None:
         ...
@@ -1369,10 +1656,24 @@ class PlannedPathRecord:
         ...
     @dem.setter
     def dem(self, value: PlannedDem) -> None: ...
+    @property
+    def tracking_margin(self) -> float:
+        """M [m] >= 0 the path was planned with; band is the unshrunk band"""
+        ...
+    @tracking_margin.setter
+    def tracking_margin(self, value: float) -> None: ...
+    @property
+    def wind_envelope(self) -> Optional[WindEnvelope]:
+        """the WindEnvelope the limits were derived from, or None (of the aircraft, the time
+        constants are not recorded)
+        """
+        ...
+    @wind_envelope.setter
+    def wind_envelope(self, value: Optional[WindEnvelope]) -> None: ...
 
-class PlannerOptions:
+class PlannerOptions(metaclass=_pybind11_type):
     """tuning of the sampling-based planner (lengths in m)"""
-    def __init__(self, *, planner: str = ..., seed: int = ..., goal_bias: float = ..., range: float = ..., circle_states: int = ..., medium_altitude: MediumAltitudeMode = ...) -> None:
+    def __init__(self, *, planner: str = ..., seed: int = ..., goal_bias: float = ..., range: float = ..., circle_states: int = ..., medium_altitude: MediumAltitudeMode = ..., tracking_margin: float = ..., wind_envelope: Optional[WindEnvelope] = ...) -> None:
         ...
     @property
     def planner(self) -> str:
@@ -1407,21 +1708,54 @@ class PlannerOptions:
     def circle_states(self, value: int) -> None: ...
     @property
     def medium_altitude(self) -> MediumAltitudeMode:
+        """the Dubins construction for medium altitude changes that RRT* measures edges with"""
         ...
     @medium_altitude.setter
     def medium_altitude(self, value: MediumAltitudeMode) -> None: ...
+    @property
+    def tracking_margin(self) -> float:
+        """M [m] >= 0: paths are planned and certified in the band shrunk by M (D- + M < z < D+ - M)
+        and the loiters must be valid in it; the audit still measures the unshrunk band
+        """
+        ...
+    @tracking_margin.setter
+    def tracking_margin(self, value: float) -> None: ...
+    @property
+    def wind_envelope(self) -> Optional[WindEnvelope]:
+        """a WindEnvelope, or None: with one, SafePlanner refuses Dubins limits or a map loiter radius
+        less conservative than derive_wind_aware_limits(wind_envelope) (take both from it)
+        """
+        ...
+    @wind_envelope.setter
+    def wind_envelope(self, value: Optional[WindEnvelope]) -> None: ...
 
-class SafePlanner:
+class SafePlanner(metaclass=_pybind11_type):
     """Plans safe paths over one SafetyMap from a start loiter (or a state on an earlier path) to a goal
     loiter. plan() releases the GIL, so other Python threads run meanwhile.
     """
     def __init__(self, map: SafetyMap, limits: DubinsAirplaneLimits = ..., options: PlannerOptions = ...) -> None:
+        """Raises InvalidArgumentError for bad limits or options (a negative tracking margin, a wind envelope
+        derive_wind_aware_limits refuses), a turn radius above the map's loiter radius, or, with a wind
+        envelope, limits or a loiter radius less conservative than the derived ones.
+        """
         ...
     @property
     def limits(self) -> DubinsAirplaneLimits:
         ...
     @property
     def options(self) -> PlannerOptions:
+        ...
+    @property
+    def map(self) -> SafetyMap:
+        """the map as given: the band the audit measures against"""
+        ...
+    @property
+    def planning_map(self) -> SafetyMap:
+        """the band paths are planned in: map shrunk by the tracking margin (map itself at 0)"""
+        ...
+    @property
+    def wind_aware_limits(self) -> Optional[WindAwareLimits]:
+        """the WindAwareLimits derived from options.wind_envelope, or None without one"""
         ...
     def make_loiter(self, x: float, y: float, direction: LoiterDirection = ...) -> Loiter:
         """the safe loiter about the cell centre containing (x, y) [m] at the loiter altitude;
@@ -1444,7 +1778,7 @@ class SafePlanner:
     def available_planners() -> List[str]:
         ...
 
-class SafetyMap:
+class SafetyMap(metaclass=_pybind11_type):
     """The terrain safety layers of one DEM: D- / D+ (minimum / maximum clearance surfaces), the loiter
     floor H- and ceiling H+ for the loiter radius, the valid loiter mask (H+ > H-) and the loiter
     altitude (H+ + H-) / 2. Heights [m] in the DEM's datum, on the DEM's grid; NaN = unknown. Immutable;
@@ -1459,27 +1793,27 @@ class SafetyMap:
     def geometry(self) -> GridGeometry:
         ...
     @property
-    def min_surface_layer(self) -> numpy.ndarray:
+    def min_surface_layer(self) -> numpy.typing.NDArray[numpy.float32]:
         """D- [m], read-only float32 (rows, cols), NaN where unknown"""
         ...
     @property
-    def max_surface_layer(self) -> numpy.ndarray:
+    def max_surface_layer(self) -> numpy.typing.NDArray[numpy.float32]:
         """D+ [m], read-only float32 (rows, cols)"""
         ...
     @property
-    def loiter_floor_layer(self) -> numpy.ndarray:
+    def loiter_floor_layer(self) -> numpy.typing.NDArray[numpy.float32]:
         """H- [m]: the lowest altitude of a safe loiter circle about each cell centre"""
         ...
     @property
-    def loiter_ceiling_layer(self) -> numpy.ndarray:
+    def loiter_ceiling_layer(self) -> numpy.typing.NDArray[numpy.float32]:
         """H+ [m]: the highest altitude of a safe loiter circle about each cell centre"""
         ...
     @property
-    def loiter_altitude_layer(self) -> numpy.ndarray:
+    def loiter_altitude_layer(self) -> numpy.typing.NDArray[numpy.float32]:
         """(H+ + H-) / 2 [m] at valid loiter centres, NaN elsewhere"""
         ...
     @property
-    def valid_loiter_mask(self) -> numpy.ndarray:
+    def valid_loiter_mask(self) -> numpy.typing.NDArray[numpy.uint8]:
         """uint8 (rows, cols): 1 at valid loiter centres, else 0"""
         ...
     @property
@@ -1492,13 +1826,13 @@ class SafetyMap:
     def is_valid_loiter_centre(self, x: float, y: float) -> bool:
         """whether a loiter circle about the centre of the cell containing (x, y) [m] is safe"""
         ...
-    def valid_loiter_cell_at(self, x: float, y: float) -> object:
+    def valid_loiter_cell_at(self, x: float, y: float) -> Optional[Tuple[int, int]]:
         """(col, row) of the cell containing (x, y) if it is a valid centre, else None"""
         ...
     def loiter_altitude(self, x: float, y: float) -> float:
         """loiter altitude [m] about the cell containing (x, y); raises OffMapError or InvalidArgumentError"""
         ...
-    def nearest_valid_loiter_cell(self, x: float, y: float) -> object:
+    def nearest_valid_loiter_cell(self, x: float, y: float) -> Optional[Tuple[int, int]]:
         """(col, row) of the valid centre nearest to (x, y) [m], None if none"""
         ...
     def min_surface(self, x: float, y: float) -> float:
@@ -1507,11 +1841,16 @@ class SafetyMap:
     def max_surface(self, x: float, y: float) -> float:
         """bilinear D+ at (x, y) [m]; raises OffMapError or NodataError"""
         ...
-    def min_surface_at(self, x: numpy.ndarray, y: numpy.ndarray) -> numpy.ndarray:
+    def min_surface_at(self, x: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """D- [m] at every (x[i], y[i]) [m] of two arrays, NaN where unknown or off the map"""
         ...
-    def max_surface_at(self, x: numpy.ndarray, y: numpy.ndarray) -> numpy.ndarray:
+    def max_surface_at(self, x: numpy.typing.ArrayLike, y: numpy.typing.ArrayLike) -> numpy.typing.NDArray[numpy.float64]:
         """D+ [m] at every (x[i], y[i]) [m] of two arrays, NaN where unknown or off the map"""
+        ...
+    def shrunk_by(self, margin: float) -> SafetyMap:
+        """the map with its band shrunk by margin [m] >= 0 (D- + M, D+ - M, H- + M, H+ - M, rounded towards
+        the inside), the mask and loiter altitudes following; raises InvalidArgumentError for a bad margin
+        """
         ...
     def try_min_surface(self, x: float, y: float) -> Optional[float]:
         """D- [m] or None"""
@@ -1520,7 +1859,7 @@ class SafetyMap:
         """D+ [m] or None"""
         ...
 
-class SurfaceParameters:
+class SurfaceParameters(metaclass=_pybind11_type):
     """parameters of the terrain safety layers (lengths in m)"""
     def __init__(self, *, min_clearance: float = ..., max_clearance: float = ..., loiter_radius: float = ..., map_edge: MapEdge = ..., terrain: TerrainModel = ..., loiter_test: LoiterTest = ..., threads: int = ...) -> None:
         ...
@@ -1567,7 +1906,7 @@ class SurfaceParameters:
         """raises InvalidArgumentError out of the domain"""
         ...
 
-class TerrainModel:
+class TerrainModel(metaclass=_pybind11_type):
     """which terrain the clearances are measured against
 
     Members:
@@ -1578,6 +1917,7 @@ class TerrainModel:
     """
     SAMPLES: ClassVar[TerrainModel]
     BILINEAR: ClassVar[TerrainModel]
+    __members__: ClassVar[Dict[str, TerrainModel]]
     def __init__(self, value: int) -> None: ...
     @property
     def value(self) -> int: ...
@@ -1586,7 +1926,7 @@ class TerrainModel:
     def __int__(self) -> int: ...
     def __index__(self) -> int: ...
 
-class TrackingReference:
+class TrackingReference(metaclass=_pybind11_type):
     """r = [p, v, kappa] (paper Sec. VII-B) in the map frame: position p [m], unit tangent,
     velocity v = airspeed * tangent [m/s], blended curvature kappa [1/m, + left]
     """
@@ -1604,13 +1944,13 @@ class TrackingReference:
     def at_path_end(self) -> bool:
         ...
     @property
-    def position(self) -> List[float[3]]:
+    def position(self) -> List[float]:
         ...
     @property
-    def tangent(self) -> List[float[3]]:
+    def tangent(self) -> List[float]:
         ...
     @property
-    def velocity(self) -> List[float[3]]:
+    def velocity(self) -> List[float]:
         ...
     @property
     def heading(self) -> float:
@@ -1629,7 +1969,7 @@ class TrackingReference:
         """unblended [1/m]"""
         ...
 
-class TrackingUpdate:
+class TrackingUpdate(metaclass=_pybind11_type):
     """the reference and the vehicle's offsets from it [m]"""
     @property
     def reference(self) -> TrackingReference:
@@ -1647,7 +1987,7 @@ class TrackingUpdate:
         """+ above the path"""
         ...
 
-class VValley:
+class VValley(metaclass=_pybind11_type):
     """h = floor_height + tan(side_slope) * distance to the axis [m; rad]"""
     def __init__(self, floor_height: float = ..., side_slope: float = ..., axis_heading: float = ...) -> None:
         ...
@@ -1667,7 +2007,7 @@ class VValley:
     @axis_heading.setter
     def axis_heading(self, value: float) -> None: ...
 
-class VerticalStep:
+class VerticalStep(metaclass=_pybind11_type):
     """low_height west of dx = step_offset, high_height from it east [m]"""
     def __init__(self, low_height: float = ..., high_height: float = ..., step_offset: float = ...) -> None:
         ...
@@ -1687,18 +2027,95 @@ class VerticalStep:
     @step_offset.setter
     def step_offset(self, value: float) -> None: ...
 
-class WindParameters:
+class WindAwareLimits(metaclass=_pybind11_type):
+    """Ground-frame limits an aircraft at airspeed V holds in every steady wind up to W from any direction
+    (stp::deriveWindAwareLimits): turn radius (V + W)^2 / (g tan(bank)), ground climb / descent angles
+    atan(V sin(gamma_a) / (V cos(gamma_a) + W)), for the aircraft less its control reserve.
+    """
+    @property
+    def envelope(self) -> WindEnvelope:
+        """the inputs"""
+        ...
+    @property
+    def limits(self) -> DubinsAirplaneLimits:
+        """Dubins limits: turn_radius [m], max_climb_angle and max_descent_angle [rad], ground frame"""
+        ...
+    @property
+    def loiter_radius(self) -> float:
+        """[m] the safety layers' loiter radius (SurfaceParameters.loiter_radius)"""
+        ...
+    @property
+    def max_ground_speed(self) -> float:
+        """V + W [m/s]"""
+        ...
+
+class WindEnvelope(metaclass=_pybind11_type):
+    """What wind-aware limits are derived from: the aircraft (its airspeed, bank limit and air-relative
+    climb and descent angles; not its time constants), the strongest steady horizontal wind
+    max_wind_speed W [m/s] from any direction every path must be flyable in, and control_reserve r in
+    [0, 1), the share of tan(bank limit) and of the climb and sink rates left to guidance.
+    """
+    def __init__(self, *, aircraft: AircraftParameters = ..., max_wind_speed: float = ..., control_reserve: float = ...) -> None:
+        ...
+    @property
+    def aircraft(self) -> AircraftParameters:
+        ...
+    @aircraft.setter
+    def aircraft(self, value: AircraftParameters) -> None: ...
+    @property
+    def max_wind_speed(self) -> float:
+        """W [m/s], 0 <= W < V cos(steeper air-relative angle)"""
+        ...
+    @max_wind_speed.setter
+    def max_wind_speed(self, value: float) -> None: ...
+    @property
+    def control_reserve(self) -> float:
+        """r in [0, 1)"""
+        ...
+    @control_reserve.setter
+    def control_reserve(self, value: float) -> None: ...
+    def planned_aircraft(self) -> AircraftParameters:
+        """the aircraft the limits are derived for: (1 - r) of the tan(bank limit) and of the climb and
+        sink rates (sin of the angles); this one at r = 0
+        """
+        ...
+
+class WindModel(metaclass=_pybind11_type):
+    """the wind over time, deterministic for its seed: velocity() now, advance(dt) to move on"""
+    def __init__(self, parameters: WindParameters) -> None:
+        ...
+    @property
+    def parameters(self) -> WindParameters:
+        ...
+    @property
+    def time(self) -> float:
+        """[s] advanced so far"""
+        ...
+    def steady(self) -> numpy.typing.NDArray[numpy.float64]:
+        """the steady part (east, north, up) [m/s]"""
+        ...
+    def gust(self) -> numpy.typing.NDArray[numpy.float64]:
+        """the gusts now [m/s], per axis"""
+        ...
+    def velocity(self) -> numpy.typing.NDArray[numpy.float64]:
+        """the air's velocity over the ground now [m/s]: steady() + gust()"""
+        ...
+    def advance(self, dt: float) -> None:
+        """moves the wind on by dt [s] > 0"""
+        ...
+
+class WindParameters(metaclass=_pybind11_type):
     """the air's velocity over the ground [m/s], map frame, pointing where it blows TOWARDS:
     a steady horizontal wind (2 values), a steady vertical one, seeded gusts
     """
     def __init__(self) -> None:
         ...
     @property
-    def horizontal(self) -> numpy.ndarray:
+    def horizontal(self) -> numpy.typing.NDArray[numpy.float64]:
         """(east, north) [m/s]"""
         ...
     @horizontal.setter
-    def horizontal(self, value: numpy.ndarray) -> None: ...
+    def horizontal(self, value: numpy.typing.NDArray[numpy.float64]) -> None: ...
     @property
     def vertical(self) -> float:
         """[m/s], + up"""
@@ -1737,6 +2154,13 @@ def chord_waypoints(path: FlightPath, tolerance: float) -> List[PathSample]:
 
 def crs_wkt_from_definition(definition: str) -> str:
     """WKT of e.g. "EPSG:2056"
+    """
+    ...
+
+def derive_wind_aware_limits(envelope: WindEnvelope) -> WindAwareLimits:
+    """The wind-aware limits of an envelope; raises InvalidArgumentError for an invalid aircraft, a
+    negative or non-finite wind bound, a wind bound at or above the airspeed (or above V cos(gamma_a)),
+    or a control reserve outside [0, 1).
     """
     ...
 
@@ -1808,7 +2232,7 @@ def simulate_flight(path: FlightPath, goal: Loiter, aircraft: AircraftParameters
     """
     ...
 
-def steady_wind_with_gusts(steady: numpy.ndarray, gust_sigma: float, seed: int) -> WindParameters:
+def steady_wind_with_gusts(steady: numpy.typing.ArrayLike, gust_sigma: float, seed: int) -> WindParameters:
     """a steady wind (east, north) [m/s] with Dryden-like gusts of horizontal sigma [m/s] (what stp simulate flies)"""
     ...
 
@@ -1816,11 +2240,11 @@ def terrain_height(shape: Union[FlatTerrain, InclinedPlane, Cone, VValley, Verti
     """height [m] of a shape at offset (dx east, dy north) [m] from the grid centre"""
     ...
 
-def wind_blowing_towards(speed: float, heading: float) -> numpy.ndarray:
+def wind_blowing_towards(speed: float, heading: float) -> numpy.typing.NDArray[numpy.float64]:
     """(east, north) [m/s] of a wind blowing towards `heading` [rad from east, ccw]"""
     ...
 
-def wind_coming_from(speed: float, heading: float) -> numpy.ndarray:
+def wind_coming_from(speed: float, heading: float) -> numpy.typing.NDArray[numpy.float64]:
     """(east, north) [m/s] of a wind coming from `heading` [rad from east, ccw]; for a compass bearing
     use heading_from_yaw(bearing)
     """

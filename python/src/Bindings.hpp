@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "stp/Error.hpp"
@@ -29,16 +30,23 @@ void bindIo(py::module_& m);
 void bindTracking(py::module_& m);
 void bindSim(py::module_& m);
 
+/// A cell as the tuple (col, row), or None.
+inline std::optional<std::tuple<std::ptrdiff_t, std::ptrdiff_t>> colRow(
+    const std::optional<CellIndex>& cell) {
+  if (!cell) return std::nullopt;
+  return std::make_tuple(cell->col, cell->row);
+}
+
 /// A read-only numpy view (rows x cols, row-major, row 0 north) of a grid's values without a copy.
 /// `owner` is the Python object that owns the grid: the array keeps it alive.
 template <typename T>
-py::array readOnlyView(const Grid<T>& grid, py::handle owner) {
+py::array_t<T> readOnlyView(const Grid<T>& grid, py::handle owner) {
   const auto rows = static_cast<py::ssize_t>(grid.rows());
   const auto cols = static_cast<py::ssize_t>(grid.cols());
   const auto itemSize = static_cast<py::ssize_t>(sizeof(T));
   py::array_t<T> view({rows, cols}, {cols * itemSize, itemSize}, grid.data(), owner);
   view.attr("flags").attr("writeable") = false;
-  return std::move(view);
+  return view;
 }
 
 /// f(x[i], y[i]) for arrays x and y of one shape [m], as a float64 array of that shape with NaN where f

@@ -1,10 +1,12 @@
 #include <cstdint>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "Bindings.hpp"
 #include "stp/dubins/DubinsAirplane.hpp"
+#include "stp/dubins/DubinsAirplanePlan.hpp"
 #include "stp/dubins/DubinsPath.hpp"
 #include "stp/dubins/DubinsSegment.hpp"
 #include "stp/dubins/DubinsState.hpp"
@@ -18,14 +20,14 @@ namespace {
 /// A path sampled to numpy arrays (one value per sample, the same length each).
 struct SampledPath {
   py::array_t<double> s, x, y, z, heading, curvature, flightPathAngle;
-  py::object segment = py::none();
+  std::optional<py::array_t<std::int64_t>> segment;
 };
 
 SampledPath fromSamples(const std::vector<PathSample>& samples) {
   const auto n = static_cast<py::ssize_t>(samples.size());
-  SampledPath out{py::array_t<double>(n), py::array_t<double>(n), py::array_t<double>(n),
-                  py::array_t<double>(n), py::array_t<double>(n), py::array_t<double>(n),
-                  py::array_t<double>(n)};
+  SampledPath out{
+      py::array_t<double>(n), py::array_t<double>(n), py::array_t<double>(n), py::array_t<double>(n),
+      py::array_t<double>(n), py::array_t<double>(n), py::array_t<double>(n), std::nullopt};
   py::array_t<std::int64_t> segment(n);
   auto s = out.s.mutable_unchecked<1>();
   auto x = out.x.mutable_unchecked<1>();
@@ -68,7 +70,7 @@ SampledPath statesAt(const Path& path,
                             0};
   }
   SampledPath out = fromSamples(samples);
-  out.segment = py::none();
+  out.segment = std::nullopt;
   return out;
 }
 
@@ -223,6 +225,37 @@ void bindDubins(py::module_& m) {
       .def_readonly("medium_fallback", &DubinsAirplaneSolution::mediumFallback)
       .def_readonly("helix_turns", &DubinsAirplaneSolution::helixTurns);
 
+  using Piece = DubinsAirplanePlan::Piece;
+  py::class_<Piece>(
+      m, "DubinsAirplanePlanPiece",
+      "one horizontal piece of a DubinsAirplanePlan, lengths and radii in units of the turn radius R")
+      .def_property_readonly(
+          "turn", [](const Piece& p) { return static_cast<int>(p.turn); },
+          "+1 left (ccw), -1 right, 0 straight")
+      .def_readonly("helix", &Piece::helix, "whole turns that only change the altitude")
+      .def_readonly("length", &Piece::length, "horizontal length [R] >= 0")
+      .def_readonly("radius", &Piece::radius,
+                    "turn radius [R]: 1 for an arc or a straight, >= 1 for a helix");
+  py::class_<DubinsAirplanePlan>(
+      m, "DubinsAirplanePlan",
+      "The shortest path of a pair in compact form (DubinsAirplane.plan): the horizontal pieces in flight\n"
+      "order, flown at one flight-path angle, and the lengths; DubinsAirplane.path_of builds the path.")
+      .def_property_readonly(
+          "pieces",
+          [](const DubinsAirplanePlan& p) {
+            const int count = std::max(0, std::min(p.pieceCount, DubinsAirplanePlan::kMaxPieces));
+            return std::vector<Piece>(p.pieces, p.pieces + count);
+          },
+          "the pieces (at most 6)")
+      .def_readonly("horizontal_length", &DubinsAirplanePlan::horizontalLength, "sum of the pieces' [m]")
+      .def_readonly("dz", &DubinsAirplanePlan::dz, "goal minus start altitude [m]")
+      .def_readonly("length", &DubinsAirplanePlan::length, "3D length [m] of path_of's path")
+      .def_readonly("distance", &DubinsAirplanePlan::distance,
+                    "DubinsAirplane.distance of the pair [m], the same bits")
+      .def_readonly("altitude_case", &DubinsAirplanePlan::altitudeCase)
+      .def_readonly("medium_fallback", &DubinsAirplanePlan::mediumFallback)
+      .def_readonly("helix_turns", &DubinsAirplanePlan::helixTurns);
+
   py::class_<DubinsAirplane>(
       m, "DubinsAirplane",
       "Shortest Dubins airplane paths (Owen, Beard & McLain 2014) between states in the map\n"
@@ -235,6 +268,12 @@ void bindDubins(py::module_& m) {
            py::overload_cast<const DubinsState&, const DubinsState&>(&DubinsAirplane::distance, py::const_),
            py::arg("start"), py::arg("goal"), "length [m] of the shortest path")
       .def("solve", &DubinsAirplane::solve, py::arg("start"), py::arg("goal"), "the shortest path itself")
+      .def("plan", &DubinsAirplane::plan, py::arg("start"), py::arg("goal"),
+           "the compact plan behind distance() and solve() (what a caller that needs both keeps)")
+      .def("path_of", &DubinsAirplane::pathOf, py::arg("plan"), py::arg("start"), py::arg("goal"),
+           "the path of a plan this airplane made for the pair: solve(a, b) is path_of(plan(a, b), a, b)")
+      .def_property_readonly("medium_mode", &DubinsAirplane::mediumMode)
+      .def_property_readonly("word_search", &DubinsAirplane::wordSearch)
       .def("planar_distance", &DubinsAirplane::planarDistance, py::arg("start"), py::arg("goal"),
            "shortest planar Dubins length [m] between the horizontal projections");
 

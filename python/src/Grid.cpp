@@ -14,11 +14,6 @@
 namespace stp::python {
 namespace {
 
-py::object cellOrNone(const std::optional<CellIndex>& cell) {
-  if (!cell) return py::none();
-  return py::make_tuple(cell->col, cell->row);
-}
-
 // Copies a 2-D array of heights (rows x cols, row 0 north) into a float32 layer of `geometry`.
 FloatGrid layerFrom(const py::array_t<float, py::array::c_style | py::array::forcecast>& heights,
                     const GridGeometry& geometry) {
@@ -51,14 +46,14 @@ void bindGrid(py::module_& m) {
       .def_property_readonly("cols", &GridGeometry::cols)
       .def_property_readonly("rows", &GridGeometry::rows)
       .def_property_readonly(
-          "shape", [](const GridGeometry& g) { return py::make_tuple(g.rows(), g.cols()); },
+          "shape", [](const GridGeometry& g) { return std::make_tuple(g.rows(), g.cols()); },
           "(rows, cols): the shape of every layer's array")
       .def_property_readonly("crs_wkt", &GridGeometry::crsWkt)
       .def_property_readonly(
           "bounds",
           [](const GridGeometry& g) {
             const Bounds b = g.bounds();
-            return py::make_tuple(b.minX, b.minY, b.maxX, b.maxY);
+            return std::make_tuple(b.minX, b.minY, b.maxX, b.maxY);
           },
           "outer edges (min_x, min_y, max_x, max_y) [m]")
       .def_property_readonly("centre_x", &GridGeometry::centreX, "[m]")
@@ -66,11 +61,11 @@ void bindGrid(py::module_& m) {
       .def(
           "cell_centre",
           [](const GridGeometry& g, std::ptrdiff_t col, std::ptrdiff_t row) {
-            return py::make_tuple(g.cellCentreX(col), g.cellCentreY(row));
+            return std::make_tuple(g.cellCentreX(col), g.cellCentreY(row));
           },
           py::arg("col"), py::arg("row"), "(x, y) [m] of the centre of cell (col, row), on the grid or not")
       .def(
-          "cell_at", [](const GridGeometry& g, double x, double y) { return cellOrNone(g.cellAt(x, y)); },
+          "cell_at", [](const GridGeometry& g, double x, double y) { return colRow(g.cellAt(x, y)); },
           py::arg("x"), py::arg("y"), "(col, row) of the cell containing (x, y) [m], or None off the grid")
       .def(
           "contains", [](const GridGeometry& g, double x, double y) { return g.contains(x, y); },

@@ -78,7 +78,7 @@ void bindIo(py::module_& m) {
           [](LockedTransform& t, double x, double y, double z) {
             const std::lock_guard<std::mutex> hold(t.lock);
             const GeodeticPoint p = t.transform.toWgs84(x, y, z);
-            return py::make_tuple(p.longitude, p.latitude, p.height);
+            return std::make_tuple(p.longitude, p.latitude, p.height);
           },
           py::arg("x"), py::arg("y"), py::arg("z"), "(longitude [deg], latitude [deg], height [m])")
       .def_property_readonly("target", [](LockedTransform& t) { return t.transform.target(); })
@@ -152,7 +152,12 @@ void bindIo(py::module_& m) {
       .def_readwrite("goal", &PlannedPathRecord::goal)
       .def_readwrite("limits", &PlannedPathRecord::limits)
       .def_readwrite("band", &PlannedPathRecord::band, "the SurfaceParameters the path was planned in")
-      .def_readwrite("dem", &PlannedPathRecord::dem);
+      .def_readwrite("dem", &PlannedPathRecord::dem)
+      .def_readwrite("tracking_margin", &PlannedPathRecord::trackingMargin,
+                     "M [m] >= 0 the path was planned with; band is the unshrunk band")
+      .def_readwrite("wind_envelope", &PlannedPathRecord::windEnvelope,
+                     "the WindEnvelope the limits were derived from, or None (of the aircraft, the time\n"
+                     "constants are not recorded)");
   m.def("path_json", &pathJson, py::arg("record"),
         "the record as path.json text (doubles read back exactly)");
   m.def("parse_path_json", &parsePathJson, py::arg("text"), py::arg("source") = std::string("path.json"),

@@ -10,9 +10,11 @@ PYBIND11_MODULE(_core, m) {
   stp::python::bindGrid(m);
   stp::python::bindSurfaces(m);
   stp::python::bindDubins(m);
-  stp::python::bindPlanner(m);
-  stp::python::bindIo(m);
+  // Tracking and Sim before Planner and Io: their options hold the simulator's types (WindEnvelope),
+  // and a signature names a type correctly only once it is bound.
   stp::python::bindTracking(m);
   stp::python::bindSim(m);
+  stp::python::bindPlanner(m);
+  stp::python::bindIo(m);
   m.attr("__version__") = STP_VERSION_STRING;
 }

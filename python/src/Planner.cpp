@@ -14,6 +14,7 @@
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/LoiterPlacement.hpp"
 #include "stp/safety/PathAudit.hpp"
+#include "stp/sim/WindAwareLimits.hpp"
 
 namespace stp::python {
 namespace {
@@ -104,7 +105,8 @@ void bindPlanner(py::module_& m) {
   const PlannerOptions options;
   py::class_<PlannerOptions>(m, "PlannerOptions", "tuning of the sampling-based planner (lengths in m)")
       .def(py::init([](const std::string& planner, std::uint64_t seed, double goalBias, double range,
-                       std::size_t circleStates, MediumAltitudeMode mediumAltitude) {
+                       std::size_t circleStates, MediumAltitudeMode mediumAltitude, double trackingMargin,
+                       const std::optional<WindEnvelope>& windEnvelope) {
              PlannerOptions o;
              o.planner = plannerNamed(planner);
              o.seed = seed;
@@ -112,12 +114,16 @@ void bindPlanner(py::module_& m) {
              o.range = range;
              o.circleStates = circleStates;
              o.mediumAltitude = mediumAltitude;
+             o.trackingMargin = trackingMargin;
+             o.windEnvelope = windEnvelope;
              return o;
            }),
            py::kw_only(), py::arg("planner") = std::string(toString(options.planner)),
            py::arg("seed") = options.seed, py::arg("goal_bias") = options.goalBias,
            py::arg("range") = options.range, py::arg("circle_states") = options.circleStates,
-           py::arg("medium_altitude") = options.mediumAltitude)
+           py::arg("medium_altitude") = options.mediumAltitude,
+           py::arg("tracking_margin") = options.trackingMargin,
+           py::arg("wind_envelope") = options.windEnvelope)
       .def_property(
           "planner", [](const PlannerOptions& o) { return std::string(toString(o.planner)); },
           [](PlannerOptions& o, const std::string& name) { o.planner = plannerNamed(name); },
@@ -126,7 +132,16 @@ void bindPlanner(py::module_& m) {
       .def_readwrite("goal_bias", &PlannerOptions::goalBias, "in [0, 1]")
       .def_readwrite("range", &PlannerOptions::range, "longest tree edge [m]")
       .def_readwrite("circle_states", &PlannerOptions::circleStates, "states per loiter circle, >= 1")
-      .def_readwrite("medium_altitude", &PlannerOptions::mediumAltitude);
+      .def_readwrite("medium_altitude", &PlannerOptions::mediumAltitude,
+                     "the Dubins construction for medium altitude changes that RRT* measures edges with")
+      .def_readwrite(
+          "tracking_margin", &PlannerOptions::trackingMargin,
+          "M [m] >= 0: paths are planned and certified in the band shrunk by M (D- + M < z < D+ - M)\n"
+          "and the loiters must be valid in it; the audit still measures the unshrunk band")
+      .def_readwrite(
+          "wind_envelope", &PlannerOptions::windEnvelope,
+          "a WindEnvelope, or None: with one, SafePlanner refuses Dubins limits or a map loiter radius\n"
+          "less conservative than derive_wind_aware_limits(wind_envelope) (take both from it)");
 
   const PlanBudget budget;
   py::class_<PlanBudget>(m, "PlanBudget", "what a query may spend")
@@ -184,9 +199,20 @@ void bindPlanner(py::module_& m) {
                        const PlannerOptions& plannerOptions) {
              return std::make_shared<SafePlanner>(std::move(map), limits, plannerOptions);
            }),
-           py::arg("map"), py::arg("limits") = DubinsAirplaneLimits{}, py::arg("options") = PlannerOptions{})
+           py::arg("map"), py::arg("limits") = DubinsAirplaneLimits{}, py::arg("options") = PlannerOptions{},
+           "Raises InvalidArgumentError for bad limits or options (a negative tracking margin, a wind "
+           "envelope\n"
+           "derive_wind_aware_limits refuses), a turn radius above the map's loiter radius, or, with a wind\n"
+           "envelope, limits or a loiter radius less conservative than the derived ones.")
       .def_property_readonly("limits", &SafePlanner::limits)
       .def_property_readonly("options", &SafePlanner::options)
+      .def_property_readonly("map", &SafePlanner::map, py::return_value_policy::reference_internal,
+                             "the map as given: the band the audit measures against")
+      .def_property_readonly(
+          "planning_map", &SafePlanner::planningMap, py::return_value_policy::reference_internal,
+          "the band paths are planned in: map shrunk by the tracking margin (map itself at 0)")
+      .def_property_readonly("wind_aware_limits", &SafePlanner::windAwareLimits,
+                             "the WindAwareLimits derived from options.wind_envelope, or None without one")
       .def("make_loiter", &SafePlanner::makeLoiter, py::arg("x"), py::arg("y"),
            py::arg("direction") = LoiterDirection::kCounterClockwise,
            "the safe loiter about the cell centre containing (x, y) [m] at the loiter altitude;\n"

@@ -6,15 +6,6 @@
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp::python {
-namespace {
-
-py::object cellOrNone(const std::optional<CellIndex>& cell) {
-  if (!cell) return py::none();
-  return py::make_tuple(cell->col, cell->row);
-}
-
-}  // namespace
-
 void bindSurfaces(py::module_& m) {
   py::enum_<MapEdge>(m, "MapEdge", "what off-map and nodata ground means for the layers")
       .value("FORBID", MapEdge::kForbid, "unknown is unsafe (default)")
@@ -103,16 +94,14 @@ void bindSurfaces(py::module_& m) {
            "whether a loiter circle about the centre of the cell containing (x, y) [m] is safe")
       .def(
           "valid_loiter_cell_at",
-          [](const SafetyMap& map, double x, double y) { return cellOrNone(map.validLoiterCellAt(x, y)); },
+          [](const SafetyMap& map, double x, double y) { return colRow(map.validLoiterCellAt(x, y)); },
           py::arg("x"), py::arg("y"),
           "(col, row) of the cell containing (x, y) if it is a valid centre, else None")
       .def("loiter_altitude", &SafetyMap::loiterAltitude, py::arg("x"), py::arg("y"),
            "loiter altitude [m] about the cell containing (x, y); raises OffMapError or InvalidArgumentError")
       .def(
           "nearest_valid_loiter_cell",
-          [](const SafetyMap& map, double x, double y) {
-            return cellOrNone(map.nearestValidLoiterCell(x, y));
-          },
+          [](const SafetyMap& map, double x, double y) { return colRow(map.nearestValidLoiterCell(x, y)); },
           py::arg("x"), py::arg("y"), "(col, row) of the valid centre nearest to (x, y) [m], None if none")
       .def("min_surface", &SafetyMap::minSurface, py::arg("x"), py::arg("y"),
            "bilinear D- at (x, y) [m]; raises OffMapError or NodataError")
@@ -134,6 +123,16 @@ void bindSurfaces(py::module_& m) {
           },
           py::arg("x"), py::arg("y"),
           "D+ [m] at every (x[i], y[i]) [m] of two arrays, NaN where unknown or off the map")
+      .def(
+          "shrunk_by",
+          [](const SafetyMap& map, double margin) {
+            py::gil_scoped_release release;
+            return std::make_shared<SafetyMap>(map.shrunkBy(margin));
+          },
+          py::arg("margin"),
+          "the map with its band shrunk by margin [m] >= 0 (D- + M, D+ - M, H- + M, H+ - M, rounded towards\n"
+          "the inside), the mask and loiter altitudes following; raises InvalidArgumentError for a bad "
+          "margin")
       .def("try_min_surface", &SafetyMap::tryMinSurface, py::arg("x"), py::arg("y"), "D- [m] or None")
       .def("try_max_surface", &SafetyMap::tryMaxSurface, py::arg("x"), py::arg("y"), "D+ [m] or None");
 }

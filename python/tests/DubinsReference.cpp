@@ -2,7 +2,9 @@
 // limits "R climb descent" and then one pair of states "x y z heading x y z heading" per line from
 // standard input, and writes for each pair the distance, the solved path's length, altitude case,
 // helix turns and segment count, and its exact state, curvature and flight-path angle at 11 evenly
-// spaced arc lengths, every number with the 17 digits that read back as the same double.
+// spaced arc lengths, then its compact plan (DubinsAirplane::plan) on one line: piece count, horizontal
+// length, dz, length, distance, altitude case, medium fallback, helix turns and per piece turn, helix,
+// length, radius; every number with the 17 digits that read back as the same double.
 #include <cstdio>
 #include <iostream>
 
@@ -25,6 +27,16 @@ int main() {
       std::printf("%.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", s, p.x, p.y, p.z, p.heading,
                   path.curvatureAt(s), path.flightPathAngleAt(s));
     }
+    const stp::DubinsAirplanePlan plan = airplane.plan(a, b);
+    std::printf("%d %.17g %.17g %.17g %.17g %d %d %d", plan.pieceCount, plan.horizontalLength, plan.dz,
+                plan.length, plan.distance, static_cast<int>(plan.altitudeCase), plan.mediumFallback ? 1 : 0,
+                plan.helixTurns);
+    for (int i = 0; i < plan.pieceCount; ++i) {
+      const stp::DubinsAirplanePlan::Piece& piece = plan.pieces[i];
+      std::printf(" %d %d %.17g %.17g", static_cast<int>(piece.turn), piece.helix ? 1 : 0, piece.length,
+                  piece.radius);
+    }
+    std::printf("\n");
   }
   return 0;
 }

@@ -32,21 +32,27 @@ def out_dir(tmp_path_factory):
 @pytest.fixture(scope="session")
 def stp_cli():
     """Runs the stp tool (the C++ reference); the ctest sets STP_CLI."""
-    cli = os.environ.get("STP_CLI")
+    cli = os.environ.get("STP_CLI", "")
     if not cli:
         pytest.skip("STP_CLI is not set (the ctest sets it to the stp tool of the same build)")
 
-    def run(*args, exit_codes=(0,)):
-        done = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
-        assert done.returncode in exit_codes, done.stdout + done.stderr
-        return done.returncode, done.stdout
+    class Cli:
+        """cli(*args) runs it and returns its output; cli.with_status(*args) returns (status, output);
+        cli.completed(*args) the subprocess.CompletedProcess (stderr too)."""
 
-    def run_ok(*args, exit_codes=(0,)):
-        return run(*args, exit_codes=exit_codes)[1]
+        def completed(self, *args, exit_codes=(0,)):
+            done = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
+            assert done.returncode in exit_codes, done.stdout + done.stderr
+            return done
 
-    run_ok.with_status = run
+        def with_status(self, *args, exit_codes=(0,)):
+            done = self.completed(*args, exit_codes=exit_codes)
+            return done.returncode, done.stdout
 
-    return run_ok
+        def __call__(self, *args, exit_codes=(0,)):
+            return self.with_status(*args, exit_codes=exit_codes)[1]
+
+    return Cli()
 
 
 PLAN_SEED = 3

@@ -19,7 +19,8 @@ def random_pairs(count, seed):
     rng = np.random.default_rng(seed)
     pairs = []
     for i in range(count):
-        a = stp.DubinsState(*rng.uniform(-500, 500, 2), rng.uniform(900, 1100), rng.uniform(-math.pi, math.pi))
+        x, y = rng.uniform(-500, 500, 2)
+        a = stp.DubinsState(x, y, rng.uniform(900, 1100), rng.uniform(-math.pi, math.pi))
         # Low, medium and high altitude changes: up to many turns of climb.
         reach = [50.0, 300.0, 2000.0][i % 3]
         b = stp.DubinsState(a.x + rng.uniform(-reach, reach), a.y + rng.uniform(-reach, reach),
@@ -39,10 +40,10 @@ def test_distance_solve_and_states_equal_the_cpp_library():
     text += "".join("%r %r %r %r %r %r %r %r\n" % (*a, *b) for a, b in pairs)
     done = subprocess.run([reference], input=text, capture_output=True, text=True, check=True)
     lines = done.stdout.splitlines()
-    assert len(lines) == 12 * len(pairs)
+    assert len(lines) == 13 * len(pairs)
     cases = set()
     for i, (a, b) in enumerate(pairs):
-        head = lines[12 * i].split()
+        head = lines[13 * i].split()
         solution = airplane.solve(a, b)
         path = solution.path
         assert close(airplane.distance(a, b), float(head[0]))
@@ -50,13 +51,36 @@ def test_distance_solve_and_states_equal_the_cpp_library():
         assert int(solution.altitude_case) == int(head[2]) and solution.helix_turns == int(head[3])
         assert len(path.segments) == int(head[4])
         cases.add(solution.altitude_case)
-        rows = np.array([[float(v) for v in line.split()] for line in lines[12 * i + 1:12 * i + 12]])
+        rows = np.array([[float(v) for v in line.split()] for line in lines[13 * i + 1:13 * i + 12]])
         states = path.states_at(rows[:, 0])
         for column, values in enumerate([states.x, states.y, states.z, states.heading, states.curvature,
                                          states.flight_path_angle], start=1):
             assert np.allclose(values, rows[:, column], rtol=1e-12, atol=1e-12), (i, column)
         assert states.segment is None
+        # The compact plan: the C++ library's, field for field and bit for bit.
+        plan = airplane.plan(a, b)
+        assert isinstance(plan, stp.DubinsAirplanePlan)
+        assert all(isinstance(piece, stp.DubinsAirplanePlanPiece) for piece in plan.pieces)
+        fields = lines[13 * i + 12].split()
+        count = int(fields[0])
+        assert len(plan.pieces) == count and len(fields) == 8 + 4 * count
+        assert (plan.horizontal_length, plan.dz, plan.length, plan.distance) == tuple(map(float, fields[1:5]))
+        assert int(plan.altitude_case) == int(fields[5]) and plan.altitude_case == solution.altitude_case
+        assert plan.medium_fallback == (fields[6] == "1") and plan.helix_turns == int(fields[7])
+        for k, piece in enumerate(plan.pieces):
+            turn, helix, length, radius = fields[8 + 4 * k:12 + 4 * k]
+            assert (piece.turn, piece.helix, piece.length, piece.radius) == (
+                int(turn), helix == "1", float(length), float(radius))
+        # solve() is path_of(plan()): the same segments exactly.
+        rebuilt = airplane.path_of(plan, a, b)
+        assert rebuilt.path.length == path.length and rebuilt.altitude_case == solution.altitude_case
+        assert [(s.kind, s.length, s.curvature, tuple(s.start)) for s in rebuilt.path.segments] == [
+            (s.kind, s.length, s.curvature, tuple(s.start)) for s in path.segments]
     assert cases == {stp.AltitudeCase.LOW, stp.AltitudeCase.MEDIUM, stp.AltitudeCase.HIGH}
+    assert airplane.medium_mode == stp.MediumAltitudeMode.OPTIMAL
+    assert airplane.word_search == stp.PlanarWordSearch.CLASSIFIED
+    with pytest.raises(stp.InvalidArgumentError):
+        airplane.path_of(airplane.plan(*pairs[0]), *pairs[1])  # a plan for another pair
 
 
 def test_closed_forms():
@@ -98,11 +122,13 @@ def test_a_dubins_path_as_a_flight_path_and_its_samples():
     assert samples.s[-1] == flight.length
     boundaries = [flight.segment_start(i) for i in range(flight.segment_count)]
     assert set(boundaries) <= set(samples.s.tolist())
+    segment = samples.segment
+    assert segment is not None
     for i in range(0, len(samples), 9):
         state = flight.state_at(samples.s[i])
         assert (samples.x[i], samples.y[i], samples.z[i], samples.heading[i]) == tuple(state)
         assert samples.curvature[i] == flight.curvature_at(samples.s[i])
-        assert samples.segment[i] == flight.segment_index_at(samples.s[i])
+        assert segment[i] == flight.segment_index_at(samples.s[i])
     # Joining a second leg that starts where the first ends.
     second = airplane.solve(leg.end_state, stp.DubinsState(800, 0, 160, 0.0)).path
     flight.append(second)

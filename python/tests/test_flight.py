@@ -1,6 +1,7 @@
 """PathTracker, and simulate_flight against `stp simulate` (flight.csv byte for byte)."""
 
 import math
+from typing import Any, Dict
 
 import numpy as np
 import pytest
@@ -127,11 +128,12 @@ def test_the_log_columns_and_the_summary_agree(record, cli_plan_dir):
 
 def test_the_simulation_options_take_effect(record):
     wind = stp.steady_wind_with_gusts((2.0, 1.0), 1.0, 3)
-    short = dict(goal_loiter_turns=0.0, max_duration=150.0)  # past the slope change at 1.5 km
+    short: Dict[str, Any] = dict(goal_loiter_turns=0.0, max_duration=150.0)  # past the slope change at 1.5 km
     log = stp.simulate_flight(record.path, record.goal, wind=wind, options=stp.FlightSimulationOptions(**short))
     for field, value in [("steps_per_guidance_update", 5), ("curvature_preview", 0.0), ("slope_preview", 0.0),
                          ("measured_ground_velocity", False)]:
-        options = stp.FlightSimulationOptions(**short, **{field: value})
+        changed: Dict[str, Any] = {field: value}
+        options = stp.FlightSimulationOptions(**short, **changed)
         assert getattr(options, field) == value
         other = stp.simulate_flight(record.path, record.goal, wind=wind, options=options)
         assert len(other) == len(log), field
@@ -159,3 +161,96 @@ def test_tracker_queries(record):
         assert tracker.blended_curvature_at(s) == tracker.reference_at(s).curvature
         assert u.reference.segment_curvature in (0.0, pytest.approx(1.0 / r), pytest.approx(-1.0 / r))
         assert abs(u.along_track_error) < 1e-6
+
+
+def test_the_simulator_pieces_fly_simulate_flights_flight_bit_for_bit(record):
+    """PathTracker, PathGuidance, FixedWingModel and WindModel stepped from Python, as simulate_flight
+    steps them (previews off, an explicit initial state), give its log exactly."""
+    aircraft = stp.AircraftParameters()
+    wind = stp.steady_wind_with_gusts(stp.wind_coming_from(4.0, 1.0), 0.8, 7)
+    guidance_options = stp.PathGuidanceOptions(period=6.0, damping=0.9, altitude_gain=0.4)
+    p = record.path.start_state
+    initial = stp.AircraftState(position=[p.x + 3.0, p.y - 2.0, p.z + 1.5], heading=p.heading + 0.05,
+                                airspeed=15.5, bank=0.02, climb_rate=0.1)
+    dt = 0.02
+    options = stp.FlightSimulationOptions(step=dt, max_duration=6.0, curvature_preview=0.0, slope_preview=0.0,
+                                          guidance=guidance_options, initial_state=initial)
+    assert options.initial_state is not None and options.guidance.period == 6.0
+    log = stp.simulate_flight(record.path, record.goal, aircraft, wind, options)
+    assert not log.summary.completed and len(log) == 301
+
+    tracker = stp.PathTracker(record.path, record.goal, stp.PathTrackerOptions(airspeed=aircraft.airspeed))
+    guidance = stp.PathGuidance(aircraft, guidance_options)
+    assert guidance.options.damping == 0.9 and guidance.aircraft.airspeed == aircraft.airspeed
+    model = stp.FixedWingModel(aircraft)
+    air = stp.WindModel(wind)
+    assert air.parameters.seed == 7 and model.parameters.max_bank == aircraft.max_bank
+    steady = air.steady()
+    assert np.array_equal(steady, [*wind.horizontal, 0.0])
+    state = initial
+    for k in range(len(log)):
+        update = tracker.update(*state.position)
+        here = air.velocity()
+        assert np.array_equal(here, steady + air.gust()) and air.time == pytest.approx(k * dt, abs=1e-9)
+        out = guidance.compute(state, update, steady, stp.FixedWingModel.ground_velocity(state, here))
+        assert isinstance(out, stp.GuidanceOutput)
+        row = (log.x[k], log.y[k], log.z[k], log.heading[k], log.airspeed[k], log.bank[k], log.climb_rate[k],
+               log.bank_command[k], log.climb_rate_command[k], log.bank_saturated[k], log.climb_saturated[k],
+               log.cross_track_error[k], log.wind_x[k], log.wind_z[k])
+        mine = (*state.position, state.heading, state.airspeed, state.bank, state.climb_rate, out.command.bank,
+                out.command.climb_rate, out.bank_saturated, out.climb_saturated, update.cross_track_error,
+                here[0], here[2])
+        assert row == mine, k
+        assert out.bank_saturated == (abs(out.unsaturated_bank) > aircraft.max_bank)
+        assert out.track_error_bound == pytest.approx(0.9 * 6.0 * out.ground_speed, rel=1e-12)
+        assert math.isfinite(out.bearing) and math.isfinite(out.course) and math.isfinite(out.unsaturated_climb)
+        state = model.step(state, out.command, here, dt)
+        air.advance(dt)
+
+
+def test_aircraft_state_model_and_guidance_defaults():
+    state = stp.AircraftState(airspeed=15.0, climb_rate=1.5, heading=0.5)
+    assert state.flight_path_angle() == math.asin(0.1)
+    assert np.allclose(state.air_velocity(), [15.0 * math.cos(math.asin(0.1)) * math.cos(0.5),
+                                              15.0 * math.cos(math.asin(0.1)) * math.sin(0.5), 1.5], atol=1e-12)
+    assert np.array_equal(stp.AircraftState().position, [0.0, 0.0, 0.0])
+    aircraft = stp.AircraftParameters()
+    model = stp.FixedWingModel(aircraft)
+    assert (model.min_airspeed, model.max_airspeed) == pytest.approx((12.0, 19.5), abs=1e-12)
+    clamped = model.saturated(stp.AircraftCommand(bank=1.2, airspeed=30.0, climb_rate=9.0), 15.0)
+    assert clamped.bank == aircraft.max_bank and clamped.airspeed == model.max_airspeed
+    assert clamped.climb_rate == aircraft.max_climb_rate(15.0) == 15.0 * math.sin(aircraft.max_climb_angle)
+    sinking = model.saturated(stp.AircraftCommand(climb_rate=-9.0), 13.0)
+    assert sinking.climb_rate == -aircraft.max_sink_rate(13.0) == -13.0 * math.sin(aircraft.max_descent_angle)
+    banded = stp.FixedWingModel(aircraft, 10.0, 25.0)
+    assert (banded.min_airspeed, banded.max_airspeed) == (10.0, 25.0)
+    with pytest.raises(stp.InvalidArgumentError):
+        model.validate_state(stp.AircraftState(bank=1.0))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.FixedWingModel(aircraft, 16.0, 25.0)  # above the cruise airspeed
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.PathGuidance(aircraft, stp.PathGuidanceOptions(period=0.0))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.WindModel(stp.WindParameters()).advance(0.0)
+    command = stp.AircraftCommand()
+    assert (command.bank, command.airspeed, command.climb_rate) == (0.0, 15.0, 0.0)
+    defaults = stp.PathGuidanceOptions()
+    assert (defaults.period, defaults.damping, defaults.altitude_gain) == (7.0, 0.8, 0.5)
+
+
+def test_guidance_and_initial_state_options_take_effect(record):
+    short = stp.FlightSimulationOptions(max_duration=20.0)
+    log = stp.simulate_flight(record.path, record.goal, options=short)
+    p = record.path.start_state
+    assert (log.x[0], log.y[0], log.z[0]) == (p.x, p.y, p.z)  # the default start: on the path, in trim
+    slow = stp.simulate_flight(record.path, record.goal, options=stp.FlightSimulationOptions(
+        max_duration=20.0, guidance=stp.PathGuidanceOptions(period=12.0)))
+    assert not np.array_equal(slow.y, log.y)
+    offset = stp.AircraftState(position=[p.x, p.y, p.z + 10.0], heading=p.heading, airspeed=15.0)
+    above = stp.simulate_flight(record.path, record.goal, options=stp.FlightSimulationOptions(
+        max_duration=20.0, initial_state=offset))
+    assert above.z[0] == p.z + 10.0 and above.vertical_error[0] == pytest.approx(10.0, abs=1e-9)
+    assert abs(above.vertical_error[-1]) < 2.0  # the altitude loop brought it back
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.simulate_flight(record.path, record.goal, options=stp.FlightSimulationOptions(
+            initial_state=stp.AircraftState(position=[p.x, p.y, p.z], bank=1.5)))

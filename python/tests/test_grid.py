@@ -2,6 +2,7 @@
 
 import gc
 import math
+from typing import List, Union
 
 import numpy as np
 import pytest
@@ -76,8 +77,8 @@ def test_bilinear_height_and_cell_queries():
     assert dem.try_height(-1.0, 1.0) is None
     with pytest.raises(stp.NodataError):
         dem.height(29.0, 1.0)
-    heights = dem.height_at_points([5.0, 10.0, 29.0, -1.0], [25.0, 20.0, 1.0, 1.0])
-    assert np.array_equal(heights, [1.0, dem.height(10.0, 20.0), np.nan, np.nan], equal_nan=True)
+    at_points = dem.height_at_points([5.0, 10.0, 29.0, -1.0], [25.0, 20.0, 1.0, 1.0])
+    assert np.array_equal(at_points, [1.0, dem.height(10.0, 20.0), np.nan, np.nan], equal_nan=True)
     with pytest.raises(stp.NodataError):
         dem.height_at(2, 2)
     with pytest.raises(stp.OffMapError):
@@ -98,7 +99,8 @@ def test_grid_from_an_array_checks_its_shape_and_values():
 
 def test_synthetic_terrains_are_their_height_functions():
     g = stp.GridGeometry(0.0, 400.0, 10.0, 40, 40)
-    shapes = [
+    shapes: List[Union[stp.FlatTerrain, stp.InclinedPlane, stp.Cone, stp.VValley, stp.VerticalStep,
+                       stp.AlpineTerrain]] = [
         stp.FlatTerrain(height=750.0),
         stp.InclinedPlane(height_at_centre=900.0, slope=math.radians(25.0), uphill_heading=0.3),
         stp.Cone(base_height=1000.0, peak_height=1300.0, slope=math.radians(35.0)),

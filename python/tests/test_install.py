@@ -48,6 +48,6 @@ def test_pip_install_into_a_fresh_venv_offline(tmp_path):
     done = subprocess.run([python, "-c", CHECK], env=env, capture_output=True, text=True, cwd=tmp_path)
     assert done.returncode == 0, done.stdout + done.stderr
     version = re.search(r"project\(safe_terrain_planner VERSION ([0-9.]+)", (SOURCE.parent / "CMakeLists.txt").read_text())
-    assert done.stdout.strip() == version.group(1)
+    assert version is not None and done.stdout.strip() == version.group(1)
     # Built from the build folder, pip leaves nothing behind in the checkout.
     assert sorted(p.name for p in SOURCE.iterdir()) == checkout_before

@@ -257,7 +257,7 @@ def test_outcomes_and_diagnostics(demo_band):
     assert result.status == stp.PlanStatus.NO_SOLUTION_WITHIN_BUDGET and not result.solved
     d = result.diagnostics
     assert isinstance(d, stp.PlanDiagnostics)
-    assert d.tree_states >= 1 and d.closest_approach > 0.0 and result.path.empty
+    assert d.tree_states >= 1 and d.closest_approach is not None and d.closest_approach > 0.0 and result.path.empty
     assert d.altitude_change == pytest.approx(goal.altitude - start.altitude, abs=1e-9)
     assert isinstance(d.direct_climb_within_limit, bool)
     low = stp.Loiter(start.centre_x, start.centre_y, start.altitude - 300.0, start.radius)
@@ -280,3 +280,109 @@ def test_first_solution_and_the_tuning_options():
     assert result.solved
     with pytest.raises(stp.InvalidArgumentError):
         stp.SafePlanner(planner_map(planner), options=stp.PlannerOptions(circle_states=0))
+
+
+# A wind-aware query on the demo DEM: 15 m/s, wind up to 6 m/s, 20 % control reserve, a 5 m tracking
+# margin (centres valid in the shrunk band with the derived 80.3 m loiter radius).
+WIND_START = (2600855.0, 1198285.0)
+WIND_GOAL = (2603315.0, 1195165.0)
+WIND_ARGS = ["--airspeed", 15, "--wind-max", 6, "--control-reserve", 0.2, "--tracking-margin", 5]
+
+
+@pytest.fixture(scope="module")
+def cli_wind_plan_dir(demo_dem_path, stp_cli, out_dir):
+    folder = out_dir / "plan_wind"
+    stp_cli("plan", demo_dem_path, "--start", "%r,%r,ccw" % WIND_START, "--goal", "%r,%r" % WIND_GOAL,
+            "--seed", 3, "--iterations", 300, "--budget", 60, *WIND_ARGS, "--out", folder)
+    return folder
+
+
+def test_a_wind_aware_plan_is_the_one_stp_plan_writes(demo_dem_path, cli_wind_plan_dir):
+    envelope = stp.WindEnvelope(aircraft=stp.AircraftParameters(airspeed=15.0), max_wind_speed=6.0,
+                                control_reserve=0.2)
+    derived = stp.derive_wind_aware_limits(envelope)
+    assert isinstance(derived, stp.WindAwareLimits)
+    dem = stp.read_elevation_grid(demo_dem_path)
+    # As stp plan does: the derived turn radius and angles, the loiter radius at least the turn radius.
+    band = stp.SafetyMap(dem, stp.SurfaceParameters(loiter_radius=max(derived.loiter_radius,
+                                                                       derived.limits.turn_radius)))
+    options = stp.PlannerOptions(seed=3, tracking_margin=5.0, wind_envelope=envelope)
+    planner = stp.SafePlanner(band, derived.limits, options)
+    start = planner.make_loiter(*WIND_START, stp.LoiterDirection.CCW)
+    goal = planner.make_loiter(*WIND_GOAL)
+    result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=300))
+    assert result.solved
+
+    # path.json byte for byte: every double of every segment, the loiters, the band, the margin and
+    # the envelope as the C++ tool wrote them.
+    record = stp.PlannedPathRecord()
+    record.path, record.start, record.goal = result.path, start, result.goal
+    record.limits, record.band = derived.limits, band.parameters
+    record.dem = stp.PlannedDem.of(demo_dem_path, dem.geometry, stp.GeodeticTransform(dem.geometry).dem_crs_name)
+    record.tracking_margin, record.wind_envelope = 5.0, envelope
+    written = (cli_wind_plan_dir / "path.json").read_text()
+    assert stp.path_json(record) == written
+    back = stp.read_path_file(str(cli_wind_plan_dir / "path.json"))
+    assert back.tracking_margin == 5.0 and back.wind_envelope is not None
+    assert (back.wind_envelope.max_wind_speed, back.wind_envelope.control_reserve) == (6.0, 0.2)
+    s = np.linspace(0.0, result.path.length, 401)
+    mine, theirs = result.path.states_at(s), back.path.states_at(s)
+    for field in ("x", "y", "z", "heading", "curvature", "flight_path_angle"):
+        assert np.allclose(getattr(mine, field), getattr(theirs, field), rtol=1e-12, atol=1e-12), field
+
+    # The derived limits are the ones the tool reports.
+    summary = json.loads((cli_wind_plan_dir / "summary.json").read_text())["wind_aware_limits"]
+    assert derived.limits.turn_radius == summary["turn_radius_m"] == result.goal.radius
+    assert derived.loiter_radius == summary["loiter_radius_m"]
+    assert math.degrees(derived.limits.max_climb_angle) == pytest.approx(summary["max_climb_deg"], rel=1e-12)
+    assert math.degrees(derived.limits.max_descent_angle) == pytest.approx(summary["max_descent_deg"], rel=1e-12)
+    assert derived.max_ground_speed == summary["max_ground_speed_mps"] == 21.0
+    # (V + W)^2 / (g tan(bank)) for the aircraft less its reserve: tan(bank) times 0.8.
+    planned = envelope.planned_aircraft()
+    assert math.tan(planned.max_bank) == pytest.approx(0.8 * math.tan(envelope.aircraft.max_bank), rel=1e-12)
+    assert derived.limits.turn_radius == pytest.approx(21.0 ** 2 / (9.80665 * math.tan(planned.max_bank)), rel=1e-12)
+    assert derived.envelope.max_wind_speed == 6.0
+    reported = planner.wind_aware_limits
+    assert reported is not None and reported.limits.turn_radius == derived.limits.turn_radius
+    assert planner.options.tracking_margin == 5.0 and planner.options.wind_envelope is not None
+
+    # The band planned in is the map shrunk by the margin; the audit measures the whole band.
+    assert result.audit.min_lower_margin >= 5.0 and result.audit.min_upper_margin >= 5.0
+    shrunk = band.shrunk_by(5.0)
+    inner = planner.planning_map
+    assert planner.map.valid_loiter_count == band.valid_loiter_count > inner.valid_loiter_count
+    for layer in ("min_surface_layer", "max_surface_layer", "loiter_floor_layer", "loiter_ceiling_layer",
+                  "loiter_altitude_layer", "valid_loiter_mask"):
+        assert np.array_equal(getattr(inner, layer), getattr(shrunk, layer), equal_nan=layer != "valid_loiter_mask")
+    known = ~np.isnan(band.min_surface_layer)
+    assert np.all(inner.min_surface_layer[known].astype(np.float64) >= band.min_surface_layer[known] + 5.0)
+    assert np.all(inner.max_surface_layer[known].astype(np.float64) <= band.max_surface_layer[known] - 5.0)
+    with pytest.raises(stp.InvalidArgumentError):
+        band.shrunk_by(-1.0)
+
+
+def test_wind_aware_refusals_raise_invalid_argument(demo_dem_path, stp_cli):
+    at_airspeed = stp.WindEnvelope(aircraft=stp.AircraftParameters(airspeed=12.0), max_wind_speed=12.0)
+    with pytest.raises(stp.InvalidArgumentError) as info:
+        stp.derive_wind_aware_limits(at_airspeed)
+    assert isinstance(info.value, ValueError) and info.value.code == "invalid-argument"
+    assert "wind bound 12.00 m/s must be below the airspeed 12.00 m/s" in str(info.value)
+    # The tool refuses the same envelope with the same message (exit status 3: bad input).
+    refused = stp_cli.completed("plan", demo_dem_path, "--start", "%r,%r" % DEMO_START, "--goal", "%r,%r" % DEMO_GOAL,
+                                "--airspeed", 12, "--wind-max", 12, exit_codes=(3,))
+    assert str(info.value) in refused.stderr, refused.stderr
+    band = stp.SafetyMap(stp.make_terrain(stp.GridGeometry(0.0, 2000.0, 10.0, 60, 200),
+                                          stp.VValley(side_slope=math.radians(10))))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.SafePlanner(band, stp.DubinsAirplaneLimits(), stp.PlannerOptions(wind_envelope=at_airspeed))
+    # Limits less conservative than the derived ones, a reserve of 1, a negative margin.
+    calm = stp.WindEnvelope(max_wind_speed=5.0)
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.SafePlanner(band, stp.DubinsAirplaneLimits(), stp.PlannerOptions(wind_envelope=calm))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.derive_wind_aware_limits(stp.WindEnvelope(control_reserve=1.0))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.SafePlanner(band, options=stp.PlannerOptions(tracking_margin=-1.0))
+    without = stp.SafePlanner(band)
+    assert without.wind_aware_limits is None and without.options.wind_envelope is None
+    assert without.planning_map.valid_loiter_count == without.map.valid_loiter_count

@@ -14,6 +14,7 @@ PYTHON = pathlib.Path(__file__).resolve().parents[1]
 
 def generator():
     spec = importlib.util.spec_from_file_location("generate_stubs", PYTHON / "tools" / "generate_stubs.py")
+    assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -28,7 +29,8 @@ def test_the_committed_stub_is_current():
 
 def test_the_stub_covers_every_public_name():
     tree = ast.parse((PYTHON / "safe_terrain_planner" / "_core.pyi").read_text())
-    stubbed = {node.name for node in tree.body if isinstance(node, (ast.ClassDef, ast.FunctionDef))}
+    stubbed = {node.name for node in tree.body if isinstance(node, (ast.ClassDef, ast.FunctionDef))
+               and not node.name.startswith("_")}  # _pybind11_type: the stub's own
     public = {name for name in dir(core) if not name.startswith("_")}
     assert public == stubbed
     assert public <= set(dir(stp))  # the package re-exports all of it

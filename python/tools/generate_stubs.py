@@ -14,10 +14,18 @@ PREFIX = "safe_terrain_planner._core."
 CALLBACK = "Optional[Callable[[FlightPath, float], object]]"
 
 
-def clean_type(text):
+def clean_type(text, parameter=False):
     text = text.replace(PREFIX, "")
-    # numpy.ndarray[numpy.float64[2, 1]] (Eigen) and numpy.ndarray[numpy.float32] alike.
-    text = re.sub(r"numpy\.ndarray\[[^\[\]]*(\[[^\[\]]*\])?\]", "numpy.ndarray", text)
+    if parameter:
+        # The bindings convert whatever numpy can (lists, other dtypes) to the array they need.
+        text = re.sub(r"numpy\.ndarray(\[[^\[\]]*(\[[^\[\]]*\])?\])?", "numpy.typing.ArrayLike", text)
+    else:
+        # numpy.ndarray[numpy.float64[2, 1]] (Eigen) and numpy.ndarray[numpy.float32] alike.
+        text = re.sub(r"numpy\.ndarray\[bool\]", "numpy.typing.NDArray[numpy.bool_]", text)
+        text = re.sub(r"numpy\.ndarray\[(numpy\.\w+)(\[[^\[\]]*\])?\]", r"numpy.typing.NDArray[\1]", text)
+        text = re.sub(r"numpy\.ndarray\b", "numpy.typing.NDArray[Any]", text)
+    # pybind11 writes a std::array<double, 3> as List[float[3]], which is not a type.
+    text = re.sub(r"\b(float|int|bool)\[\d+\]", r"\1", text)
     return text
 
 
@@ -51,7 +59,7 @@ def parse_signature(line):
             continue
         head, _, default = arg.partition("=")
         pname, _, ptype = head.partition(":")
-        pname, ptype = pname.strip(), clean_type(ptype.strip())
+        pname, ptype = pname.strip(), clean_type(ptype.strip(), parameter=True)
         if pname == "self":
             params.append("self")
             continue
@@ -130,11 +138,12 @@ def class_stub(name, cls):
         if name == "LoiterPlacementError":
             out += ["    reason: str", "    nearest_valid: Optional[Loiter]"]
         return out
-    out = ["class %s:" % name]
+    out = ["class %s(metaclass=_pybind11_type):" % name]
     out += doc_block(cls.__doc__ or "", 4)
     if is_enum(cls):
         for member in cls.__members__:
             out.append("    %s: ClassVar[%s]" % (member, name))
+        out.append("    __members__: ClassVar[Dict[str, %s]]" % name)
         out += ["    def __init__(self, value: int) -> None: ...", "    @property",
                 "    def value(self) -> int: ...", "    @property", "    def name(self) -> str: ...",
                 "    def __int__(self) -> int: ...", "    def __index__(self) -> int: ..."]
@@ -164,8 +173,10 @@ def class_stub(name, cls):
 
 def stub(module):
     lines = ['"""%s"""' % "Type stub of safe_terrain_planner._core, written by python/tools/generate_stubs.py.",
-             "", "from typing import Callable, ClassVar, Iterator, List, Optional, Tuple, Union, overload", "",
-             "import numpy", "", "__version__: str", ""]
+             "", "from typing import Any, Callable, ClassVar, Dict, Iterator, List, Optional, Tuple, Union, overload", "",
+             "import numpy", "import numpy.typing", "", "__version__: str", "",
+             "# The metaclass of every pybind11 class (pybind11_builtins.pybind11_type); private to the stub.",
+             "class _pybind11_type(type): ...", ""]
     names = sorted(n for n in dir(module) if not n.startswith("_"))
     classes = [n for n in names if inspect.isclass(getattr(module, n))]
     # Exceptions first (Error before its subclasses), then the other classes, then the functions.
