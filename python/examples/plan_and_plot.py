@@ -12,17 +12,20 @@ valid one).
 import argparse
 import math
 import pathlib
+from typing import List, Optional, Tuple
 
 import matplotlib
 
 matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import numpy.typing as npt  # noqa: E402
 
 import safe_terrain_planner as stp  # noqa: E402
 
 
-def hillshade(heights, cell_size, azimuth_deg=315.0, altitude_deg=45.0):
+def hillshade(heights: npt.NDArray[np.float32], cell_size: float, azimuth_deg: float = 315.0,
+              altitude_deg: float = 45.0) -> npt.NDArray[np.float64]:
     """Lambertian shading of the terrain lit from the north-west, in [0, 1] (NaN stays NaN)."""
     dz_drow, dz_dcol = np.gradient(heights.astype(np.float64), cell_size)
     dz_dx, dz_dy = dz_dcol, -dz_drow  # rows run south, y north
@@ -30,10 +33,13 @@ def hillshade(heights, cell_size, azimuth_deg=315.0, altitude_deg=45.0):
     aspect = np.arctan2(-dz_dx, -dz_dy)  # the downhill direction, compass-style
     azimuth, altitude = math.radians(azimuth_deg), math.radians(altitude_deg)
     shade = np.sin(altitude) * np.cos(slope) + np.cos(altitude) * np.sin(slope) * np.cos(azimuth - aspect)
-    return np.clip(shade, 0.0, 1.0)
+    clipped: npt.NDArray[np.float64] = np.clip(shade, 0.0, 1.0)
+    return clipped
 
 
-def loiter(planner, band, x, y, direction):
+def loiter(planner: stp.SafePlanner, centre: str, direction: stp.LoiterDirection) -> stp.Loiter:
+    """The safe loiter about "X,Y" [m], or the nearest valid one when that centre is unsafe."""
+    x, y = (float(v) for v in centre.split(","))
     try:
         return planner.make_loiter(x, y, direction)
     except stp.LoiterPlacementError as error:
@@ -42,13 +48,13 @@ def loiter(planner, band, x, y, direction):
         return error.nearest_valid
 
 
-def circle(l):
+def circle(l: stp.Loiter) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
     phi = np.linspace(0.0, 2.0 * math.pi, 181)
     return l.centre_x + l.radius * np.cos(phi), l.centre_y + l.radius * np.sin(phi)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = argparse.ArgumentParser(description=(__doc__ or "").split("\n\n")[0])
     parser.add_argument("dem")
     parser.add_argument("--out", default=".")
     parser.add_argument("--start", default="2600855,1198315", help="X,Y [m]")
@@ -63,8 +69,8 @@ def main(argv=None):
     dem = stp.read_elevation_grid(args.dem)
     band = stp.SafetyMap(dem)
     planner = stp.SafePlanner(band, stp.DubinsAirplaneLimits(), stp.PlannerOptions(seed=args.seed))
-    start = loiter(planner, band, *map(float, args.start.split(",")), stp.LoiterDirection.CCW)
-    goal = loiter(planner, band, *map(float, args.goal.split(",")), stp.LoiterDirection.CCW)
+    start = loiter(planner, args.start, stp.LoiterDirection.CCW)
+    goal = loiter(planner, args.goal, stp.LoiterDirection.CCW)
     result = planner.plan(start, goal, stp.PlanBudget(seconds=args.budget, max_iterations=args.iterations))
     print("status: %s, %.0f m, valid loiter centres %.1f %%" % (
         result.status.name.lower(), result.length, 100.0 * band.valid_loiter_share))
@@ -82,7 +88,7 @@ def main(argv=None):
     fig, ax = plt.subplots(figsize=(7.0, 6.2), dpi=110)
     ax.imshow(hillshade(dem.heights, g.cell_size), cmap="gray", vmin=-0.4, vmax=1.0, extent=extent,
               interpolation="bilinear")
-    valid = np.ma.masked_where(band.valid_loiter_mask == 0, band.valid_loiter_mask)
+    valid = np.where(band.valid_loiter_mask == 1, 1.0, np.nan)  # NaN: not drawn
     ax.imshow(valid, cmap="summer", alpha=0.45, extent=extent, interpolation="nearest")
     ax.plot((samples.x - west) / km, (samples.y - south) / km, color="crimson", linewidth=1.8, label="planned path")
     for l, name in ((start, "start"), (result.goal, "goal")):
