@@ -44,7 +44,7 @@ if(STP_BUILD_TESTS)
   if(TARGET stp)
     list(APPEND _stp_pytest_env "STP_CLI=$<TARGET_FILE:stp>")
   endif()
-  foreach(_test grid surfaces errors dubins planner exports flight stubs typing example install)
+  foreach(_test grid surfaces errors dubins planner exports flight gil stubs typing example install)
     add_test(NAME python.${_test}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
               "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${_test}.py")

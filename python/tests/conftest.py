@@ -4,6 +4,7 @@ output folder in the build tree."""
 import os
 import pathlib
 import subprocess
+from typing import List
 
 import pytest
 
@@ -77,3 +78,39 @@ def plan_like_the_cli(band):
     goal = planner.make_loiter(*DEMO_GOAL)
     result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=PLAN_ITERATIONS))
     return planner, start, result
+
+
+def longest_stall(call):
+    """Runs call() while a second Python thread ticks as fast as it can, and returns (call's result, its
+    duration [s], the longest part of it [s] without a tick). A call that holds the GIL stops the ticks
+    for its whole duration; one that releases it leaves gaps of the scheduler's order only."""
+    import threading
+    import time
+
+    began: List[float] = []  # the call's start and end, once known
+    ended: List[float] = []
+    stall = [0.0]
+    ticking, past = threading.Event(), threading.Event()
+
+    def tick():
+        last = time.perf_counter()
+        while not past.is_set():
+            now = time.perf_counter()
+            if began:
+                # The part of the call between the previous tick and this one.
+                stall[0] = max(stall[0], (min(now, ended[0]) if ended else now) - max(last, began[0]))
+                if ended and now > ended[0]:
+                    past.set()
+            last = now
+            ticking.set()
+
+    worker = threading.Thread(target=tick)
+    worker.start()
+    ticking.wait()
+    began.append(time.perf_counter())
+    try:
+        result = call()
+    finally:
+        ended.append(time.perf_counter())
+        worker.join()  # it ends at its first tick after the call
+    return result, ended[0] - began[0], stall[0]

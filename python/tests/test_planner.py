@@ -1,5 +1,5 @@
 """SafePlanner and PlanResult: the path equals the one `stp plan` writes, the any-time callback,
-cancellation from another thread, the GIL released while planning, and flat memory."""
+cancellation from another thread and flat memory (the GIL: test_gil.py)."""
 
 import json
 import math
@@ -164,30 +164,6 @@ def test_ctrl_c_cancels_planning_and_raises_keyboard_interrupt(demo_band):
         planner.plan(start, goal, stp.PlanBudget(seconds=30.0))
     timer.join()
     assert 0.3 <= time.monotonic() - began < 5.0
-
-
-def test_a_python_thread_runs_while_plan_runs(demo_band):
-    planner = stp.SafePlanner(demo_band)
-    start, goal = planner.make_loiter(*DEMO_START), planner.make_loiter(*DEMO_GOAL)
-    counts = {"during": 0}
-    planning = threading.Event()
-    done = threading.Event()
-
-    def count():
-        while not done.is_set():
-            if planning.is_set():
-                counts["during"] += 1
-
-    worker = threading.Thread(target=count)
-    worker.start()
-    planning.set()
-    result = planner.plan(start, goal, stp.PlanBudget(seconds=0.5))  # RRT* refines until the budget ends
-    planning.clear()
-    done.set()
-    worker.join()
-    assert result.solved and result.planning_time >= 0.45
-    # With the GIL held for the 0.5 s the counter could not move; released, it counts freely.
-    assert counts["during"] > 10000, counts
 
 
 def test_replanning_from_a_state_on_the_path():

@@ -139,27 +139,3 @@ def test_bad_parameters_raise():
         stp.SurfaceParameters(loiter_radius=-1.0).validate()
     with pytest.raises(stp.ResourceLimitError):
         stp.SafetyMap(dem, stp.SurfaceParameters(max_clearance=20000.0))
-
-
-def test_a_python_thread_runs_while_the_layers_are_built():
-    import threading
-
-    dem = stp.make_terrain(stp.GridGeometry(0.0, 10000.0, 10.0, 1000, 1000), stp.AlpineTerrain(seed=2))
-    counts = {"during": 0}
-    building = threading.Event()
-    done = threading.Event()
-
-    def count():
-        while not done.is_set():
-            if building.is_set():
-                counts["during"] += 1
-
-    worker = threading.Thread(target=count)
-    worker.start()
-    building.set()
-    band = stp.SafetyMap(dem)
-    building.clear()
-    done.set()
-    worker.join()
-    assert band.valid_loiter_count > 0
-    assert counts["during"] > 1000, counts  # held, the GIL would stop the counter for the whole build
