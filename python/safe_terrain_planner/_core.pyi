@@ -876,6 +876,67 @@ class FlightSummary(metaclass=_pybind11_type):
     def climb_saturated_samples(self) -> int:
         ...
 
+class FloatPredictor(metaclass=_pybind11_type):
+    """TIFF's predictor for float32 layers (both lossless)
+
+    Members:
+
+      FLOATING_POINT : predictor 3: the smallest files
+
+      HORIZONTAL : predictor 2: a few per cent larger, cheaper
+    """
+    FLOATING_POINT: ClassVar[FloatPredictor]
+    HORIZONTAL: ClassVar[FloatPredictor]
+    __members__: ClassVar[Dict[str, FloatPredictor]]
+    def __init__(self, value: int) -> None: ...
+    @property
+    def value(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+
+class GeoTiffCompression(metaclass=_pybind11_type):
+    """the GeoTIFF codec
+
+    Members:
+
+      DEFLATE : read by every TIFF reader
+
+      ZSTD : cheaper to write; needs a GDAL built with libzstd to read
+    """
+    DEFLATE: ClassVar[GeoTiffCompression]
+    ZSTD: ClassVar[GeoTiffCompression]
+    __members__: ClassVar[Dict[str, GeoTiffCompression]]
+    def __init__(self, value: int) -> None: ...
+    @property
+    def value(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+
+class GeoTiffWriteOptions(metaclass=_pybind11_type):
+    """how a GeoTIFF is compressed (lossless)"""
+    def __init__(self, *, compression: GeoTiffCompression = ..., level: int = ..., predictor: FloatPredictor = ...) -> None:
+        ...
+    @property
+    def compression(self) -> GeoTiffCompression:
+        ...
+    @compression.setter
+    def compression(self, value: GeoTiffCompression) -> None: ...
+    @property
+    def level(self) -> int:
+        """1 = fastest: DEFLATE 1-12, ZSTD 1-22"""
+        ...
+    @level.setter
+    def level(self, value: int) -> None: ...
+    @property
+    def predictor(self) -> FloatPredictor:
+        ...
+    @predictor.setter
+    def predictor(self, value: FloatPredictor) -> None: ...
+
 class GeodeticTransform(metaclass=_pybind11_type):
     """From the DEM's CRS and vertical datum to WGS 84 longitude, latitude [deg] and a
     height [m] in the chosen reference; raises GeoreferenceError when PROJ cannot do it
@@ -2250,12 +2311,22 @@ def wind_coming_from(speed: float, heading: float) -> numpy.typing.NDArray[numpy
     """
     ...
 
+def write_geotiff(dem: ElevationGrid, path: str, options: GeoTiffWriteOptions = ...) -> None:
+    """writes the heights as a float32 GeoTIFF with the grid's georeference and CRS (NaN tagged nodata);
+    read_elevation_grid reads it back bit for bit. Raises InvalidArgumentError or IoError
+    """
+    ...
+
 def write_path_file(file: str, record: PlannedPathRecord) -> None:
     """writes path_json(record) to `file`; raises IoError"""
     ...
 
-def write_safety_layers(map: SafetyMap, folder: str, threads: int = ...) -> List[str]:
-    """writes the layers as the GeoTIFFs of `stp surfaces` (ZSTD); returns their paths"""
+def write_safety_layers(map: SafetyMap, folder: str, threads: int = ..., file: GeoTiffWriteOptions = ...) -> List[str]:
+    """Writes the layers into `folder` as the GeoTIFFs of `stp surfaces` (min_surface.tif, max_surface.tif,
+    loiter_floor.tif, loiter_ceiling.tif, loiter_altitude.tif, valid_loiter.tif; by default ZSTD level 1,
+    horizontal predictor: GeoTiffWriteOptions() for DEFLATE) with `threads` files at once, and returns
+    their paths. The pixels read back bit for bit. Raises InvalidArgumentError or IoError
+    """
     ...
 
 def write_text_file(path: str, text: str) -> None:

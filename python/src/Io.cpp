@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Bindings.hpp"
+#include "stp/grid/ElevationGrid.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/MissionExport.hpp"
@@ -167,15 +168,47 @@ void bindIo(py::module_& m) {
   m.def("read_path_file", &readPathFile, py::arg("file"), py::call_guard<py::gil_scoped_release>(),
         "reads path.json; raises IoError, ResourceLimitError or UnsupportedFormatError");
 
+  py::enum_<GeoTiffCompression>(m, "GeoTiffCompression", "the GeoTIFF codec")
+      .value("DEFLATE", GeoTiffCompression::kDeflate, "read by every TIFF reader")
+      .value("ZSTD", GeoTiffCompression::kZstd, "cheaper to write; needs a GDAL built with libzstd to read");
+  py::enum_<FloatPredictor>(m, "FloatPredictor", "TIFF's predictor for float32 layers (both lossless)")
+      .value("FLOATING_POINT", FloatPredictor::kFloatingPoint, "predictor 3: the smallest files")
+      .value("HORIZONTAL", FloatPredictor::kHorizontal, "predictor 2: a few per cent larger, cheaper");
+  const GeoTiffWriteOptions tiff;
+  py::class_<GeoTiffWriteOptions>(m, "GeoTiffWriteOptions", "how a GeoTIFF is compressed (lossless)")
+      .def(py::init([](GeoTiffCompression compression, int level, FloatPredictor predictor) {
+             return GeoTiffWriteOptions{compression, level, predictor};
+           }),
+           py::kw_only(), py::arg("compression") = tiff.compression, py::arg("level") = tiff.level,
+           py::arg("predictor") = tiff.predictor)
+      .def_readwrite("compression", &GeoTiffWriteOptions::compression)
+      .def_readwrite("level", &GeoTiffWriteOptions::level, "1 = fastest: DEFLATE 1-12, ZSTD 1-22")
+      .def_readwrite("predictor", &GeoTiffWriteOptions::predictor);
+  m.def(
+      "write_geotiff",
+      [](const ElevationGrid& dem, const std::string& path, const GeoTiffWriteOptions& options) {
+        writeGeoTiff(dem.heights(), path, options);
+      },
+      py::arg("dem"), py::arg("path"), py::arg("options") = GeoTiffWriteOptions{},
+      py::call_guard<py::gil_scoped_release>(),
+      "writes the heights as a float32 GeoTIFF with the grid's georeference and CRS (NaN tagged nodata);\n"
+      "read_elevation_grid reads it back bit for bit. Raises InvalidArgumentError or IoError");
+  const SafetyLayerWriteOptions layerFiles;
   m.def(
       "write_safety_layers",
-      [](const SafetyMap& map, const std::string& folder, int threads) {
+      [](const SafetyMap& map, const std::string& folder, int threads, const GeoTiffWriteOptions& file) {
         SafetyLayerWriteOptions options;
         options.threads = threads;
+        options.file = file;
         return writeSafetyLayers(map, folder, options);
       },
-      py::arg("map"), py::arg("folder"), py::arg("threads") = 1, py::call_guard<py::gil_scoped_release>(),
-      "writes the layers as the GeoTIFFs of `stp surfaces` (ZSTD); returns their paths");
+      py::arg("map"), py::arg("folder"), py::arg("threads") = layerFiles.threads,
+      py::arg("file") = layerFiles.file, py::call_guard<py::gil_scoped_release>(),
+      "Writes the layers into `folder` as the GeoTIFFs of `stp surfaces` (min_surface.tif, max_surface.tif,\n"
+      "loiter_floor.tif, loiter_ceiling.tif, loiter_altitude.tif, valid_loiter.tif; by default ZSTD level "
+      "1,\n"
+      "horizontal predictor: GeoTiffWriteOptions() for DEFLATE) with `threads` files at once, and returns\n"
+      "their paths. The pixels read back bit for bit. Raises InvalidArgumentError or IoError");
   m.def("crs_wkt_from_definition", &crsWktFromDefinition, py::arg("definition"), "WKT of e.g. \"EPSG:2056\"");
 }
 

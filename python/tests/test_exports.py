@@ -2,6 +2,7 @@
 against the files `stp plan --out` writes for the same plan, and path.json read back."""
 
 import os
+import pathlib
 
 import numpy as np
 import pytest
@@ -112,3 +113,48 @@ def test_safety_layers_written_read_back_bit_for_bit(plan, out_dir):
     assert "LV95" in wkt
     with pytest.raises(stp.GeoreferenceError):
         stp.crs_wkt_from_definition("EPSG:999999")
+
+
+def tiff_compression(path):
+    """The Compression tag (259) of a little-endian classic TIFF's first image: 8 DEFLATE, 50000 ZSTD."""
+    import struct
+
+    data = path.read_bytes()
+    assert data[:4] == b"II*\x00", "not a little-endian classic TIFF"
+    (ifd,) = struct.unpack_from("<I", data, 4)
+    (count,) = struct.unpack_from("<H", data, ifd)
+    for i in range(count):
+        tag, kind, _, value = struct.unpack_from("<HHIH", data, ifd + 2 + 12 * i)
+        if tag == 259:
+            assert kind == 3  # SHORT
+            return value
+    raise AssertionError("no Compression tag")
+
+
+def test_geotiffs_with_their_compression_read_back_bit_for_bit(plan, out_dir):
+    dem, band, start, result = plan
+    default = stp.write_safety_layers(band, str(out_dir / "layers_zstd"))
+    deflate = stp.write_safety_layers(band, str(out_dir / "layers_deflate"), threads=3,
+                                      file=stp.GeoTiffWriteOptions())
+    options = stp.GeoTiffWriteOptions()
+    assert (options.compression, options.level, options.predictor) == (
+        stp.GeoTiffCompression.DEFLATE, 6, stp.FloatPredictor.FLOATING_POINT)
+    for zstd, portable in zip(default, deflate):
+        assert tiff_compression(pathlib.Path(zstd)) == 50000 and tiff_compression(pathlib.Path(portable)) == 8
+    for file, layer in zip(deflate[:5], ("min_surface_layer", "max_surface_layer", "loiter_floor_layer",
+                                        "loiter_ceiling_layer", "loiter_altitude_layer")):
+        back = stp.read_elevation_grid(file).heights
+        assert np.array_equal(back.view(np.uint32), getattr(band, layer).view(np.uint32)), layer
+    # A terrain made in Python, written and read back: the same heights and grid.
+    wkt = stp.crs_wkt_from_definition("EPSG:2056")
+    made = stp.make_terrain(stp.GridGeometry(2600000.0, 1200000.0, 5.0, 30, 20, wkt), stp.Cone())
+    path = out_dir / "cone.tif"
+    stp.write_geotiff(made, str(path), stp.GeoTiffWriteOptions(compression=stp.GeoTiffCompression.ZSTD, level=3,
+                                                                predictor=stp.FloatPredictor.HORIZONTAL))
+    assert tiff_compression(path) == 50000
+    back_dem = stp.read_elevation_grid(str(path))
+    assert back_dem.geometry == made.geometry and np.array_equal(back_dem.heights, made.heights)
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.write_safety_layers(band, str(out_dir / "layers_bad"), threads=0)
+    with pytest.raises(stp.IoError):
+        stp.write_geotiff(made, str(out_dir / "no" / "such" / "cone.tif"))
