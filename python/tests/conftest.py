@@ -4,6 +4,7 @@ output folder in the build tree."""
 import os
 import pathlib
 import subprocess
+from typing import List
 
 import pytest
 
@@ -32,21 +33,27 @@ def out_dir(tmp_path_factory):
 @pytest.fixture(scope="session")
 def stp_cli():
     """Runs the stp tool (the C++ reference); the ctest sets STP_CLI."""
-    cli = os.environ.get("STP_CLI")
+    cli = os.environ.get("STP_CLI", "")
     if not cli:
         pytest.skip("STP_CLI is not set (the ctest sets it to the stp tool of the same build)")
 
-    def run(*args, exit_codes=(0,)):
-        done = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
-        assert done.returncode in exit_codes, done.stdout + done.stderr
-        return done.returncode, done.stdout
+    class Cli:
+        """cli(*args) runs it and returns its output; cli.with_status(*args) returns (status, output);
+        cli.completed(*args) the subprocess.CompletedProcess (stderr too)."""
 
-    def run_ok(*args, exit_codes=(0,)):
-        return run(*args, exit_codes=exit_codes)[1]
+        def completed(self, *args, exit_codes=(0,)):
+            done = subprocess.run([cli, *map(str, args)], capture_output=True, text=True)
+            assert done.returncode in exit_codes, done.stdout + done.stderr
+            return done
 
-    run_ok.with_status = run
+        def with_status(self, *args, exit_codes=(0,)):
+            done = self.completed(*args, exit_codes=exit_codes)
+            return done.returncode, done.stdout
 
-    return run_ok
+        def __call__(self, *args, exit_codes=(0,)):
+            return self.with_status(*args, exit_codes=exit_codes)[1]
+
+    return Cli()
 
 
 PLAN_SEED = 3
@@ -71,3 +78,39 @@ def plan_like_the_cli(band):
     goal = planner.make_loiter(*DEMO_GOAL)
     result = planner.plan(start, goal, stp.PlanBudget(seconds=60.0, max_iterations=PLAN_ITERATIONS))
     return planner, start, result
+
+
+def longest_stall(call):
+    """Runs call() while a second Python thread ticks as fast as it can, and returns (call's result, its
+    duration [s], the longest part of it [s] without a tick). A call that holds the GIL stops the ticks
+    for its whole duration; one that releases it leaves gaps of the scheduler's order only."""
+    import threading
+    import time
+
+    began: List[float] = []  # the call's start and end, once known
+    ended: List[float] = []
+    stall = [0.0]
+    ticking, past = threading.Event(), threading.Event()
+
+    def tick():
+        last = time.perf_counter()
+        while not past.is_set():
+            now = time.perf_counter()
+            if began:
+                # The part of the call between the previous tick and this one.
+                stall[0] = max(stall[0], (min(now, ended[0]) if ended else now) - max(last, began[0]))
+                if ended and now > ended[0]:
+                    past.set()
+            last = now
+            ticking.set()
+
+    worker = threading.Thread(target=tick)
+    worker.start()
+    ticking.wait()
+    began.append(time.perf_counter())
+    try:
+        result = call()
+    finally:
+        ended.append(time.perf_counter())
+        worker.join()  # it ends at its first tick after the call
+    return result, ended[0] - began[0], stall[0]
