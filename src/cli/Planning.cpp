@@ -115,9 +115,11 @@ void declarePlanningOptions(CLI::App& app, PlanRequest& r, PlanningArgs& a) {
             "wind-aware limits: steady wind bound from any direction (default 0)");
   addNumber(app, "control-reserve", a.controlReserve, "R",
             "wind-aware limits: share in [0, 1) of the bank (tan) and climb rate left to guidance (default " +
-                formatNumber(WindEnvelope{}.controlReserve) + ")");
+                formatNumber(WindEnvelope{}.controlReserve) +
+                "; 0.2 measured enough for the default aircraft with 1 m/s gusts, README)");
   addNumber(app, "tracking-margin", r.options.trackingMargin, "M",
-            "plan in the band shrunk by M above D- and below D+; audit against the whole band");
+            "plan in the band shrunk by M above D- and below D+; audit against the whole band (8 measured "
+            "enough for the default aircraft, --wind-max 8, --control-reserve 0.2 and 1 m/s gusts, README)");
 }
 
 void declareExportOptions(CLI::App& app, OutputRequest& o, PlanningArgs& a) {

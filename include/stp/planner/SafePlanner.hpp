@@ -38,6 +38,10 @@ struct PlannerOptions {
   /// it (their loiter altitude range H- + M .. H+ - M non-empty), so an aircraft that strays up to
   /// M above or below the path stays in the band. PlanResult's audit still measures against the
   /// unshrunk band: its margins are then at least M, and what exceeds M is to spare. 0: none.
+  /// What M a flight needs is measured, not derived: for the default aircraft (AircraftParameters)
+  /// with a wind envelope of 8 m/s, a control reserve of 0.2 and 1 m/s gusts, flight_benchmark
+  /// --calibrate found the deepest excursion of M = 0 plans to be 7.3 m, so 8 m is recommended
+  /// there (README, "Flown in closed loop"); another aircraft, wind or gust level needs its own run.
   double trackingMargin = 0.0;
   /// When set, the aircraft and the steady wind bound every path must be flyable in: the planner
   /// derives the wind-aware limits (deriveWindAwareLimits) and refuses Dubins limits or a map

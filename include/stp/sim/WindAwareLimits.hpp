@@ -18,6 +18,10 @@ struct WindEnvelope {
   /// corrections (the roll lag at a turn's entry, gusts, the altitude loop): the limits are
   /// derived for an aircraft whose tan(bank limit) and climb and sink rates are (1 - r) times this
   /// one's. 0: the kinematic limits, which the aircraft can hold only with nothing left to correct.
+  /// 0.2 is what the flight benchmark measured enough for the default aircraft in 1 m/s gusts
+  /// (with PlannerOptions::trackingMargin's recommendation); the default stays 0 so that an
+  /// envelope alone gives the bare kinematic limits, (V + W)^2 / (g tan(bank)) and the climb and
+  /// sink rates over the worst-case ground speed V + W.
   double controlReserve = 0.0;
 
   /// The aircraft the limits are derived for: this one with (1 - r) of its tan(bank limit) and of
