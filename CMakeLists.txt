@@ -80,6 +80,7 @@ stp_add_component(core
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp
   src/surfaces/SafetyMap.cpp
+  src/surfaces/SafetyTiling.cpp
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
   src/dubins/MediumAltitude.cpp

@@ -301,10 +301,11 @@ stp_add_test_module(surfaces safe_terrain_planner::safe_terrain_planner
   surfaces/HorizontalOffsetTest.cpp
   surfaces/ConservativeTerrainTest.cpp
   surfaces/SafetyMapTest.cpp
+  surfaces/SafetyTilingTest.cpp
 )
 # The same kernels without the run-time AVX2 path (baseline x86-64 / SSE2), for bit-identical results.
 add_test(NAME surfaces_test.baseline_kernels
-  COMMAND surfaces_test --gtest_filter=OffsetSurface.*:HorizontalOffset.*:ConservativeTerrain.*:SafetyMap.*)
+  COMMAND surfaces_test --gtest_filter=OffsetSurface.*:HorizontalOffset.*:ConservativeTerrain.*:SafetyMap.*:SafetyTiling.*)
 set_tests_properties(surfaces_test.baseline_kernels PROPERTIES ENVIRONMENT STP_BASELINE_KERNELS=1 TIMEOUT 600)
 
 stp_add_test_module(ompl safe_terrain_planner::safe_terrain_planner

@@ -14,7 +14,7 @@ FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, 
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const double g = layer.geometry().cellSize();
   requireStencilBudget(radius, g, "loiter radius");
-  const Stencil stencil = test == LoiterTest::kDisk ? diskStencil(radius, g) : ringStencil(radius, g);
+  const Stencil stencil = loiterStencil(radius, g, test);
   // The absorbing element of the reduction (Forbid) or its identity (Ignore).
   const bool isMax = reduction == Reduction::kMax;
   const float fill = (mapEdge == MapEdge::kForbid) == isMax ? kInf : -kInf;

@@ -18,12 +18,12 @@ FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling
   FloatGrid out(dem.geometry());
   if (ceiling) {
     // Unknown samples only ever raise a ceiling: the known ones give a safe lower bound.
-    const auto arcs = offsetArcs(clearance, g, terrain == TerrainModel::kBilinear, false);
+    const auto arcs = clearanceArcs(clearance, g, true, terrain);
     maxPlus(heights, -kInf, arcs, out, threads, workspace);
   } else {
     // Forbid: +inf absorbs the max, so every floor that reaches unknown ground becomes unknown.
     const float fill = mapEdge == MapEdge::kForbid ? kInf : -kInf;
-    const auto arcs = offsetArcs(clearance, g, false, true);
+    const auto arcs = clearanceArcs(clearance, g, false, terrain);
     if (terrain == TerrainModel::kSamples) {
       maxPlus(heights, fill, arcs, out, threads, workspace);
     } else {

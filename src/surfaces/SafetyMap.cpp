@@ -7,6 +7,7 @@
 #include <string>
 
 #include "SurfaceKernels.hpp"
+#include "stp/surfaces/SafetyTiling.hpp"
 
 namespace stp {
 namespace {
@@ -18,52 +19,27 @@ std::string point(double x, double y) {
   return out.str();
 }
 
-const SurfaceParameters& validated(const SurfaceParameters& parameters) {
-  parameters.validate();
-  return parameters;
-}
-
 }  // namespace
 
 SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters)
-    : parameters_(validated(parameters)), valid_(dem.geometry(), 0) {
-  // One workspace for every kernel, and its intermediate layer becomes the loiter altitude: only
-  // the kept layers touch fresh memory (a first touch costs more than the arithmetic here).
-  const SurfaceParameters& p = parameters_;
-  // Fail before any work when a stencil would be out of budget.
-  detail::requireStencilBudget(p.maxClearance, dem.geometry().cellSize(), "maximum clearance");
-  detail::requireStencilBudget(p.loiterRadius, dem.geometry().cellSize(), "loiter radius");
-  detail::Workspace workspace;
-  workspace.layer = FloatGrid(dem.geometry());
-  minSurface_ = detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, workspace);
-  maxSurface_ = detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, workspace);
-  loiterFloor_ = detail::loiterSurface(minSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
-                                       detail::Reduction::kMax, workspace);
-  loiterCeiling_ = detail::loiterSurface(maxSurface_, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
-                                         detail::Reduction::kMin, workspace);
-  loiterAltitude_ = std::move(workspace.layer);
-  updateLoiterCentres();
-}
+    : SafetyMap(parameters, SafetyTiling(dem.geometry(), parameters,
+                                         std::max(dem.geometry().cols(), dem.geometry().rows()))
+                                .computeTile(TileIndex{0, 0}, dem)) {}
+
+// The whole map is the one-tile case of the tiling: one computation of the layers, so that a
+// tiled run equals it by construction of the same kernels on the same inputs.
+SafetyMap::SafetyMap(const SurfaceParameters& parameters, SafetyLayers layers)
+    : parameters_(parameters),
+      minSurface_(std::move(layers.minSurface)),
+      maxSurface_(std::move(layers.maxSurface)),
+      loiterFloor_(std::move(layers.loiterFloor)),
+      loiterCeiling_(std::move(layers.loiterCeiling)),
+      loiterAltitude_(std::move(layers.loiterAltitude)),
+      valid_(std::move(layers.validLoiter)),
+      validCount_(layers.validLoiterCount) {}
 
 void SafetyMap::updateLoiterCentres() {
-  std::fill(loiterAltitude_.data(), loiterAltitude_.data() + loiterAltitude_.size(),
-            std::numeric_limits<float>::quiet_NaN());
-  const float* floor = loiterFloor_.data();
-  const float* ceiling = loiterCeiling_.data();
-  float* altitude = loiterAltitude_.data();
-  std::uint8_t* valid = valid_.data();
-  validCount_ = 0;
-  for (std::size_t i = 0; i < valid_.size(); ++i) {
-    valid[i] = 0;
-    // Eq. valid_position; NaN compares false, so unknown layers are never valid.
-    if (ceiling[i] > floor[i]) {
-      valid[i] = 1;
-      ++validCount_;
-      // Eq. safe_goal_position_surface, in double so that the midpoint stays inside the band.
-      altitude[i] =
-          static_cast<float>(0.5 * (static_cast<double>(floor[i]) + static_cast<double>(ceiling[i])));
-    }
-  }
+  validCount_ = detail::markLoiterCentres(loiterFloor_, loiterCeiling_, loiterAltitude_, valid_);
 }
 
 namespace {

@@ -482,6 +482,55 @@ void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Red
   });
 }
 
+std::vector<WeightedSpan> clearanceArcs(double clearance, double cellSize, bool ceiling,
+                                        TerrainModel terrain) {
+  // Ceiling: the far-corner kernel under the bilinear model, weights rounded down; floor: the
+  // plain disk (the bilinear floor takes its 3 x 3 maxima around it), weights rounded up.
+  if (ceiling) return offsetArcs(clearance, cellSize, terrain == TerrainModel::kBilinear, false);
+  return offsetArcs(clearance, cellSize, false, true);
+}
+
+Stencil loiterStencil(double radius, double cellSize, LoiterTest test) {
+  return test == LoiterTest::kDisk ? diskStencil(radius, cellSize) : ringStencil(radius, cellSize);
+}
+
+std::ptrdiff_t reach(const Stencil& stencil) {
+  std::ptrdiff_t px = 0;
+  std::ptrdiff_t py = 0;
+  extents(stencil, px, py);
+  return std::max(px, py);
+}
+
+std::ptrdiff_t reach(const std::vector<WeightedSpan>& spans) {
+  std::ptrdiff_t px = 0;
+  std::ptrdiff_t py = 0;
+  extents(spans, px, py);
+  return std::max(px, py);
+}
+
+std::size_t markLoiterCentres(const FloatGrid& floor, const FloatGrid& ceiling, FloatGrid& altitude,
+                              MaskGrid& valid) {
+  STP_CHECK(floor.geometry() == ceiling.geometry() && altitude.geometry() == floor.geometry() &&
+            valid.geometry() == floor.geometry());
+  std::fill(altitude.data(), altitude.data() + altitude.size(), std::numeric_limits<float>::quiet_NaN());
+  const float* lo = floor.data();
+  const float* hi = ceiling.data();
+  float* alt = altitude.data();
+  std::uint8_t* ok = valid.data();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < valid.size(); ++i) {
+    ok[i] = 0;
+    // Eq. valid_position; NaN compares false, so unknown layers are never valid.
+    if (hi[i] > lo[i]) {
+      ok[i] = 1;
+      ++count;
+      // Eq. safe_goal_position_surface, in double so that the midpoint stays inside the band.
+      alt[i] = static_cast<float>(0.5 * (static_cast<double>(lo[i]) + static_cast<double>(hi[i])));
+    }
+  }
+  return count;
+}
+
 void infinitiesToNan(FloatGrid& layer) {
   float* v = layer.data();
   for (std::size_t i = 0; i < layer.size(); ++i) {

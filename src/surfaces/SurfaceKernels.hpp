@@ -91,6 +91,24 @@ void stencilReduce(const FloatGrid& src, float fill, const Stencil& stencil, Red
 /// Replaces +-inf by NaN (the module's "unknown").
 void infinitiesToNan(FloatGrid& layer);
 
+/// The largest |dx| or |dy| of a stencil's offsets [cells]: how far from a cell its output reads.
+std::ptrdiff_t reach(const Stencil& stencil);
+std::ptrdiff_t reach(const std::vector<WeightedSpan>& spans);
+
+/// The stencils the layers are built with, one definition for the kernels (offsetSurface,
+/// loiterSurface) and for the halo that SafetyTiling derives from their reaches: the weighted
+/// disk of an offset surface (before the 3 x 3 maxima of the conservative floor) and the loiter
+/// test set.
+std::vector<WeightedSpan> clearanceArcs(double clearance, double cellSize, bool ceiling,
+                                        TerrainModel terrain);
+Stencil loiterStencil(double radius, double cellSize, LoiterTest test);
+
+/// Valid loiter centres (Eq. valid_position, H+ > H-) and their loiter altitudes (Eq.
+/// safe_goal_position_surface, NaN elsewhere) from the loiter floor and ceiling, cell by cell;
+/// returns the number of valid centres. All four layers share one geometry.
+std::size_t markLoiterCentres(const FloatGrid& floor, const FloatGrid& ceiling, FloatGrid& altitude,
+                              MaskGrid& valid);
+
 /// computeOffsetSurface / computeLoiterFloor / computeLoiterCeiling on a caller's workspace
 /// (parameters already validated).
 FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,

@@ -5,6 +5,7 @@
 
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/Grid.hpp"
+#include "stp/surfaces/SafetyTiling.hpp"
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp {
@@ -89,6 +90,7 @@ class SafetyMap {
   SafetyMap shrunkBy(double margin) const;
 
  private:
+  SafetyMap(const SurfaceParameters& parameters, SafetyLayers layers);
   double surfaceOrThrow(const FloatGrid& layer, double x, double y, const char* what) const;
   void updateLoiterCentres();
 

@@ -1,0 +1,129 @@
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+
+#include "stp/grid/ElevationGrid.hpp"
+#include "stp/grid/Grid.hpp"
+#include "stp/surfaces/SurfaceParameters.hpp"
+
+namespace stp {
+
+/// A rectangle of cells of a grid: columns [col, col + cols) and rows [row, row + rows).
+struct CellRect {
+  std::ptrdiff_t col = 0;
+  std::ptrdiff_t row = 0;
+  std::ptrdiff_t cols = 0;
+  std::ptrdiff_t rows = 0;
+  std::size_t cellCount() const { return static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows); }
+  friend bool operator==(const CellRect& a, const CellRect& b) {
+    return a.col == b.col && a.row == b.row && a.cols == b.cols && a.rows == b.rows;
+  }
+  friend bool operator!=(const CellRect& a, const CellRect& b) { return !(a == b); }
+};
+
+/// The georeference of a rectangle of `map`'s cells (same cell size and CRS). Throws
+/// InvalidArgumentError when the rectangle is empty or not inside the map.
+GridGeometry subGeometry(const GridGeometry& map, const CellRect& rect);
+
+/// The values of a rectangle of a layer on the georeference `geometry` (rect's size: the place of
+/// the rectangle in a larger map, which a window's own origin may carry only up to rounding).
+/// Throws InvalidArgumentError when the rectangle is empty, not inside the layer, or not of
+/// geometry's size.
+template <typename T>
+Grid<T> cropGrid(const Grid<T>& layer, const CellRect& rect, const GridGeometry& geometry) {
+  subGeometry(layer.geometry(), rect);  // checks the rectangle
+  if (geometry.cols() != rect.cols || geometry.rows() != rect.rows) {
+    throw InvalidArgumentError("a " + std::to_string(rect.cols) + " x " + std::to_string(rect.rows) +
+                               " crop cannot take a " + std::to_string(geometry.cols()) + " x " +
+                               std::to_string(geometry.rows()) + " georeference");
+  }
+  Grid<T> out(geometry);
+  for (std::ptrdiff_t r = 0; r < rect.rows; ++r) {
+    const T* in = layer.row(rect.row + r) + rect.col;
+    std::copy(in, in + rect.cols, out.row(r));
+  }
+  return out;
+}
+
+/// The same rectangle of a layer, with subGeometry's georeference.
+template <typename T>
+Grid<T> cropGrid(const Grid<T>& layer, const CellRect& rect) {
+  return cropGrid(layer, rect, subGeometry(layer.geometry(), rect));
+}
+
+/// The halo [cells] that makes the safety layers of a rectangle exact: every layer value at a
+/// cell depends only on the heights within this Chebyshev distance of it (and on which of those
+/// cells are off the map). Derived in SafetyTiling.cpp from the stencils the layers are built
+/// with; for the defaults at 10 m cells it is 19 (max clearance + loiter radius + about a cell).
+/// Throws like SafetyMap's constructor for parameters out of their domain or a stencil over budget.
+std::ptrdiff_t safetyLayerHalo(const SurfaceParameters& parameters, double cellSize);
+
+/// All the layers of SafetyMap over one rectangle of the map, each with that rectangle's
+/// georeference.
+struct SafetyLayers {
+  FloatGrid minSurface;      ///< D- [m]
+  FloatGrid maxSurface;      ///< D+ [m]
+  FloatGrid loiterFloor;     ///< H- [m]
+  FloatGrid loiterCeiling;   ///< H+ [m]
+  FloatGrid loiterAltitude;  ///< (H+ + H-) / 2 at valid loiter centres, NaN elsewhere [m]
+  MaskGrid validLoiter;      ///< 1 at valid loiter centres, else 0
+  std::size_t validLoiterCount = 0;
+};
+
+/// Index of a tile: column i (towards east) and row j (towards south) of the tile grid.
+struct TileIndex {
+  std::ptrdiff_t i = 0;
+  std::ptrdiff_t j = 0;
+};
+
+/// Cuts a map into square tiles of `tileSize` cells (the last column and row of tiles may be
+/// narrower) and computes the safety layers of any one tile from the heights of that tile plus
+/// its halo (safetyLayerHalo), clipped to the map. The layers of a tile equal the same rectangle
+/// of the whole-map layers (SafetyMap) bit for bit, whatever the tile size (smaller than the halo
+/// or not dividing the map included) and the thread count: SafetyMap is itself this computation
+/// with one tile covering the map. Memory: a few layers of the tile's window, nothing of the map.
+class SafetyTiling {
+ public:
+  /// Throws InvalidArgumentError for parameters out of their domain or tileSize < 1, and
+  /// ResourceLimitError when a clearance or the loiter radius spans more than 1024 cells.
+  SafetyTiling(GridGeometry map, const SurfaceParameters& parameters, std::ptrdiff_t tileSize);
+
+  const GridGeometry& map() const { return map_; }
+  const SurfaceParameters& parameters() const { return parameters_; }
+  std::ptrdiff_t tileSize() const { return tileSize_; }
+  /// safetyLayerHalo(parameters, cell size) [cells].
+  std::ptrdiff_t halo() const { return halo_; }
+
+  /// Number of tile columns (i) and rows (j): ceil(map size / tile size).
+  std::ptrdiff_t tileColumns() const { return tileColumns_; }
+  std::ptrdiff_t tileRows() const { return tileRows_; }
+  std::size_t tileCount() const {
+    return static_cast<std::size_t>(tileColumns_) * static_cast<std::size_t>(tileRows_);
+  }
+
+  /// The cells of tile (i, j) in map cells. Throws OffMapError for an index off the tile grid.
+  CellRect tile(TileIndex index) const;
+  /// The tile grown by the halo on every side and clipped to the map: the heights that
+  /// computeTile needs. Throws OffMapError for an index off the tile grid.
+  CellRect window(TileIndex index) const;
+
+  /// The layers of tile `index` from `windowHeights`, the heights over window(index) (the
+  /// georeference of subGeometry(map(), window(index)), as a windowed read returns it). Throws
+  /// OffMapError for an index off the tile grid and InvalidArgumentError when the heights do
+  /// not cover exactly that window (size, cell size, or origin off by more than 1e-6 cell).
+  SafetyLayers computeTile(TileIndex index, const ElevationGrid& windowHeights) const;
+
+ private:
+  void requireTile(TileIndex index) const;
+
+  GridGeometry map_;
+  SurfaceParameters parameters_;
+  std::ptrdiff_t tileSize_ = 1;
+  std::ptrdiff_t halo_ = 0;
+  std::ptrdiff_t tileColumns_ = 1;
+  std::ptrdiff_t tileRows_ = 1;
+};
+
+}  // namespace stp
