@@ -103,6 +103,7 @@ target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 stp_add_component(io
   src/io/GeoTiff.cpp
   src/io/SafetyLayerFiles.cpp
+  src/io/SafetyTileFiles.cpp
   src/io/GeodeticTransform.cpp
   src/io/PathFiles.cpp
   src/io/PathFile.cpp

@@ -60,6 +60,23 @@ if(TARGET stp)
     surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --min-clearance 150)
   stp_cli_test(surfaces_unknown_map_edge_is_a_usage_error 2 "--map-edge expects forbid or ignore"
     surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --map-edge maybe)
+  # Tiled layers: one tile alone (a batch engine's job), then the rest, skipping the finished one.
+  set(_tiled ${CMAKE_CURRENT_BINARY_DIR}/surfaces_tiled)
+  add_test(NAME cli.setup_surfaces_tiled COMMAND ${CMAKE_COMMAND} -E rm -rf ${_tiled})
+  stp_cli_test(surfaces_one_tile_alone 0 "3 x 3 tiles of 200 cells, halo 17 cells.*computed 1 tile.*1 of 9 tiles done"
+    surfaces ${_demo} --out ${_tiled} --tile-size 200 --tile 2,1)
+  stp_cli_test(surfaces_tiled_resumes_and_writes_the_mosaics 0
+    "computed 8 tile.*skipped 1 finished tile.*all 9 tiles done; mosaics .*vrt written"
+    surfaces ${_demo} --out ${_tiled} --tile-size 200 --threads 2)
+  set_tests_properties(cli.setup_surfaces_tiled PROPERTIES FIXTURES_SETUP surfaces_tiled_clean)
+  set_tests_properties(cli.surfaces_one_tile_alone PROPERTIES FIXTURES_REQUIRED surfaces_tiled_clean
+    FIXTURES_SETUP surfaces_tiled_one)
+  set_tests_properties(cli.surfaces_tiled_resumes_and_writes_the_mosaics PROPERTIES
+    FIXTURES_REQUIRED surfaces_tiled_one)
+  stp_cli_test(surfaces_tile_outside_the_grid_is_a_usage_error 2 "outside the 3 x 3 tile grid"
+    surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --tile-size 200 --tile 3,0)
+  stp_cli_test(surfaces_tile_needs_a_tile_size 2 "--tile I,J needs --tile-size N"
+    surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --tile 0,0)
 
   # stp plan --out: the files scripts rely on, the datum labels and refusals.
   set(_plan_files "path.json;path.csv;path.geojson;path.kml;mission.plan;mission.waypoints;map.png;profile.png;summary.json")
@@ -340,6 +357,7 @@ stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/MissionExportTest.cpp
   io/RealDemMissionTest.cpp
   io/PathFileTest.cpp
+  io/SafetyTileFilesTest.cpp
 )
 # The io tests write hostile rasters with GDAL directly (tests/support/RasterFixtures.hpp) and read
 # the exports back with GDAL/OGR, as QGIS does.

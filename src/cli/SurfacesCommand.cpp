@@ -1,16 +1,23 @@
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "Commands.hpp"
 #include "OutputPaths.hpp"
 #include "ProgressBar.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
+#include "stp/io/SafetyTileFiles.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
 
 namespace stp::cli {
@@ -21,7 +28,110 @@ struct SurfacesArgs {
   std::optional<std::string> out;
   SurfaceParameters parameters;
   bool progress = false;
+  std::optional<std::ptrdiff_t> tileSize;
+  std::optional<TileIndex> tile;
 };
+
+/// "I,J" as a tile index (two whole numbers >= 0).
+TileIndex parseTileIndex(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos)
+    throw UsageError("--tile expects I,J (tile column, row), got '" + text + "'");
+  const auto most = static_cast<long long>(std::numeric_limits<int>::max());
+  return TileIndex{static_cast<std::ptrdiff_t>(parseInteger(text.substr(0, comma), "--tile I", 0, most)),
+                   static_cast<std::ptrdiff_t>(parseInteger(text.substr(comma + 1), "--tile J", 0, most))};
+}
+
+/// The heights of one tile's window. Today a crop of the DEM read whole: the one place to read a
+/// window of the file instead.
+ElevationGrid windowHeights(const ElevationGrid& dem, const CellRect& window) {
+  return ElevationGrid(cropGrid(dem.heights(), window));
+}
+
+/// `--tile-size N`: every tile (or the one of --tile) computed alone from its window and written
+/// to its own folder atomically; finished tiles are skipped, so a killed run resumes. Threads go
+/// to tiles (one tile per thread, each in memory bounded by its window); a single tile uses them
+/// inside its kernels instead. The VRT mosaics are written once every tile is there.
+int runTiledSurfaces(const SurfacesArgs& args) {
+  const std::string& out = *args.out;
+  const ElevationGrid dem = readElevationGrid(args.dem);
+  SurfaceParameters tileParameters = args.parameters;
+  const int threads = args.parameters.threads;
+  tileParameters.threads = args.tile ? threads : 1;
+  const SafetyTiling tiling(dem.geometry(), tileParameters, *args.tileSize);
+  if (args.tile && (args.tile->i >= tiling.tileColumns() || args.tile->j >= tiling.tileRows())) {
+    throw UsageError("--tile " + std::to_string(args.tile->i) + "," + std::to_string(args.tile->j) +
+                     " is outside the " + std::to_string(tiling.tileColumns()) + " x " +
+                     std::to_string(tiling.tileRows()) + " tile grid (I < " +
+                     std::to_string(tiling.tileColumns()) + ", J < " + std::to_string(tiling.tileRows()) +
+                     ")");
+  }
+  prepareSafetyTileFolder(out, tiling);
+
+  std::vector<TileIndex> todo;
+  std::size_t skipped = 0;
+  for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+    for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+      if (args.tile && (args.tile->i != i || args.tile->j != j)) continue;
+      if (safetyTileDone(out, {i, j})) {
+        ++skipped;
+      } else {
+        todo.push_back({i, j});
+      }
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> valid{0};
+  std::vector<std::exception_ptr> failures(todo.size());
+  const auto work = [&] {
+    for (std::size_t k = next++; k < todo.size(); k = next++) {
+      try {
+        const SafetyLayers layers = tiling.computeTile(todo[k], windowHeights(dem, tiling.window(todo[k])));
+        writeSafetyTile(layers, out, todo[k]);
+        valid += layers.validLoiterCount;
+      } catch (...) {
+        failures[k] = std::current_exception();
+      }
+    }
+  };
+  const std::size_t workers =
+      args.tile
+          ? 1
+          : std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), todo.size()));
+  {
+    ProgressBar bar("terrain tiles", 0.0, ProgressBar::wanted(args.progress));
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::size_t done = 0;
+  for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+    for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) done += safetyTileDone(out, {i, j}) ? 1 : 0;
+  }
+  std::cout << std::fixed << std::setprecision(2) << "tiled surfaces of " << args.dem << " ("
+            << dem.geometry().cols() << " x " << dem.geometry().rows() << " cells of "
+            << dem.geometry().cellSize() << " m): " << tiling.tileColumns() << " x " << tiling.tileRows()
+            << " tiles of " << tiling.tileSize() << " cells, halo " << tiling.halo() << " cells\n"
+            << "computed " << todo.size() << " tile(s) (" << valid.load() << " valid loiter positions) in "
+            << std::setprecision(3) << seconds * 1000.0 << " ms on "
+            << (args.tile ? static_cast<std::size_t>(threads) : workers) << " thread(s); skipped " << skipped
+            << " finished tile(s)\n";
+  if (done == tiling.tileCount()) {
+    writeSafetyTileMosaics(out, tiling);
+    std::cout << "all " << done << " tiles done; mosaics " << out << "/*.vrt written\n";
+  } else {
+    std::cout << done << " of " << tiling.tileCount()
+              << " tiles done; the mosaics are written once all are\n";
+  }
+  return kExitOk;
+}
 
 std::string layerFileList() {
   std::string list;
@@ -34,6 +144,8 @@ int runSurfaces(const SurfacesArgs& args) {
   const SurfaceParameters& parameters = args.parameters;
   parameters.validate();
   checkOutputFolder(*args.out);
+  if (args.tile && !args.tileSize) throw UsageError("--tile I,J needs --tile-size N");
+  if (args.tileSize) return runTiledSurfaces(args);
 
   const ElevationGrid dem = readElevationGrid(args.dem);
   const auto start = std::chrono::steady_clock::now();
@@ -82,6 +194,11 @@ std::function<int()> declareSurfaces(CLI::App& app) {
             "ring (the cells the circle passes over) or disk (the paper's)",
             {{"disk", LoiterTest::kDisk}, {"ring", LoiterTest::kRing}});
   addInteger(app, "threads", p.threads, 1, 256, "worker threads for the layers and for writing the files");
+  addInteger(app, "tile-size", a->tileSize, 1, 1 << 20,
+             "compute square tiles of N cells alone (each with the halo that makes it exact) into "
+             "DIR/tiles/, resumable, with one VRT mosaic per layer");
+  addValue(app, "tile", "I,J", "with --tile-size: compute only tile column I, row J (for a batch engine)",
+           [a](const std::string& text) { a->tile = parseTileIndex(text); });
   addFlag(app, "progress", a->progress, "show progress on stderr even when it is not a terminal");
   return [&app, a] {
     requirePositional(app, "DEM", "expected one DEM file");
@@ -94,7 +211,7 @@ std::function<int()> declareSurfaces(CLI::App& app) {
 Command surfacesCommand() {
   return {"surfaces",
           "compute the terrain safety layers (offset surfaces, loiter floor/ceiling, valid loiter map)",
-          "stp surfaces DEM --out DIR [options]", &declareSurfaces};
+          "stp surfaces DEM --out DIR [--tile-size N [--tile I,J]] [options]", &declareSurfaces};
 }
 
 }  // namespace stp::cli

@@ -1,6 +1,7 @@
 #include "stp/io/SafetyLayerFiles.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <exception>
@@ -10,9 +11,10 @@
 #include <thread>
 
 namespace stp {
+namespace {
 
-std::vector<std::string> writeSafetyLayers(const SafetyMap& map, const std::string& folder,
-                                           const SafetyLayerWriteOptions& options) {
+std::vector<std::string> writeLayers(const std::array<const FloatGrid*, 5>& floats, const MaskGrid& mask,
+                                     const std::string& folder, const SafetyLayerWriteOptions& options) {
   if (options.threads < 1 || options.threads > 256) {
     throw InvalidArgumentError("thread count must be in [1, 256], got " + std::to_string(options.threads));
   }
@@ -23,13 +25,11 @@ std::vector<std::string> writeSafetyLayers(const SafetyMap& map, const std::stri
 
   std::vector<std::string> paths;
   for (const char* file : kSafetyLayerFiles) paths.push_back((dir / file).string());
-  const FloatGrid* floats[] = {&map.minSurfaceLayer(), &map.maxSurfaceLayer(), &map.loiterFloorLayer(),
-                               &map.loiterCeilingLayer(), &map.loiterAltitudeLayer()};
   const auto writeOne = [&](std::size_t i) {
     if (i < std::size(floats)) {
       writeGeoTiff(*floats[i], paths[i], options.file);
     } else {
-      writeGeoTiff(map.validLoiterMask(), paths[i], options.file);
+      writeGeoTiff(mask, paths[i], options.file);
     }
   };
 
@@ -62,6 +62,22 @@ std::vector<std::string> writeSafetyLayers(const SafetyMap& map, const std::stri
     if (failure) std::rethrow_exception(failure);
   }
   return paths;
+}
+
+}  // namespace
+
+std::vector<std::string> writeSafetyLayers(const SafetyMap& map, const std::string& folder,
+                                           const SafetyLayerWriteOptions& options) {
+  return writeLayers({&map.minSurfaceLayer(), &map.maxSurfaceLayer(), &map.loiterFloorLayer(),
+                      &map.loiterCeilingLayer(), &map.loiterAltitudeLayer()},
+                     map.validLoiterMask(), folder, options);
+}
+
+std::vector<std::string> writeSafetyLayers(const SafetyLayers& layers, const std::string& folder,
+                                           const SafetyLayerWriteOptions& options) {
+  return writeLayers({&layers.minSurface, &layers.maxSurface, &layers.loiterFloor, &layers.loiterCeiling,
+                      &layers.loiterAltitude},
+                     layers.validLoiter, folder, options);
 }
 
 }  // namespace stp

@@ -6,6 +6,7 @@
 
 #include "stp/io/GeoTiff.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
+#include "stp/surfaces/SafetyTiling.hpp"
 
 namespace stp {
 
@@ -34,6 +35,10 @@ struct SafetyLayerWriteOptions {
 /// the folder cannot be created or a file cannot be written (the first failing file in the order
 /// above; files already written are left in place).
 std::vector<std::string> writeSafetyLayers(const SafetyMap& map, const std::string& folder,
+                                           const SafetyLayerWriteOptions& options = {});
+
+/// The same for the layers of one rectangle of a map (a tile of SafetyTiling).
+std::vector<std::string> writeSafetyLayers(const SafetyLayers& layers, const std::string& folder,
                                            const SafetyLayerWriteOptions& options = {});
 
 }  // namespace stp

@@ -1,0 +1,105 @@
+#include "stp/io/SafetyTileFiles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/io/GeoTiff.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
+#include "support/TestData.hpp"
+
+namespace stp {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Alpine ground in the Swiss CRS (its WKT has quotes the VRT must escape) with nodata holes.
+ElevationGrid alpineWithHoles() {
+  const GridGeometry g(2600000.0, 1200000.0, 10.0, 130, 95, crsWktFromDefinition("EPSG:2056"));
+  FloatGrid heights = makeTerrain(g, AlpineTerrain{4, 1500.0, 600.0}).heights();
+  for (long r = 40; r < 44; ++r) {
+    for (long c = 0; c < 5; ++c) heights(c, r) = std::numeric_limits<float>::quiet_NaN();
+  }
+  heights(70, 20) = std::numeric_limits<float>::quiet_NaN();
+  return ElevationGrid(std::move(heights));
+}
+
+/// A mosaic read back through GDAL's VRT driver, as QGIS and `stp plan` would open it.
+FloatGrid readMosaic(const std::string& path) {
+  RasterReadOptions options;
+  options.allowedDrivers = {"VRT"};
+  return readElevationGrid(path, options).heights();
+}
+
+::testing::AssertionResult sameBits(const FloatGrid& a, const FloatGrid& b) {
+  if (a.geometry() != b.geometry()) return ::testing::AssertionFailure() << "georeferences differ";
+  if (std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) != 0) return ::testing::AssertionFailure();
+  return ::testing::AssertionSuccess();
+}
+
+TEST(SafetyTileFiles, MosaicsOfTheWrittenTilesReadBackAsTheWholeMapLayersBitForBit) {
+  const ElevationGrid dem = alpineWithHoles();
+  const SurfaceParameters p;
+  const SafetyTiling tiling(dem.geometry(), p, 48);  // 3 x 2 tiles, the last ones narrower
+  const std::string dir = test::scratchDir("safety_tiles").string();
+  prepareSafetyTileFolder(dir, tiling);
+  for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+    for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+      EXPECT_FALSE(safetyTileDone(dir, {i, j}));
+      const SafetyLayers layers =
+          tiling.computeTile({i, j}, ElevationGrid(cropGrid(dem.heights(), tiling.window({i, j}))));
+      writeSafetyTile(layers, dir, {i, j});
+      EXPECT_TRUE(safetyTileDone(dir, {i, j}));
+    }
+  }
+  const auto mosaics = writeSafetyTileMosaics(dir, tiling);
+  ASSERT_EQ(mosaics.size(), kSafetyLayerFiles.size());
+  const SafetyMap whole(dem, p);
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[0]), whole.minSurfaceLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[1]), whole.maxSurfaceLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[2]), whole.loiterFloorLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[3]), whole.loiterCeilingLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[4]), whole.loiterAltitudeLayer()));
+  const FloatGrid valid = readMosaic(mosaics[5]);
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < valid.size(); ++k) {
+    ASSERT_EQ(valid.data()[k], static_cast<float>(whole.validLoiterMask().data()[k])) << k;
+    count += valid.data()[k] == 1.0f ? 1 : 0;
+  }
+  EXPECT_EQ(count, whole.validLoiterCount());
+  EXPECT_GT(count, 0u);
+  // Nothing but the finished tiles in tiles/: no temporary folder is left behind.
+  std::size_t entries = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(dir) / "tiles")) {
+    EXPECT_EQ(entry.path().filename().string().find("partial"), std::string::npos) << entry.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, tiling.tileCount());
+}
+
+TEST(SafetyTileFiles, AFinishedTileIsKeptAndAFolderOfAnotherComputationIsRefused) {
+  const ElevationGrid dem = alpineWithHoles();
+  const SafetyTiling tiling(dem.geometry(), SurfaceParameters{}, 64);
+  const std::string dir = test::scratchDir("safety_tiles_resume").string();
+  prepareSafetyTileFolder(dir, tiling);
+  prepareSafetyTileFolder(dir, tiling);  // the same computation resumes
+  const SafetyLayers layers =
+      tiling.computeTile({1, 0}, ElevationGrid(cropGrid(dem.heights(), tiling.window({1, 0}))));
+  writeSafetyTile(layers, dir, {1, 0});
+  const auto written = fs::last_write_time(fs::path(safetyTileFolder(dir, {1, 0})) / kSafetyLayerFiles[0]);
+  writeSafetyTile(layers, dir, {1, 0});  // a second worker on the same tile changes nothing
+  EXPECT_EQ(fs::last_write_time(fs::path(safetyTileFolder(dir, {1, 0})) / kSafetyLayerFiles[0]), written);
+  SurfaceParameters other;
+  other.loiterRadius = 80.0;
+  EXPECT_THROW(prepareSafetyTileFolder(dir, SafetyTiling(dem.geometry(), other, 64)), InvalidArgumentError);
+  EXPECT_THROW(prepareSafetyTileFolder(dir, SafetyTiling(dem.geometry(), SurfaceParameters{}, 32)),
+               InvalidArgumentError);
+}
+
+}  // namespace
+}  // namespace stp
