@@ -10,6 +10,7 @@
 // Counters: ns_per_cell; x_brute = brute-force ns per cell / ours; x_stream = ours / streaming
 // pass over warm memory (how many memory passes the layer costs); x_fresh_stream = ours / the same
 // pass writing freshly allocated memory (page faults included, as for every layer a map keeps).
+// tiled_stack: every tile of the map computed alone (SafetyTiling), x_whole = tiled / whole map.
 
 #include <benchmark/benchmark.h>
 
@@ -17,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -29,6 +31,7 @@
 #include "stp/surfaces/HorizontalOffset.hpp"
 #include "stp/surfaces/OffsetSurface.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
+#include "stp/surfaces/SafetyTiling.hpp"
 #include "support/BenchmarkDems.hpp"
 
 namespace {
@@ -294,6 +297,67 @@ void runLayer(benchmark::State& state, const std::string& name, Layer layer) {
   }
 }
 
+/// Every tile of the map computed alone from a copy of its window (as a windowed read would give
+/// it), against the whole map built in the same run (best of 3 / of the iterations): x_whole =
+/// tiled time / whole time, the price of the halo and of the copies (or the gain of working in
+/// cache-sized windows).
+void runTiled(benchmark::State& state, const std::string& name) {
+  Dataset& d = dataset(name);
+  if (!d.dem) {
+    state.SkipWithError(("no DEM " + name + ": " + d.error).c_str());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  const SurfaceParameters p = parametersFor(static_cast<int>(state.range(0)), 1);
+  const ElevationGrid& dem = *d.dem;
+  const SafetyTiling tiling(dem.geometry(), p, static_cast<std::ptrdiff_t>(state.range(1)));
+  // Wall-clock and process CPU time (one thread throughout): on a shared machine the CPU time is
+  // the steadier of the two.
+  const auto cpuNow = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
+  double whole = std::numeric_limits<double>::infinity();
+  double wholeCpu = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto start = Clock::now();
+    const double cpuStart = cpuNow();
+    const SafetyMap map(dem, p);
+    benchmark::DoNotOptimize(map.validLoiterCount());
+    whole = std::min(whole, std::chrono::duration<double>(Clock::now() - start).count());
+    wholeCpu = std::min(wholeCpu, cpuNow() - cpuStart);
+  }
+  double tiled = std::numeric_limits<double>::infinity();
+  double tiledCpu = std::numeric_limits<double>::infinity();
+  std::size_t windowCells = 0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    const double cpuStart = cpuNow();
+    std::size_t valid = 0;
+    windowCells = 0;
+    for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+      for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+        const CellRect w = tiling.window({i, j});
+        windowCells += w.cellCount();
+        const SafetyLayers layers = tiling.computeTile({i, j}, ElevationGrid(cropGrid(dem.heights(), w)));
+        valid += layers.validLoiterCount;
+      }
+    }
+    benchmark::DoNotOptimize(valid);
+    tiled = std::min(tiled, std::chrono::duration<double>(Clock::now() - start).count());
+    tiledCpu = std::min(tiledCpu, cpuNow() - cpuStart);
+  }
+  const double cells = static_cast<double>(dem.geometry().cellCount());
+  state.counters["cells"] = cells;
+  state.counters["halo"] = static_cast<double>(tiling.halo());
+  state.counters["tiles"] = static_cast<double>(tiling.tileCount());
+  state.counters["window_share"] = static_cast<double>(windowCells) / cells;
+  state.counters["ns_per_cell"] = tiled * 1e9 / cells;
+  state.counters["whole_ns_per_cell"] = whole * 1e9 / cells;
+  state.counters["x_whole"] = tiled / whole;
+  state.counters["cpu_ns_per_cell"] = tiledCpu * 1e9 / cells;
+  state.counters["whole_cpu_ns_per_cell"] = wholeCpu * 1e9 / cells;
+  state.counters["x_whole_cpu"] = tiledCpu / wholeCpu;
+}
+
 void registerAll() {
   std::vector<std::string> names;
   for (const auto& [name, path] : demPaths) names.push_back(name);
@@ -313,6 +377,11 @@ void registerAll() {
       if (layer == Layer::kFullStack) b->Args({0, 2})->Args({1, 2});
       if (std::string(name) == "synthetic_2m") b->Iterations(1);
     }
+    auto* tiled = benchmark::RegisterBenchmark(("tiled_stack/" + name).c_str(),
+                                               [n = name](benchmark::State& s) { runTiled(s, n); });
+    tiled->ArgNames({"defaults", "tile"})->Unit(benchmark::kMillisecond)->UseRealTime();
+    for (const int tile : {64, 256, 1024}) tiled->Args({1, tile});
+    if (name == "synthetic_2m") tiled->Iterations(1);
   }
 }
 
