@@ -72,7 +72,14 @@ if(TARGET stp)
   set_tests_properties(cli.surfaces_one_tile_alone PROPERTIES FIXTURES_REQUIRED surfaces_tiled_clean
     FIXTURES_SETUP surfaces_tiled_one)
   set_tests_properties(cli.surfaces_tiled_resumes_and_writes_the_mosaics PROPERTIES
-    FIXTURES_REQUIRED surfaces_tiled_one)
+    FIXTURES_REQUIRED surfaces_tiled_one FIXTURES_SETUP surfaces_tiled_all)
+  # A worker killed before its rename leaves no tile folder: the next run computes that tile only.
+  add_test(NAME cli.setup_surfaces_tiled_lose_a_tile COMMAND ${CMAKE_COMMAND} -E rm -rf ${_tiled}/tiles/1_1)
+  stp_cli_test(surfaces_tiled_recomputes_only_a_lost_tile 0
+    "computed 1 tile.*skipped 8 finished tile.*all 9 tiles done" surfaces ${_demo} --out ${_tiled} --tile-size 200)
+  set_tests_properties(cli.setup_surfaces_tiled_lose_a_tile PROPERTIES FIXTURES_REQUIRED surfaces_tiled_all
+    FIXTURES_SETUP surfaces_tiled_lost)
+  set_tests_properties(cli.surfaces_tiled_recomputes_only_a_lost_tile PROPERTIES FIXTURES_REQUIRED surfaces_tiled_lost)
   stp_cli_test(surfaces_tile_outside_the_grid_is_a_usage_error 2 "outside the 3 x 3 tile grid"
     surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --tile-size 200 --tile 3,0)
   stp_cli_test(surfaces_tile_needs_a_tile_size 2 "--tile I,J needs --tile-size N"

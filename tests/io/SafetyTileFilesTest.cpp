@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 
@@ -94,6 +95,19 @@ TEST(SafetyTileFiles, AFinishedTileIsKeptAndAFolderOfAnotherComputationIsRefused
   const auto written = fs::last_write_time(fs::path(safetyTileFolder(dir, {1, 0})) / kSafetyLayerFiles[0]);
   writeSafetyTile(layers, dir, {1, 0});  // a second worker on the same tile changes nothing
   EXPECT_EQ(fs::last_write_time(fs::path(safetyTileFolder(dir, {1, 0})) / kSafetyLayerFiles[0]), written);
+  // What a writer killed mid-tile leaves: a partial folder, which is no finished tile; the next
+  // writer of that tile finishes it.
+  const fs::path partial = safetyTileFolder(dir, {0, 1}) + ".partial-999999-0";
+  fs::create_directories(partial);
+  std::ofstream(partial / kSafetyLayerFiles[0]) << "half a GeoTIFF";
+  EXPECT_FALSE(safetyTileDone(dir, {0, 1}));
+  writeSafetyTile(tiling.computeTile({0, 1}, ElevationGrid(cropGrid(dem.heights(), tiling.window({0, 1})))),
+                  dir, {0, 1});
+  ASSERT_TRUE(safetyTileDone(dir, {0, 1}));
+  EXPECT_EQ(readElevationGrid((fs::path(safetyTileFolder(dir, {0, 1})) / kSafetyLayerFiles[0]).string())
+                .geometry()
+                .cellCount(),
+            tiling.tile({0, 1}).cellCount());
   SurfaceParameters other;
   other.loiterRadius = 80.0;
   EXPECT_THROW(prepareSafetyTileFolder(dir, SafetyTiling(dem.geometry(), other, 64)), InvalidArgumentError);
