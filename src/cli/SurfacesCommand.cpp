@@ -57,7 +57,11 @@ int runTiledSurfaces(const SurfacesArgs& args) {
   const ElevationGrid dem = readElevationGrid(args.dem);
   SurfaceParameters tileParameters = args.parameters;
   const int threads = args.parameters.threads;
-  tileParameters.threads = args.tile ? threads : 1;
+  // One tile at a time: its kernels take the threads; several: each thread takes whole tiles.
+  const auto tilesAlong = [&](std::ptrdiff_t cells) { return (cells + *args.tileSize - 1) / *args.tileSize; };
+  const bool oneTile =
+      args.tile || tilesAlong(dem.geometry().cols()) * tilesAlong(dem.geometry().rows()) == 1;
+  tileParameters.threads = oneTile ? threads : 1;
   const SafetyTiling tiling(dem.geometry(), tileParameters, *args.tileSize);
   if (args.tile && (args.tile->i >= tiling.tileColumns() || args.tile->j >= tiling.tileRows())) {
     throw UsageError("--tile " + std::to_string(args.tile->i) + "," + std::to_string(args.tile->j) +
@@ -96,7 +100,7 @@ int runTiledSurfaces(const SurfacesArgs& args) {
     }
   };
   const std::size_t workers =
-      args.tile
+      oneTile
           ? 1
           : std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), todo.size()));
   {
@@ -121,7 +125,7 @@ int runTiledSurfaces(const SurfacesArgs& args) {
             << " tiles of " << tiling.tileSize() << " cells, halo " << tiling.halo() << " cells\n"
             << "computed " << todo.size() << " tile(s) (" << valid.load() << " valid loiter positions) in "
             << std::setprecision(3) << seconds * 1000.0 << " ms on "
-            << (args.tile ? static_cast<std::size_t>(threads) : workers) << " thread(s); skipped " << skipped
+            << (oneTile ? static_cast<std::size_t>(threads) : workers) << " thread(s); skipped " << skipped
             << " finished tile(s)\n";
   if (done == tiling.tileCount()) {
     writeSafetyTileMosaics(out, tiling);
