@@ -1,17 +1,23 @@
 #include "stp/io/SafetyTileFiles.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
+#include <thread>
 
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/surfaces/SafetyMap.hpp"
+#include "support/Figures.hpp"
 #include "support/TestData.hpp"
 
 namespace stp {
@@ -113,6 +119,87 @@ TEST(SafetyTileFiles, AFinishedTileIsKeptAndAFolderOfAnotherComputationIsRefused
   EXPECT_THROW(prepareSafetyTileFolder(dir, SafetyTiling(dem.geometry(), other, 64)), InvalidArgumentError);
   EXPECT_THROW(prepareSafetyTileFolder(dir, SafetyTiling(dem.geometry(), SurfaceParameters{}, 32)),
                InvalidArgumentError);
+}
+
+TEST(SafetyTileFiles, ResumingAfterAKilledWriterGivesTheSameMosaicsAsOneRun) {
+  const ElevationGrid dem = alpineWithHoles();
+  const SurfaceParameters p;
+  const SafetyTiling tiling(dem.geometry(), p, 24);  // 6 x 4 tiles
+  const std::string dir = test::scratchDir("safety_tiles_killed").string();
+  prepareSafetyTileFolder(dir, tiling);
+  const auto writeMissingTiles = [&] {
+    for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+      for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+        if (safetyTileDone(dir, {i, j})) continue;
+        writeSafetyTile(
+            tiling.computeTile({i, j}, ElevationGrid(cropGrid(dem.heights(), tiling.window({i, j})))), dir,
+            {i, j});
+      }
+    }
+  };
+  // A child process writes the tiles and is killed (SIGKILL: no clean-up of any kind) once a few
+  // are done, most likely in the middle of writing a file.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      writeMissingTiles();
+    } catch (...) {
+      ::_exit(1);
+    }
+    ::_exit(0);
+  }
+  const auto doneCount = [&] {
+    std::size_t done = 0;
+    for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+      for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) done += safetyTileDone(dir, {i, j}) ? 1 : 0;
+    }
+    return done;
+  };
+  const auto partials = [&] {
+    std::size_t n = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "tiles"))
+      n += entry.path().filename().string().find(".partial-") != std::string::npos ? 1 : 0;
+    return n;
+  };
+  // After five tiles, strike while the next one is being written (its partial folder is there).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while ((doneCount() < 5 || partials() == 0) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const std::size_t before = doneCount();
+  const std::size_t partialsLeft = partials();
+  EXPECT_GE(before, 5u);
+  // Every tile folder there is complete: its six files read back whole at the tile's size (a
+  // layer without any known value, as at the map corners, is read whole before it is refused as
+  // such; a truncated file would be an IoError).
+  for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+    for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+      if (!safetyTileDone(dir, {i, j})) continue;
+      for (const char* file : kSafetyLayerFiles) {
+        const std::string path = (fs::path(safetyTileFolder(dir, {i, j})) / file).string();
+        try {
+          EXPECT_EQ(readElevationGrid(path).geometry(), subGeometry(dem.geometry(), tiling.tile({i, j})))
+              << path;
+        } catch (const NodataError&) {
+        }
+      }
+    }
+  }
+  writeMissingTiles();
+  ASSERT_EQ(doneCount(), tiling.tileCount());
+  const auto mosaics = writeSafetyTileMosaics(dir, tiling);
+  const SafetyMap whole(dem, p);
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[0]), whole.minSurfaceLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[1]), whole.maxSurfaceLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[2]), whole.loiterFloorLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[3]), whole.loiterCeilingLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[4]), whole.loiterAltitudeLayer()));
+  test::recordFigure("tiles_done_when_killed", static_cast<double>(before));
+  test::recordFigure("partial_tile_folders_left_by_the_kill", static_cast<double>(partialsLeft));
 }
 
 }  // namespace
