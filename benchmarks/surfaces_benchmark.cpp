@@ -328,6 +328,7 @@ void runTiled(benchmark::State& state, const std::string& name) {
   double tiled = std::numeric_limits<double>::infinity();
   double tiledCpu = std::numeric_limits<double>::infinity();
   std::size_t windowCells = 0;
+  SafetyTiling::Scratch scratch;
   for (auto _ : state) {
     const auto start = Clock::now();
     const double cpuStart = cpuNow();
@@ -337,7 +338,8 @@ void runTiled(benchmark::State& state, const std::string& name) {
       for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
         const CellRect w = tiling.window({i, j});
         windowCells += w.cellCount();
-        const SafetyLayers layers = tiling.computeTile({i, j}, ElevationGrid(cropGrid(dem.heights(), w)));
+        const SafetyLayers layers =
+            tiling.computeTile({i, j}, ElevationGrid(cropGrid(dem.heights(), w)), scratch);
         valid += layers.validLoiterCount;
       }
     }

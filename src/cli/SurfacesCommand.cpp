@@ -89,9 +89,11 @@ int runTiledSurfaces(const SurfacesArgs& args) {
   std::atomic<std::size_t> valid{0};
   std::vector<std::exception_ptr> failures(todo.size());
   const auto work = [&] {
+    SafetyTiling::Scratch scratch;
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       try {
-        const SafetyLayers layers = tiling.computeTile(todo[k], windowHeights(dem, tiling.window(todo[k])));
+        const SafetyLayers layers =
+            tiling.computeTile(todo[k], windowHeights(dem, tiling.window(todo[k])), scratch);
         writeSafetyTile(layers, out, todo[k]);
         valid += layers.validLoiterCount;
       } catch (...) {

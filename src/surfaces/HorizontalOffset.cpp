@@ -9,8 +9,8 @@ namespace stp {
 
 namespace detail {
 
-FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, LoiterTest test, int threads,
-                        Reduction reduction, Workspace& workspace) {
+void loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, LoiterTest test, int threads,
+                   Reduction reduction, FloatGrid& out, Workspace& workspace) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const double g = layer.geometry().cellSize();
   requireStencilBudget(radius, g, "loiter radius");
@@ -18,10 +18,9 @@ FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, 
   // The absorbing element of the reduction (Forbid) or its identity (Ignore).
   const bool isMax = reduction == Reduction::kMax;
   const float fill = (mapEdge == MapEdge::kForbid) == isMax ? kInf : -kInf;
-  FloatGrid out(layer.geometry());
+  out.reshape(layer.geometry());
   stencilReduce(layer, fill, stencil, reduction, out, threads, workspace);
   infinitiesToNan(out);
-  return out;
 }
 
 }  // namespace detail
@@ -43,16 +42,20 @@ FloatGrid computeLoiterFloor(const FloatGrid& minSurface, double loiterRadius, M
                              LoiterTest test, int threads) {
   requireLoiterArguments(loiterRadius, threads);
   detail::Workspace workspace;
-  return detail::loiterSurface(minSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMax,
-                               workspace);
+  FloatGrid out;
+  detail::loiterSurface(minSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMax, out,
+                        workspace);
+  return out;
 }
 
 FloatGrid computeLoiterCeiling(const FloatGrid& maxSurface, double loiterRadius, MapEdge mapEdge,
                                LoiterTest test, int threads) {
   requireLoiterArguments(loiterRadius, threads);
   detail::Workspace workspace;
-  return detail::loiterSurface(maxSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMin,
-                               workspace);
+  FloatGrid out;
+  detail::loiterSurface(maxSurface, loiterRadius, mapEdge, test, threads, detail::Reduction::kMin, out,
+                        workspace);
+  return out;
 }
 
 }  // namespace stp

@@ -9,13 +9,13 @@ namespace stp {
 
 namespace detail {
 
-FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,
-                        TerrainModel terrain, int threads, Workspace& workspace) {
+void offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,
+                   TerrainModel terrain, int threads, FloatGrid& out, Workspace& workspace) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const double g = dem.geometry().cellSize();
   requireStencilBudget(clearance, g, "clearance");
   const FloatGrid& heights = dem.heights();
-  FloatGrid out(dem.geometry());
+  out.reshape(dem.geometry());
   if (ceiling) {
     // Unknown samples only ever raise a ceiling: the known ones give a safe lower bound.
     const auto arcs = clearanceArcs(clearance, g, true, terrain);
@@ -29,14 +29,13 @@ FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling
     } else {
       // patch tops (3 x 3 maximum) -> offset of the boxes under the patches -> 3 x 3 maximum
       const Stencil square = squareStencil(1);
-      if (!(workspace.layer.geometry() == dem.geometry())) workspace.layer = FloatGrid(dem.geometry());
+      workspace.layer.reshape(dem.geometry());
       stencilReduce(heights, fill, square, Reduction::kMax, out, threads, workspace);
       maxPlus(out, fill, arcs, workspace.layer, threads, workspace);
       stencilReduce(workspace.layer, fill, square, Reduction::kMax, out, threads, workspace);
     }
   }
   infinitiesToNan(out);
-  return out;
 }
 
 }  // namespace detail
@@ -50,8 +49,10 @@ FloatGrid computeOffsetSurface(const ElevationGrid& dem, double clearance, Clear
   if (threads < 1)
     throw InvalidArgumentError("thread count must be at least 1, got " + std::to_string(threads));
   detail::Workspace workspace;
-  return detail::offsetSurface(dem, clearance, bound == ClearanceBound::kCeiling, mapEdge, terrain, threads,
-                               workspace);
+  FloatGrid out;
+  detail::offsetSurface(dem, clearance, bound == ClearanceBound::kCeiling, mapEdge, terrain, threads, out,
+                        workspace);
+  return out;
 }
 
 }  // namespace stp

@@ -128,7 +128,26 @@ CellRect SafetyTiling::window(TileIndex index) const {
   return CellRect{c0, r0, c1 - c0, r1 - r0};
 }
 
+struct SafetyTiling::Scratch::Buffers {
+  detail::Workspace workspace;
+  FloatGrid minSurface;
+  FloatGrid maxSurface;
+  FloatGrid loiterFloor;
+  FloatGrid loiterCeiling;
+};
+
+SafetyTiling::Scratch::Scratch() : buffers_(std::make_unique<Buffers>()) {}
+SafetyTiling::Scratch::~Scratch() = default;
+SafetyTiling::Scratch::Scratch(Scratch&&) noexcept = default;
+SafetyTiling::Scratch& SafetyTiling::Scratch::operator=(Scratch&&) noexcept = default;
+
 SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& windowHeights) const {
+  Scratch scratch;
+  return computeTile(index, windowHeights, scratch);
+}
+
+SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& windowHeights,
+                                       Scratch& scratch) const {
   const CellRect tileRect = tile(index);
   const CellRect windowRect = window(index);
   const GridGeometry expected = subGeometry(map_, windowRect);
@@ -147,41 +166,43 @@ SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& win
   if (given != expected) copied = onGeometry(windowHeights, expected);
   const ElevationGrid& dem = copied ? *copied : windowHeights;
 
-  // One workspace for every kernel, and its intermediate layer becomes the loiter altitude: only
-  // the kept layers touch fresh memory (a first touch costs more than the arithmetic here).
+  // One workspace for every kernel, and its intermediate layer becomes the loiter altitude of a
+  // whole map: only the kept layers touch fresh memory (a first touch costs more than the
+  // arithmetic here).
   const SurfaceParameters& p = parameters_;
-  detail::Workspace workspace;
-  workspace.layer = FloatGrid(expected);
+  Scratch::Buffers& b = *scratch.buffers_;
+  detail::Workspace& workspace = b.workspace;
+  workspace.layer.reshape(expected);
+  detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, b.minSurface, workspace);
+  detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, b.maxSurface, workspace);
+  detail::loiterSurface(b.minSurface, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
+                        detail::Reduction::kMax, b.loiterFloor, workspace);
+  detail::loiterSurface(b.maxSurface, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
+                        detail::Reduction::kMin, b.loiterCeiling, workspace);
   SafetyLayers out;
-  out.minSurface =
-      detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, workspace);
-  out.maxSurface =
-      detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, workspace);
-  out.loiterFloor = detail::loiterSurface(out.minSurface, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
-                                          detail::Reduction::kMax, workspace);
-  out.loiterCeiling = detail::loiterSurface(out.maxSurface, p.loiterRadius, p.mapEdge, p.loiterTest,
-                                            p.threads, detail::Reduction::kMin, workspace);
-  out.loiterAltitude = std::move(workspace.layer);
   if (windowRect == tileRect) {
+    // The window is the tile (a whole map): its layers are the result.
+    out.minSurface = std::move(b.minSurface);
+    out.maxSurface = std::move(b.maxSurface);
+    out.loiterFloor = std::move(b.loiterFloor);
+    out.loiterCeiling = std::move(b.loiterCeiling);
+    out.loiterAltitude = std::move(workspace.layer);
     out.validLoiter = MaskGrid(expected, 0);
-    out.validLoiterCount =
-        detail::markLoiterCentres(out.loiterFloor, out.loiterCeiling, out.loiterAltitude, out.validLoiter);
-    return out;
+  } else {
+    // Only the tile is exact: cut it out before the cell-by-cell layers, which then cost the tile.
+    const CellRect inner{tileRect.col - windowRect.col, tileRect.row - windowRect.row, tileRect.cols,
+                         tileRect.rows};
+    const GridGeometry tileGeometry = subGeometry(map_, tileRect);
+    out.minSurface = cropGrid(b.minSurface, inner, tileGeometry);
+    out.maxSurface = cropGrid(b.maxSurface, inner, tileGeometry);
+    out.loiterFloor = cropGrid(b.loiterFloor, inner, tileGeometry);
+    out.loiterCeiling = cropGrid(b.loiterCeiling, inner, tileGeometry);
+    out.loiterAltitude = FloatGrid(tileGeometry);
+    out.validLoiter = MaskGrid(tileGeometry, 0);
   }
-  // Only the tile is exact: cut it out before the cell-by-cell layers, which then cost the tile.
-  const CellRect inner{tileRect.col - windowRect.col, tileRect.row - windowRect.row, tileRect.cols,
-                       tileRect.rows};
-  const GridGeometry tileGeometry = subGeometry(map_, tileRect);
-  SafetyLayers cut;
-  cut.minSurface = cropGrid(out.minSurface, inner, tileGeometry);
-  cut.maxSurface = cropGrid(out.maxSurface, inner, tileGeometry);
-  cut.loiterFloor = cropGrid(out.loiterFloor, inner, tileGeometry);
-  cut.loiterCeiling = cropGrid(out.loiterCeiling, inner, tileGeometry);
-  cut.loiterAltitude = FloatGrid(tileGeometry);
-  cut.validLoiter = MaskGrid(tileGeometry, 0);
-  cut.validLoiterCount =
-      detail::markLoiterCentres(cut.loiterFloor, cut.loiterCeiling, cut.loiterAltitude, cut.validLoiter);
-  return cut;
+  out.validLoiterCount =
+      detail::markLoiterCentres(out.loiterFloor, out.loiterCeiling, out.loiterAltitude, out.validLoiter);
+  return out;
 }
 
 }  // namespace stp

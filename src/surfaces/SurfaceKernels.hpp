@@ -109,11 +109,11 @@ Stencil loiterStencil(double radius, double cellSize, LoiterTest test);
 std::size_t markLoiterCentres(const FloatGrid& floor, const FloatGrid& ceiling, FloatGrid& altitude,
                               MaskGrid& valid);
 
-/// computeOffsetSurface / computeLoiterFloor / computeLoiterCeiling on a caller's workspace
-/// (parameters already validated).
-FloatGrid offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,
-                        TerrainModel terrain, int threads, Workspace& workspace);
-FloatGrid loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, LoiterTest test, int threads,
-                        Reduction reduction, Workspace& workspace);
+/// computeOffsetSurface / computeLoiterFloor / computeLoiterCeiling into `out` (reshaped to the
+/// input's geometry, its storage reused) on a caller's workspace (parameters already validated).
+void offsetSurface(const ElevationGrid& dem, double clearance, bool ceiling, MapEdge mapEdge,
+                   TerrainModel terrain, int threads, FloatGrid& out, Workspace& workspace);
+void loiterSurface(const FloatGrid& layer, double radius, MapEdge mapEdge, LoiterTest test, int threads,
+                   Reduction reduction, FloatGrid& out, Workspace& workspace);
 
 }  // namespace stp::detail

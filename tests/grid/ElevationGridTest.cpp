@@ -112,5 +112,19 @@ TEST(ElevationGrid, GridRefusesAValueCountThatDoesNotMatch) {
                InvalidArgumentError);
 }
 
+TEST(ElevationGrid, ReshapedGridTakesTheNewGeometryInItsOwnStorage) {
+  FloatGrid layer(GridGeometry(0.0, 10.0, 1.0, 4, 3), 5.0f);
+  const float* storage = layer.data();
+  layer.reshape(GridGeometry(100.0, 50.0, 1.0, 2, 3));  // smaller: the same storage, values kept
+  EXPECT_EQ(layer.geometry(), GridGeometry(100.0, 50.0, 1.0, 2, 3));
+  EXPECT_EQ(layer.size(), 6u);
+  EXPECT_EQ(layer.data(), storage);
+  EXPECT_EQ(layer(1, 2), 5.0f);
+  layer.reshape(GridGeometry(0.0, 10.0, 1.0, 4, 3));  // back within the capacity: no reallocation
+  EXPECT_EQ(layer.size(), 12u);
+  EXPECT_EQ(layer.data(), storage);
+  EXPECT_EQ(layer(3, 2), 0.0f);  // a new cell holds T{}
+}
+
 }  // namespace
 }  // namespace stp

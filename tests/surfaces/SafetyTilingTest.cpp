@@ -65,16 +65,18 @@ template <typename T>
 }
 
 /// Computes every tile of `tiling` alone, from a copy of its window only, and checks each layer of
-/// it against the same rectangle of the whole-map layers.
+/// it against the same rectangle of the whole-map layers. The tiles share one scratch, as a
+/// worker's do (windows of several sizes and places in turn).
 void expectTilesEqualTheWholeMap(const ElevationGrid& dem, const SafetyMap& whole, const SafetyTiling& tiling,
                                  const std::string& what) {
+  SafetyTiling::Scratch scratch;
   std::size_t validCount = 0;
   for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
     for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
       const CellRect w = tiling.window({i, j});
       const CellRect t = tiling.tile({i, j});
       const ElevationGrid heights = test::window(dem, w.col, w.row, w.cols, w.rows);
-      const SafetyLayers layers = tiling.computeTile({i, j}, heights);
+      const SafetyLayers layers = tiling.computeTile({i, j}, heights, scratch);
       const std::string where = what + " tile size " + std::to_string(tiling.tileSize()) + " tile (" +
                                 std::to_string(i) + ", " + std::to_string(j) + ")";
       ASSERT_TRUE(sameBits(layers.minSurface, cropGrid(whole.minSurfaceLayer(), t))) << where << " D-";

@@ -39,6 +39,16 @@ class Grid {
   }
 
   const GridGeometry& geometry() const { return geometry_; }
+
+  /// Gives the layer another geometry (place and size) and keeps its storage: scratch memory for
+  /// a sequence of windows, which then costs no fresh allocation. Values of the cells that remain
+  /// are left as they were (in row-major order, so meaningless when the width changes), new cells
+  /// hold T{}.
+  void reshape(GridGeometry geometry) {
+    geometry_ = std::move(geometry);
+    values_.resize(geometry_.cellCount());
+  }
+
   std::ptrdiff_t cols() const { return geometry_.cols(); }
   std::ptrdiff_t rows() const { return geometry_.rows(); }
   std::size_t size() const { return values_.size(); }

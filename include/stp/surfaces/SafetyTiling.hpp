@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "stp/grid/ElevationGrid.hpp"
@@ -109,11 +110,29 @@ class SafetyTiling {
   /// computeTile needs. Throws OffMapError for an index off the tile grid.
   CellRect window(TileIndex index) const;
 
+  /// Working memory of computeTile kept from one tile to the next: the window layers and copies
+  /// of one worker (one Scratch per thread; not shared). Reusing it spares a fresh allocation per
+  /// tile, whose first touch can cost more than the arithmetic. It changes no result.
+  class Scratch {
+   public:
+    Scratch();
+    ~Scratch();
+    Scratch(Scratch&&) noexcept;
+    Scratch& operator=(Scratch&&) noexcept;
+
+   private:
+    friend class SafetyTiling;
+    struct Buffers;
+    std::unique_ptr<Buffers> buffers_;
+  };
+
   /// The layers of tile `index` from `windowHeights`, the heights over window(index) (the
   /// georeference of subGeometry(map(), window(index)), as a windowed read returns it). Throws
   /// OffMapError for an index off the tile grid and InvalidArgumentError when the heights do
   /// not cover exactly that window (size, cell size, or origin off by more than 1e-6 cell).
   SafetyLayers computeTile(TileIndex index, const ElevationGrid& windowHeights) const;
+  /// The same, working in `scratch`.
+  SafetyLayers computeTile(TileIndex index, const ElevationGrid& windowHeights, Scratch& scratch) const;
 
  private:
   void requireTile(TileIndex index) const;
