@@ -80,6 +80,7 @@ stp_add_component(core
   src/surfaces/OffsetSurface.cpp
   src/surfaces/HorizontalOffset.cpp
   src/surfaces/SafetyMap.cpp
+  src/surfaces/SafetyTiling.cpp
   src/dubins/DubinsPath.cpp
   src/dubins/DubinsAirplane.cpp
   src/dubins/MediumAltitude.cpp
@@ -102,6 +103,7 @@ target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 stp_add_component(io
   src/io/GeoTiff.cpp
   src/io/SafetyLayerFiles.cpp
+  src/io/SafetyTileFiles.cpp
   src/io/GeodeticTransform.cpp
   src/io/PathFiles.cpp
   src/io/PathFile.cpp

@@ -60,6 +60,30 @@ if(TARGET stp)
     surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --min-clearance 150)
   stp_cli_test(surfaces_unknown_map_edge_is_a_usage_error 2 "--map-edge expects forbid or ignore"
     surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --map-edge maybe)
+  # Tiled layers: one tile alone (a batch engine's job), then the rest, skipping the finished one.
+  set(_tiled ${CMAKE_CURRENT_BINARY_DIR}/surfaces_tiled)
+  add_test(NAME cli.setup_surfaces_tiled COMMAND ${CMAKE_COMMAND} -E rm -rf ${_tiled})
+  stp_cli_test(surfaces_one_tile_alone 0 "3 x 3 tiles of 200 cells, halo 17 cells.*computed 1 tile.*1 of 9 tiles done"
+    surfaces ${_demo} --out ${_tiled} --tile-size 200 --tile 2,1)
+  stp_cli_test(surfaces_tiled_resumes_and_writes_the_mosaics 0
+    "computed 8 tile.*skipped 1 finished tile.*all 9 tiles done; mosaics .*vrt written"
+    surfaces ${_demo} --out ${_tiled} --tile-size 200 --threads 2)
+  set_tests_properties(cli.setup_surfaces_tiled PROPERTIES FIXTURES_SETUP surfaces_tiled_clean)
+  set_tests_properties(cli.surfaces_one_tile_alone PROPERTIES FIXTURES_REQUIRED surfaces_tiled_clean
+    FIXTURES_SETUP surfaces_tiled_one)
+  set_tests_properties(cli.surfaces_tiled_resumes_and_writes_the_mosaics PROPERTIES
+    FIXTURES_REQUIRED surfaces_tiled_one FIXTURES_SETUP surfaces_tiled_all)
+  # A worker killed before its rename leaves no tile folder: the next run computes that tile only.
+  add_test(NAME cli.setup_surfaces_tiled_lose_a_tile COMMAND ${CMAKE_COMMAND} -E rm -rf ${_tiled}/tiles/1_1)
+  stp_cli_test(surfaces_tiled_recomputes_only_a_lost_tile 0
+    "computed 1 tile.*skipped 8 finished tile.*all 9 tiles done" surfaces ${_demo} --out ${_tiled} --tile-size 200)
+  set_tests_properties(cli.setup_surfaces_tiled_lose_a_tile PROPERTIES FIXTURES_REQUIRED surfaces_tiled_all
+    FIXTURES_SETUP surfaces_tiled_lost)
+  set_tests_properties(cli.surfaces_tiled_recomputes_only_a_lost_tile PROPERTIES FIXTURES_REQUIRED surfaces_tiled_lost)
+  stp_cli_test(surfaces_tile_outside_the_grid_is_a_usage_error 2 "outside the 3 x 3 tile grid"
+    surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --tile-size 200 --tile 3,0)
+  stp_cli_test(surfaces_tile_needs_a_tile_size 2 "--tile I,J needs --tile-size N"
+    surfaces ${_demo} --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_bad --tile 0,0)
 
   # stp plan --out: the files scripts rely on, the datum labels and refusals.
   set(_plan_files "path.json;path.csv;path.geojson;path.kml;mission.plan;mission.waypoints;map.png;profile.png;summary.json")
@@ -302,10 +326,11 @@ stp_add_test_module(surfaces safe_terrain_planner::safe_terrain_planner
   surfaces/HorizontalOffsetTest.cpp
   surfaces/ConservativeTerrainTest.cpp
   surfaces/SafetyMapTest.cpp
+  surfaces/SafetyTilingTest.cpp
 )
 # The same kernels without the run-time AVX2 path (baseline x86-64 / SSE2), for bit-identical results.
 add_test(NAME surfaces_test.baseline_kernels
-  COMMAND surfaces_test --gtest_filter=OffsetSurface.*:HorizontalOffset.*:ConservativeTerrain.*:SafetyMap.*)
+  COMMAND surfaces_test --gtest_filter=OffsetSurface.*:HorizontalOffset.*:ConservativeTerrain.*:SafetyMap.*:SafetyTiling.*)
 set_tests_properties(surfaces_test.baseline_kernels PROPERTIES ENVIRONMENT STP_BASELINE_KERNELS=1 TIMEOUT 600)
 
 stp_add_test_module(ompl safe_terrain_planner::safe_terrain_planner
@@ -340,6 +365,7 @@ stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/MissionExportTest.cpp
   io/RealDemMissionTest.cpp
   io/PathFileTest.cpp
+  io/SafetyTileFilesTest.cpp
 )
 # The io tests write hostile rasters with GDAL directly (tests/support/RasterFixtures.hpp) and read
 # the exports back with GDAL/OGR, as QGIS does.
