@@ -101,6 +101,7 @@ target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 
 stp_add_component(io
   src/io/GeoTiff.cpp
+  src/io/VrtSources.cpp
   src/io/SafetyLayerFiles.cpp
   src/io/GeodeticTransform.cpp
   src/io/PathFiles.cpp

@@ -335,6 +335,7 @@ stp_add_test_module(sim safe_terrain_planner::core
 
 stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/GeoTiffTest.cpp
+  io/RasterWindowTest.cpp
   io/GeodeticTransformTest.cpp
   io/MissionExportTest.cpp
   io/RealDemMissionTest.cpp

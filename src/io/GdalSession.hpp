@@ -47,6 +47,12 @@ class DatasetHandle {
   DatasetHandle& operator=(const DatasetHandle&) = delete;
   GDALDatasetH get() const { return handle_; }
   explicit operator bool() const { return handle_ != nullptr; }
+  /// Gives the dataset up without closing it.
+  GDALDatasetH release() {
+    GDALDatasetH handle = handle_;
+    handle_ = nullptr;
+    return handle;
+  }
   /// Closes now (flushing writes); a no-op when already closed.
   void close() {
     if (handle_ != nullptr) GDALClose(handle_);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "GdalSession.hpp"
+#include "VrtSources.hpp"
 
 namespace stp {
 namespace {
@@ -65,11 +66,16 @@ GridGeometry readGeometry(GDALDatasetH dataset, const std::string& path, const R
   const auto rows = static_cast<std::ptrdiff_t>(GDALGetRasterYSize(dataset));
   if (cols < 1 || rows < 1) throw UnsupportedFormatError(quoted(path) + ": raster has no cells");
   const double cells = static_cast<double>(cols) * static_cast<double>(rows);
-  if (cells > static_cast<double>(options.maxCells)) {
-    std::ostringstream message;
-    message << quoted(path) << ": " << cols << " x " << rows << " cells exceed the budget of "
-            << options.maxCells << " cells (RasterReadOptions::maxCells)";
-    throw ResourceLimitError(message.str());
+  const bool whole = !options.window.has_value();
+  for (const auto& [cap, name] : {std::pair{options.maxRasterCells, "maxRasterCells"},
+                                  std::pair{whole ? options.maxCells : options.maxRasterCells, "maxCells"}}) {
+    if (cells > static_cast<double>(cap)) {
+      std::ostringstream message;
+      message << quoted(path) << ": " << cols << " x " << rows << " cells exceed the budget of " << cap
+              << " cells (RasterReadOptions::" << name << ")";
+      if (whole && cap == options.maxCells) message << "; read a window of it (RasterReadOptions::window)";
+      throw ResourceLimitError(message.str());
+    }
   }
 
   double gt[6] = {0, 1, 0, 0, 0, 1};
@@ -133,40 +139,192 @@ GridGeometry readGeometry(GDALDatasetH dataset, const std::string& path, const R
 
 }  // namespace
 
-ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options) {
-  if (!(options.minPlausibleHeight < options.maxPlausibleHeight)) {
-    throw InvalidArgumentError("RasterReadOptions: minPlausibleHeight must be below maxPlausibleHeight");
-  }
-  requireRegularFile(path);
-  io::GdalErrorCapture gdalErrors;
+namespace {
 
-  std::vector<const char*> drivers;
-  for (const auto& name : options.allowedDrivers) drivers.push_back(name.c_str());
-  drivers.push_back(nullptr);
-  io::DatasetHandle dataset(GDALOpenEx(path.c_str(),
-                                       GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
-                                       drivers.data(), nullptr, nullptr));
-  if (!dataset) {
-    // GDAL's "not recognized as a supported file format" means a driver outside the allow-list
-    // (or no raster at all); anything else is an I/O failure.
-    const GDALDriverH anyDriver = GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER, nullptr, nullptr);
-    if (anyDriver != nullptr) {
-      throw UnsupportedFormatError(quoted(path) + ": a " + GDALGetDriverShortName(anyDriver) +
-                                   " raster; only these drivers are allowed: GTiff (RasterReadOptions)");
+/// The cell range of a window in a raster, north-up rows.
+struct CellRange {
+  std::ptrdiff_t col0 = 0;
+  std::ptrdiff_t row0 = 0;
+  std::ptrdiff_t cols = 0;
+  std::ptrdiff_t rows = 0;
+};
+
+CellRange windowCells(const GridGeometry& raster, const Bounds& box) {
+  const bool finite = std::isfinite(box.minX) && std::isfinite(box.minY) && std::isfinite(box.maxX) &&
+                      std::isfinite(box.maxY);
+  if (!finite || !(box.minX < box.maxX) || !(box.minY < box.maxY)) {
+    std::ostringstream message;
+    message.precision(12);
+    message << "the window " << box.minX << "," << box.minY << "," << box.maxX << "," << box.maxY
+            << " is not a box: it needs finite xmin < xmax and ymin < ymax [m]";
+    throw InvalidArgumentError(message.str());
+  }
+  const double g = raster.cellSize();
+  const auto clamp = [](double value, std::ptrdiff_t limit) {
+    return static_cast<std::ptrdiff_t>(std::min(std::max(value, 0.0), static_cast<double>(limit)));
+  };
+  // Outward: the first cell any part of the box lies in, one past the last.
+  const std::ptrdiff_t col0 = clamp(std::floor((box.minX - raster.originX()) / g), raster.cols());
+  const std::ptrdiff_t col1 = clamp(std::ceil((box.maxX - raster.originX()) / g), raster.cols());
+  const std::ptrdiff_t row0 = clamp(std::floor((raster.originY() - box.maxY) / g), raster.rows());
+  const std::ptrdiff_t row1 = clamp(std::ceil((raster.originY() - box.minY) / g), raster.rows());
+  if (col1 <= col0 || row1 <= row0) {
+    const Bounds b = raster.bounds();
+    std::ostringstream message;
+    message.precision(12);
+    message << "the window " << box.minX << "," << box.minY << "," << box.maxX << "," << box.maxY
+            << " shares no cell with the raster, which covers " << b.minX << "," << b.minY << "," << b.maxX
+            << "," << b.maxY << " [m]";
+    throw OffMapError(message.str());
+  }
+  return {col0, row0, col1 - col0, row1 - row0};
+}
+
+GridGeometry windowGeometry(const GridGeometry& raster, const CellRange& cells) {
+  const double g = raster.cellSize();
+  return GridGeometry(raster.originX() + static_cast<double>(cells.col0) * g,
+                      raster.originY() - static_cast<double>(cells.row0) * g, g, cells.cols, cells.rows,
+                      raster.crsWkt());
+}
+
+std::string allowedDriverList(const RasterReadOptions& options) {
+  std::string list;
+  for (const auto& name : options.allowedDrivers) list += (list.empty() ? "" : ", ") + name;
+  if (options.allowVrt) list += (list.empty() ? "" : ", ") + std::string("VRT");
+  return list.empty() ? "none" : list;
+}
+
+/// An elevation raster opened under the rules of RasterReadOptions, its pixels not yet read.
+class OpenRaster {
+ public:
+  OpenRaster(const std::string& path, const RasterReadOptions& options)
+      : dataset_(open(path, options, files_)) {
+    if (GDALGetRasterCount(dataset_.get()) != 1) {
+      throw UnsupportedFormatError(quoted(path) + ": has " +
+                                   std::to_string(GDALGetRasterCount(dataset_.get())) +
+                                   " bands; an elevation raster has exactly one");
     }
-    throw IoError(quoted(path) + ": cannot be opened as a raster: " + gdalErrors.lastMessage());
+    band_ = GDALGetRasterBand(dataset_.get(), 1);
+    if (GDALDataTypeIsComplex(GDALGetRasterDataType(band_)) != 0) {
+      throw UnsupportedFormatError(quoted(path) + ": complex-valued band");
+    }
+    geometry_ = readGeometry(dataset_.get(), path, options, southUp_);
+    driver_ = GDALGetDriverShortName(GDALGetDatasetDriver(dataset_.get()));
   }
-  if (GDALGetRasterCount(dataset.get()) != 1) {
-    throw UnsupportedFormatError(quoted(path) + ": has " + std::to_string(GDALGetRasterCount(dataset.get())) +
-                                 " bands; an elevation raster has exactly one");
-  }
-  const GDALRasterBandH band = GDALGetRasterBand(dataset.get(), 1);
-  if (GDALDataTypeIsComplex(GDALGetRasterDataType(band)) != 0) {
-    throw UnsupportedFormatError(quoted(path) + ": complex-valued band");
-  }
-  bool southUp = false;
-  GridGeometry geometry = readGeometry(dataset.get(), path, options, southUp);
 
+  GDALDatasetH dataset() const { return dataset_.get(); }
+  GDALRasterBandH band() const { return band_; }
+  const GridGeometry& geometry() const { return geometry_; }
+  bool southUp() const { return southUp_; }
+  const std::string& driver() const { return driver_; }
+  const std::vector<std::string>& files() const { return files_; }
+
+ private:
+  static GDALDatasetH open(const std::string& path, const RasterReadOptions& options,
+                           std::vector<std::string>& files) {
+    if (!(options.minPlausibleHeight < options.maxPlausibleHeight)) {
+      throw InvalidArgumentError("RasterReadOptions: minPlausibleHeight must be below maxPlausibleHeight");
+    }
+    for (const auto& name : options.allowedDrivers) {
+      if (name == "VRT") {
+        throw InvalidArgumentError(
+            "RasterReadOptions: VRT is opened with allowVrt (which inspects its sources), not through "
+            "allowedDrivers");
+      }
+    }
+    requireRegularFile(path);
+    io::GdalErrorCapture gdalErrors;
+    const GDALDriverH identified = GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER, nullptr, nullptr);
+    const bool isVrt = identified != nullptr && std::string(GDALGetDriverShortName(identified)) == "VRT";
+    if (isVrt && !options.allowVrt) {
+      throw UnsupportedFormatError(quoted(path) +
+                                   ": a VRT raster, which may point at any file or URL; only these drivers "
+                                   "are allowed: " +
+                                   allowedDriverList(options) +
+                                   " (open a VRT mosaic with RasterReadOptions::allowVrt, stp --allow-vrt)");
+    }
+    // Every source of a VRT is checked before GDAL opens it (GDAL may open sources at once).
+    files = isVrt ? io::inspectVrt(path, options).files : std::vector<std::string>{path};
+
+    std::vector<const char*> drivers;
+    if (isVrt) {
+      drivers.push_back("VRT");
+    } else {
+      for (const auto& name : options.allowedDrivers) drivers.push_back(name.c_str());
+    }
+    drivers.push_back(nullptr);
+    GDALDatasetH dataset = GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
+                                      drivers.data(), nullptr, nullptr);
+    if (dataset == nullptr) {
+      // GDAL's "not recognized as a supported file format" means a driver outside the allow-list
+      // (or no raster at all); anything else is an I/O failure.
+      if (identified != nullptr && !isVrt) {
+        throw UnsupportedFormatError(quoted(path) + ": a " + GDALGetDriverShortName(identified) +
+                                     " raster; only these drivers are allowed: " +
+                                     allowedDriverList(options) + " (RasterReadOptions)");
+      }
+      throw IoError(quoted(path) + ": cannot be opened as a raster: " + gdalErrors.lastMessage());
+    }
+    if (isVrt) {
+      // What GDAL itself resolved must be local files too (the inspection already required it).
+      io::DatasetHandle guard(dataset);
+      char** list = GDALGetFileList(dataset);
+      std::string offending;
+      for (char** entry = list; entry != nullptr && *entry != nullptr; ++entry) {
+        const std::string file = *entry;
+        if (file.rfind("/vsi", 0) == 0 && file.rfind("/vsimem/", 0) != 0 && offending.empty())
+          offending = file;
+      }
+      CSLDestroy(list);
+      if (!offending.empty()) {
+        const std::string& file = offending;
+        throw IoError(quoted(path) + ": GDAL resolves a source to " + quoted(file) +
+                      ", which is not a local file");
+      }
+      guard.release();
+    }
+    return dataset;
+  }
+
+  std::vector<std::string> files_;
+  io::DatasetHandle dataset_;
+  GDALRasterBandH band_ = nullptr;
+  GridGeometry geometry_;
+  bool southUp_ = false;
+  std::string driver_;
+};
+
+}  // namespace
+
+RasterDescription describeElevationRaster(const std::string& path, const RasterReadOptions& options) {
+  RasterReadOptions whole = options;
+  // The raster is described, not read: only the cap on its declared size applies.
+  whole.window = Bounds{};
+  const OpenRaster raster(path, whole);
+  return {raster.geometry(), raster.driver(), raster.files()};
+}
+
+GridGeometry rasterWindow(const GridGeometry& raster, const Bounds& box) {
+  return windowGeometry(raster, windowCells(raster, box));
+}
+
+ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options) {
+  const OpenRaster raster(path, options);
+  io::GdalErrorCapture gdalErrors;
+  const GDALRasterBandH band = raster.band();
+  const bool southUp = raster.southUp();
+  const CellRange cells = options.window
+                              ? windowCells(raster.geometry(), *options.window)
+                              : CellRange{0, 0, raster.geometry().cols(), raster.geometry().rows()};
+  if (static_cast<double>(cells.cols) * static_cast<double>(cells.rows) >
+      static_cast<double>(options.maxCells)) {
+    std::ostringstream message;
+    message << quoted(path) << ": the window of " << cells.cols << " x " << cells.rows
+            << " cells exceeds the budget of " << options.maxCells << " cells (RasterReadOptions::maxCells)";
+    throw ResourceLimitError(message.str());
+  }
+  const GridGeometry geometry = windowGeometry(raster.geometry(), cells);
+  const std::string where = options.window ? " in the window read" : "";
   int hasNodata = 0;
   const double nodata = GDALGetRasterNoDataValue(band, &hasNodata);
   int hasScale = 0;
@@ -185,22 +343,27 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
 
   const std::ptrdiff_t cols = geometry.cols();
   const std::ptrdiff_t rows = geometry.rows();
+  // File rows of the window: north-up rows row0 .. row0 + rows - 1, counted from the south when the
+  // file runs south-up.
+  const std::ptrdiff_t firstFileRow = southUp ? raster.geometry().rows() - cells.row0 - rows : cells.row0;
+  const int fileCol = static_cast<int>(cells.col0);
   FloatGrid heights(geometry, 0.0f);
   std::vector<double> rowValues(static_cast<std::size_t>(cols));
   std::vector<std::uint8_t> rowMask(static_cast<std::size_t>(cols), 1);
-  for (std::ptrdiff_t fileRow = 0; fileRow < rows; ++fileRow) {
-    if (GDALRasterIO(band, GF_Read, 0, static_cast<int>(fileRow), static_cast<int>(cols), 1, rowValues.data(),
-                     static_cast<int>(cols), 1, GDT_Float64, 0, 0) != CE_None) {
+  for (std::ptrdiff_t windowRow = 0; windowRow < rows; ++windowRow) {
+    const std::ptrdiff_t fileRow = firstFileRow + windowRow;
+    if (GDALRasterIO(band, GF_Read, fileCol, static_cast<int>(fileRow), static_cast<int>(cols), 1,
+                     rowValues.data(), static_cast<int>(cols), 1, GDT_Float64, 0, 0) != CE_None) {
       throw IoError(quoted(path) + ": reading row " + std::to_string(fileRow) +
                     " failed (truncated or corrupt file?): " + gdalErrors.lastMessage());
     }
     if (maskBand != nullptr &&
-        GDALRasterIO(maskBand, GF_Read, 0, static_cast<int>(fileRow), static_cast<int>(cols), 1,
+        GDALRasterIO(maskBand, GF_Read, fileCol, static_cast<int>(fileRow), static_cast<int>(cols), 1,
                      rowMask.data(), static_cast<int>(cols), 1, GDT_Byte, 0, 0) != CE_None) {
       throw IoError(quoted(path) + ": reading the mask of row " + std::to_string(fileRow) +
                     " failed: " + gdalErrors.lastMessage());
     }
-    const std::ptrdiff_t row = southUp ? rows - 1 - fileRow : fileRow;
+    const std::ptrdiff_t row = southUp ? rows - 1 - windowRow : windowRow;
     float* out = heights.row(row);
     for (std::ptrdiff_t col = 0; col < cols; ++col) {
       const double raw = rowValues[static_cast<std::size_t>(col)];
@@ -214,9 +377,9 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
       if (!(h >= options.minPlausibleHeight && h <= options.maxPlausibleHeight)) {
         std::ostringstream message;
         message.precision(10);
-        message << quoted(path) << ": height " << h << " m at cell (" << col << ", " << row
-                << ") is outside the plausible range [" << options.minPlausibleHeight << ", "
-                << options.maxPlausibleHeight << "] m; if it marks missing data, declare it with "
+        message << quoted(path) << ": height " << h << " m at cell (" << col + cells.col0 << ", "
+                << row + cells.row0 << ") is outside the plausible range [" << options.minPlausibleHeight
+                << ", " << options.maxPlausibleHeight << "] m; if it marks missing data, declare it with "
                 << "gdal_edit.py -a_nodata " << raw;
         throw NodataError(message.str());
       }
@@ -232,8 +395,8 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
     unknown << "NaN";
     if (hasNodata) unknown << (maskBand != nullptr ? ", " : " or ") << "the nodata value " << nodata;
     if (maskBand != nullptr) unknown << " or masked";
-    throw NodataError(quoted(path) + ": none of its " + std::to_string(dem.stats().nodataCells) +
-                      " cells has a known height (every cell is " + unknown.str() +
+    throw NodataError(quoted(path) + ": none of its " + std::to_string(dem.stats().nodataCells) + " cells" +
+                      where + " has a known height (every cell is " + unknown.str() +
                       "); there is no terrain to plan over");
   }
   return dem;

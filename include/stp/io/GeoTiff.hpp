@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,24 @@ struct RasterReadOptions {
   /// GDAL drivers the file may be opened with. Only GeoTIFF by default, so that a VRT renamed
   /// to .tif, which may point at any other file, is refused rather than followed.
   std::vector<std::string> allowedDrivers{"GTiff"};
-  /// Refuse rasters with more cells than this before allocating anything (2^28 cells = 1 GiB
-  /// of float32).
+  /// Also open a GDAL VRT mosaic (an XML file placing other rasters), for reading windows of maps
+  /// made of many tiles. Off by default: a VRT may point at any file or URL. When on, the VRT
+  /// and every VRT it references are inspected before GDAL opens them, and refused when a source
+  /// is not a local file (a /vsi path such as /vsicurl/, a URL, a connection string, inline XML),
+  /// is missing, is the VRT itself (directly or through a chain), is a raster of a driver outside
+  /// allowedDrivers, or when the VRT is not a plain mosaic (warped, derived, raw or pansharpened)
+  /// or declares more cells than the caps. "VRT" itself is never named in allowedDrivers.
+  bool allowVrt = false;
+  /// Refuse to read more cells than this before allocating anything (2^28 cells = 1 GiB of
+  /// float32): the whole raster, or the window when one is given.
   std::size_t maxCells = std::size_t{1} << 28;
+  /// Refuse rasters that declare more cells than this, windowed or not (2^40 cells: 4 TiB of
+  /// float32, about 0.5 m cells over 270 000 km^2).
+  std::size_t maxRasterCells = std::size_t{1} << 40;
+  /// Read only this box [m, in the raster's CRS] instead of the whole raster: it is snapped
+  /// outward to whole source cells and clipped to the raster, and the grid read has the same
+  /// cell centres (and values) as the same cells of a whole read. See rasterWindow.
+  std::optional<Bounds> window;
   /// Heights outside this range [m] are refused as an undeclared nodata value (-32768, -9999,
   /// FLT_MAX, ...): terrain on Earth lies between about -430 m and 8849 m.
   double minPlausibleHeight = -1000.0;
@@ -41,7 +57,30 @@ struct RasterReadOptions {
 /// with GDAL's message). A grid built in memory may be all unknown (a tile not yet filled): the
 /// SafetyMap over it has no valid loiter, and the planner refuses every loiter on it.
 /// Paths under /vsimem/ (GDAL in-memory files) are accepted; other /vsi prefixes are not.
+/// With options.window, only the cells of the window (rasterWindow of the raster's geometry):
+/// the caps on cells read apply to the window, so a window of a raster too large to read whole
+/// can be read. With options.allowVrt, a VRT mosaic under the rules of RasterReadOptions::allowVrt.
 ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options = {});
+
+/// A raster as readElevationGrid would read it, without its pixels.
+struct RasterDescription {
+  GridGeometry geometry;  ///< the whole raster, north-up
+  std::string driver;     ///< "GTiff" or "VRT"
+  /// The files it reads: the file itself and, for a VRT, every VRT and raster it references.
+  std::vector<std::string> files;
+};
+
+/// Opens `path` under the same rules as readElevationGrid (file, driver, VRT sources, bands,
+/// georeference, maxRasterCells) and describes it without reading a pixel; maxCells and
+/// options.window are not applied. Throws as readElevationGrid does.
+RasterDescription describeElevationRaster(const std::string& path, const RasterReadOptions& options = {});
+
+/// The cells of `raster` that `box` [m] touches: the box snapped outward to whole cells (a box
+/// edge on a cell edge takes no cell beyond it) and clipped to the raster. Its origin is the
+/// corner of the first cell, `raster.originX() + col0 * cellSize` (and likewise in y), so its
+/// cell centres are those of `raster`. Throws InvalidArgumentError for a non-finite or degenerate
+/// box (min >= max) and OffMapError when the box and the raster share no cell.
+GridGeometry rasterWindow(const GridGeometry& raster, const Bounds& box);
 
 /// Lossless codecs for written rasters, in 256 x 256 tiles. Both are read by GDAL, hence QGIS.
 enum class GeoTiffCompression {
