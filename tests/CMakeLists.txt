@@ -189,6 +189,47 @@ if(TARGET stp)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStp.cmake)
   stp_cli_test(plan_shows_a_progress_bar_on_request 0 "planning \\[#+ *\\] [0-9]+%"
     plan ${_demo} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1.6 --snap --progress)
+  # Windows and VRT mosaics. The mosaic declares 20000 x 20000 cells of 10 m (more than the read
+  # cap of 2^28) and holds the demo DEM; the rest is nodata. stp plan reads only the window its
+  # start and goal need.
+  set(_mosaic ${CMAKE_CURRENT_BINARY_DIR}/huge_mosaic.vrt)
+  file(WRITE ${_mosaic} "<VRTDataset rasterXSize=\"20000\" rasterYSize=\"20000\"><SRS>EPSG:2056</SRS>
+<GeoTransform>2500000, 10, 0, 1300000, 0, -10</GeoTransform>
+<VRTRasterBand dataType=\"Float32\" band=\"1\"><NoDataValue>-9999</NoDataValue><SimpleSource>
+<SourceFilename relativeToVRT=\"0\">${_demo}</SourceFilename><SourceBand>1</SourceBand>
+<SrcRect xOff=\"0\" yOff=\"0\" xSize=\"500\" ySize=\"500\"/><DstRect xOff=\"10000\" yOff=\"10000\" xSize=\"500\" ySize=\"500\"/>
+</SimpleSource></VRTRasterBand></VRTDataset>\n")
+  set(_mosaic_query ${_mosaic} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1 --snap)
+  stp_cli_test(plan_refuses_a_vrt_unless_allowed 3 "a VRT raster.*--allow-vrt" plan ${_mosaic_query})
+  stp_cli_test(plan_chooses_and_reports_the_window_of_a_dem_too_large_to_read_whole 0
+    "window: +2598530.0,1192820.0,2605660.0,1200640.0 read [(]713 x 782 cells of the raster's 20000 x 20000 cells[)]: the raster's 400000000 cells exceed the read cap of 268435456[;] chosen around the start and goal circles [(]R 66.7 m[)] [+] 2012.4 m for detours [+] 236.7 m of layer halo.*status: +solved"
+    plan ${_mosaic_query} --allow-vrt)
+  stp_cli_test(plan_json_reports_the_window_it_chose 0
+    "\"window\": [{][^}]*\"cols\": 713,[^}]*\"raster_cols\": 20000,[^}]*\"chosen\": true"
+    plan ${_mosaic_query} --allow-vrt --json)
+  stp_cli_test(plan_reads_the_window_asked_for 0
+    "window: +2600500.0,1195000.0,2604000.0,1198800.0 read [(]350 x 380 cells of the raster's 500 x 500 cells[)]: asked for with --window.*status: +solved"
+    plan ${_plan_query} --window 2600500,1194500,2604000,1198800)
+  add_test(NAME cli.plan_of_a_dem_read_whole_reports_no_window
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp> "-DARGS=plan;${_plan_query}" -DEXPECT_EXIT=0
+            "-DEXPECT_OUTPUT=status: +solved" "-DREJECT_OUTPUT=window" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStp.cmake)
+  stp_cli_test(plan_window_of_nan_is_a_usage_error 2 "--window XMIN expects a finite number, got 'nan'"
+    plan ${_plan_query} --window nan,1195000,2604000,1198800)
+  stp_cli_test(plan_reversed_window_is_a_usage_error 2 "--window expects XMIN < XMAX and YMIN < YMAX"
+    plan ${_plan_query} --window 2604000,1195000,2600500,1198800)
+  stp_cli_test(plan_window_of_three_numbers_is_a_usage_error 2 "--window expects XMIN,YMIN,XMAX,YMAX"
+    plan ${_plan_query} --window 2600500,1195000,2604000)
+  stp_cli_test(plan_window_off_the_map_is_a_bad_input 3 "off-map: the window 0,0,1000,1000 shares no cell"
+    plan ${_plan_query} --window 0,0,1000,1000)
+  stp_cli_test(plan_window_margin_with_a_window_is_a_usage_error 2 "cannot be combined with --window"
+    plan ${_plan_query} --window 2600500,1195000,2604000,1198800 --window-margin 100)
+  stp_cli_test(surfaces_computes_the_layers_of_a_window 0
+    "500 x 400 cells of 10.00 m, the window 2600000.0,1196000.0,2605000.0,1200000.0[)].*valid loiter positions"
+    surfaces ${_demo} --window 2599000,1196000,2606000,1201000 --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_window)
+  stp_cli_test(surfaces_of_a_window_refuse_the_papers_map_edge 2 "--map-edge ignore cannot be combined with --window"
+    surfaces ${_demo} --window 2599000,1196000,2606000,1201000 --map-edge ignore --out ${CMAKE_CURRENT_BINARY_DIR}/x)
+  stp_cli_test(surfaces_refuse_a_vrt_too_large_to_read_whole 3 "20000 x 20000 cells.*maxCells.*read a window"
+    surfaces ${_mosaic} --allow-vrt --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic)
   # An output path that cannot be written is refused before the DEM is even read (so before any
   # planning budget is spent): the missing DEM would be the error otherwise.
   stp_cli_test(plan_refuses_an_output_folder_it_cannot_create_before_loading 3
@@ -254,6 +295,8 @@ if(TARGET stp_serve)
     stp_cli_test(serve_refuses_an_address_it_cannot_listen_on 3 "cannot listen on 203.0.113.7:0"
       serve ${_demo} --port 0 --bind 203.0.113.7)
     stp_cli_test(serve_refuses_a_zero_budget_cap 2 "--max-budget must be positive" serve ${_demo} --max-budget 0)
+    stp_cli_test(serve_refuses_a_reversed_window 2 "--window expects XMIN < XMAX and YMIN < YMAX"
+      serve ${_demo} --window 2604000,1195000,2600500,1198800)
   endif()
 endif()
 

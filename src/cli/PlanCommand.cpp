@@ -1,6 +1,7 @@
 // stp plan: the request from the command line, the planning run and what it measured, the files
 // it writes, and the report.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -75,8 +76,13 @@ void declarePlanArgs(CLI::App& app, PlanArgs& a) {
            [&a](const std::string& text) { a.start = parseCentre(text, "--start"); });
   addValue(app, "goal", "X,Y", "goal loiter centre [m, DEM CRS]; either direction may be joined",
            [&a](const std::string& text) { a.goal = parseCentre(text, "--goal"); });
-  addFlag(app, "relative", r.relative, "--start/--goal are offsets from the map centre [m]");
+  addFlag(app, "relative", r.relative, "--start/--goal are offsets from the centre of the whole DEM [m]");
   addFlag(app, "snap", r.snap, "use the nearest valid loiter centre when a centre is not valid");
+  declareDemReadOptions(app, r.read);
+  addNumber(app, "window-margin", r.windowMargin, "M",
+            "read only the window around the start and goal circles with M m for detours (and the "
+            "layers' halo), as stp plan does on a DEM too large to read whole (default there: max(1000, "
+            "half the distance between the centres))");
   declarePlanningOptions(app, r, a.planning);
   addText(app, "out", r.output.dir, "DIR", "write " + outputFileNames() + " into DIR (created)");
   declareExportOptions(app, r.output, a.planning);
@@ -92,16 +98,17 @@ PlanRequest planRequest(const PlanArgs& a) {
   r.goal = *a.goal;
   resolvePlanningOptions(a.planning, r);
   checkExportOptions(r.output);
+  if (r.windowMargin && r.read.window)
+    throw UsageError(
+        "--window-margin is for the window stp plan chooses; "
+        "it cannot be combined with --window");
+  if (r.windowMargin && !(*r.windowMargin >= 0.0)) throw UsageError("--window-margin must be >= 0");
   return r;
 }
 
 // --- The planning run and its measurements --------------------------------------------------
 
-Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool snap) {
-  if (relative) {
-    c.x += planner.map().geometry().centreX();
-    c.y += planner.map().geometry().centreY();
-  }
+Loiter loiterFor(const SafePlanner& planner, const CentreArg& c, bool snap) {
   try {
     return planner.makeLoiter(c.x, c.y, c.direction);
   } catch (const LoiterPlacementError& e) {
@@ -110,9 +117,45 @@ Loiter loiterFor(const SafePlanner& planner, CentreArg c, bool relative, bool sn
   }
 }
 
+std::string cellCount(const GridGeometry& g) {
+  return std::to_string(g.cols()) + " x " + std::to_string(g.rows()) + " cells";
+}
+
+/// Reads the DEM, whole or the window: the one --window asks for, or, on a raster with more cells
+/// than the read cap (or with --window-margin), the one about the start and goal circles
+/// (chooseWindow). `start` and `goal` come back as absolute coordinates.
+void readDem(const PlanRequest& request, PlanRun& run, CentreArg& start, CentreArg& goal) {
+  RasterReadOptions read = request.read.options();
+  const GridGeometry raster = describeElevationRaster(request.dem, read).geometry;
+  if (request.relative) {
+    for (CentreArg* c : {&start, &goal}) {
+      c->x += raster.centreX();
+      c->y += raster.centreY();
+    }
+  }
+  const bool tooLarge = raster.cellCount() > read.maxCells;
+  if (request.read.window) {
+    run.window =
+        DemWindow{raster, rasterWindow(raster, *request.read.window), false, "asked for with --window"};
+  } else if (tooLarge || request.windowMargin) {
+    const double distance = std::hypot(goal.x - start.x, goal.y - start.y);
+    const double margin = request.windowMargin.value_or(std::max(1000.0, 0.5 * distance));
+    std::string reason;
+    read.window =
+        chooseWindow(start.x, start.y, goal.x, goal.y, margin, request.surfaces, raster.cellSize(), reason);
+    const std::string why = tooLarge ? "the raster's " + std::to_string(raster.cellCount()) +
+                                           " cells exceed the read cap of " + std::to_string(read.maxCells)
+                                     : "asked for with --window-margin";
+    run.window = DemWindow{raster, rasterWindow(raster, *read.window), true, why + "; chosen " + reason};
+  }
+  run.dem = std::make_shared<const ElevationGrid>(readElevationGrid(request.dem, read));
+}
+
 PlanRun planRun(const PlanRequest& request) {
   PlanRun run;
-  run.dem = std::make_shared<const ElevationGrid>(readElevationGrid(request.dem));
+  CentreArg start = request.start;
+  CentreArg goal = request.goal;
+  readDem(request, run, start, goal);
   const bool wantsFiles = !request.output.dir.empty();
   // Refuse a height conversion PROJ cannot do before spending the planning budget.
   if (wantsFiles)
@@ -124,8 +167,8 @@ PlanRun planRun(const PlanRequest& request) {
     run.map = std::make_shared<const SafetyMap>(*run.dem, request.surfaces);
   }
   const SafePlanner planner(run.map, request.limits, request.options);
-  run.start = loiterFor(planner, request.start, request.relative, request.snap);
-  const Loiter goal = loiterFor(planner, request.goal, request.relative, request.snap);
+  run.start = loiterFor(planner, start, request.snap);
+  const Loiter goalLoiter = loiterFor(planner, goal, request.snap);
   {
     ProgressBar bar("planning", request.budget.seconds, progress);
     PlanCallbacks callbacks;
@@ -134,7 +177,7 @@ PlanRun planRun(const PlanRequest& request) {
       detail << std::fixed << std::setprecision(1) << "best path " << length << " m";
       bar.setDetail(detail.str());
     };
-    run.result = planner.plan(run.start, goal, request.budget, callbacks);
+    run.result = planner.plan(run.start, goalLoiter, request.budget, callbacks);
   }
   if (!run.result.solved()) return run;
 
@@ -151,6 +194,12 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
   const Loiter& start = run.start;
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
+  if (run.window) {
+    const Bounds b = run.window->read.bounds();
+    out << "window:       " << b.minX << "," << b.minY << "," << b.maxX << "," << b.maxY << " read ("
+        << cellCount(run.window->read) << " of the raster's " << cellCount(run.window->raster)
+        << "): " << run.window->reason << "\n";
+  }
   out << "start loiter: (" << start.centreX << ", " << start.centreY << ") at " << start.altitude << " m, "
       << toString(start.direction) << "\n";
   out << "goal loiter:  (" << result.goal.centreX << ", " << result.goal.centreY << ") at "

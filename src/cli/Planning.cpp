@@ -87,6 +87,54 @@ void applyWindAwareLimits(const PlanningArgs& a, PlanRequest& r) {
 
 }  // namespace
 
+RasterReadOptions DemReadRequest::options() const {
+  RasterReadOptions options;
+  options.window = window;
+  options.allowVrt = allowVrt;
+  return options;
+}
+
+Bounds parseWindow(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, ',')) parts.push_back(part);
+  if (parts.size() != 4 || text.back() == ',') {
+    throw UsageError("--window expects XMIN,YMIN,XMAX,YMAX [m], got '" + text + "'");
+  }
+  const Bounds box{parseNumber(parts[0], "--window XMIN"), parseNumber(parts[1], "--window YMIN"),
+                   parseNumber(parts[2], "--window XMAX"), parseNumber(parts[3], "--window YMAX")};
+  if (!(box.minX < box.maxX) || !(box.minY < box.maxY)) {
+    throw UsageError("--window expects XMIN < XMAX and YMIN < YMAX, got '" + text + "'");
+  }
+  return box;
+}
+
+void declareDemReadOptions(CLI::App& app, DemReadRequest& read) {
+  addValue(app, "window", "XMIN,YMIN,XMAX,YMAX",
+           "read only this box of the DEM [m, DEM CRS], widened to whole cells and clipped to the DEM",
+           [&read](const std::string& text) { read.window = parseWindow(text); });
+  addFlag(app, "allow-vrt", read.allowVrt,
+          "the DEM may be a VRT mosaic (its sources must be local files of the allowed formats)");
+}
+
+Bounds chooseWindow(double startX, double startY, double goalX, double goalY, double margin,
+                    const SurfaceParameters& surfaces, double cellSize, std::string& reason) {
+  // The layers at a point depend on the terrain within d_max (the offset surfaces), the loiter
+  // test's ring within R + sqrt(2) g and, for the bilinear floor, two 3 x 3 maxima (2 sqrt(2) g):
+  // d_max + R + 5 g covers all three with a cell to spare.
+  const double halo = surfaces.maxClearance + surfaces.loiterRadius + 5.0 * cellSize;
+  const double reach = surfaces.loiterRadius + margin + halo;
+  std::ostringstream why;
+  why << std::fixed << std::setprecision(1) << "around the start and goal circles (R "
+      << surfaces.loiterRadius << " m) + " << margin << " m for detours + " << halo
+      << " m of layer halo (d_max " << surfaces.maxClearance << " + R " << surfaces.loiterRadius
+      << " + 5 cells)";
+  reason = why.str();
+  return {std::min(startX, goalX) - reach, std::min(startY, goalY) - reach, std::max(startX, goalX) + reach,
+          std::max(startY, goalY) + reach};
+}
+
 void declarePlanningOptions(CLI::App& app, PlanRequest& r, PlanningArgs& a) {
   addNumber(app, "budget", r.budget.seconds, "SECONDS", "planning time");
   addInteger(app, "seed", r.options.seed, 0, 1LL << 62, "random seed");
@@ -189,6 +237,19 @@ util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool desc
   json["message"] = result.diagnostics.message;
   json["planner"] = toString(result.planner);
   json["dem"] = request.dem;
+  if (run.window) {
+    const Bounds b = run.window->read.bounds();
+    json["window"] = {{"xmin", b.minX},
+                      {"ymin", b.minY},
+                      {"xmax", b.maxX},
+                      {"ymax", b.maxY},
+                      {"cols", run.window->read.cols()},
+                      {"rows", run.window->read.rows()},
+                      {"raster_cols", run.window->raster.cols()},
+                      {"raster_rows", run.window->raster.rows()},
+                      {"chosen", run.window->chosen},
+                      {"reason", run.window->reason}};
+  }
   json["start"] = loiterJson(run.start);
   json["goal"] = loiterJson(result.goal);
   json["length_m"] = result.length;

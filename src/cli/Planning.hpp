@@ -12,6 +12,7 @@
 #include "CommandLine.hpp"
 #include "io/Json.hpp"
 #include "stp/grid/ElevationGrid.hpp"
+#include "stp/io/GeoTiff.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/MissionExport.hpp"
 #include "stp/planner/SafePlanner.hpp"
@@ -39,10 +40,27 @@ struct OutputRequest {
   double cruiseSpeed = MissionDescription{}.cruiseSpeed;  ///< [m/s], written into mission.plan
 };
 
+/// How the DEM is read: `--window` and `--allow-vrt` (stp plan, stp serve, stp surfaces).
+struct DemReadRequest {
+  std::optional<Bounds> window;  ///< --window: only these cells [m, DEM CRS]
+  bool allowVrt = false;         ///< --allow-vrt: a VRT mosaic may be opened (its sources checked)
+  RasterReadOptions options() const;
+};
+
+/// "XMIN,YMIN,XMAX,YMAX" [m]; UsageError unless four finite numbers with XMIN < XMAX, YMIN < YMAX.
+Bounds parseWindow(const std::string& text);
+
+/// Declares --window and --allow-vrt into `read`.
+void declareDemReadOptions(CLI::App& app, DemReadRequest& read);
+
 /// What one planning run is asked to do, in the library's types and units; the defaults are the
 /// library's.
 struct PlanRequest {
   std::string dem;
+  DemReadRequest read;
+  /// --window-margin: the room for detours around the start and goal circles when stp plan
+  /// chooses the window itself; default max(1000 m, half the distance between the centres).
+  std::optional<double> windowMargin;
   CentreArg start;
   CentreArg goal;
   bool relative = false;  ///< the centres are offsets from the map centre
@@ -95,9 +113,25 @@ struct Clearance {
 
 Clearance clearanceAlong(const FlightPath& path, const ElevationGrid& dem);
 
+/// The part of the DEM a run read, when it did not read it whole.
+struct DemWindow {
+  GridGeometry raster;  ///< the whole raster
+  GridGeometry read;    ///< the cells read
+  bool chosen = false;  ///< chosen by stp plan (the raster is too large to read whole), else --window
+  std::string reason;   ///< how it was chosen, for the report
+};
+
+/// The window stp plan reads from a raster too large to read whole: the box around both loiter
+/// circles (centres +- R), widened by `margin` for detours and by the halo the layers need to be
+/// exact there, d_max + R + 5 cells (see the README's "Windowed reading and VRT mosaics").
+/// `reason` says so in numbers.
+Bounds chooseWindow(double startX, double startY, double goalX, double goalY, double margin,
+                    const SurfaceParameters& surfaces, double cellSize, std::string& reason);
+
 /// Everything one run made and measured.
 struct PlanRun {
   std::shared_ptr<const ElevationGrid> dem;
+  std::optional<DemWindow> window;             ///< set when the DEM was not read whole
   std::optional<GeodeticTransform> transform;  ///< with files: to WGS 84 in the requested heights
   std::shared_ptr<const SafetyMap> map;
   Loiter start;

@@ -30,6 +30,7 @@ void declareServeArgs(CLI::App& app, ServeArgs& a) {
   addInteger(app, "port", a.port, 0, 65535, "TCP port (0: any free port)");
   addText(app, "bind", a.bind, "ADDRESS",
           "address to listen on (default 127.0.0.1: this machine only; 0.0.0.0: every network)");
+  declareDemReadOptions(app, a.settings.read);
   declarePlanningOptions(app, a.settings, a.planning);
   addNumber(app, "max-budget", a.limits.maxBudgetSeconds, "SECONDS",
             "longest planning budget a page may ask for");

@@ -8,6 +8,7 @@
 
 #include "Commands.hpp"
 #include "OutputPaths.hpp"
+#include "Planning.hpp"
 #include "ProgressBar.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
@@ -20,6 +21,7 @@ struct SurfacesArgs {
   std::string dem;
   std::optional<std::string> out;
   SurfaceParameters parameters;
+  DemReadRequest read;
   bool progress = false;
 };
 
@@ -33,9 +35,16 @@ int runSurfaces(const SurfacesArgs& args) {
   if (!args.out) throw UsageError("--out DIR is required");
   const SurfaceParameters& parameters = args.parameters;
   parameters.validate();
+  if (args.read.window && parameters.mapEdge == MapEdge::kIgnore) {
+    // Under "ignore" the window's edge would count as the end of the terrain: the layers beside it
+    // would leave out the ground just outside, which is there and known.
+    throw UsageError(
+        "--map-edge ignore cannot be combined with --window: the layers next to the window's "
+        "edge would ignore the terrain beyond it");
+  }
   checkOutputFolder(*args.out);
 
-  const ElevationGrid dem = readElevationGrid(args.dem);
+  const ElevationGrid dem = readElevationGrid(args.dem, args.read.options());
   const auto start = std::chrono::steady_clock::now();
   const SafetyMap map = [&] {
     ProgressBar bar("terrain surfaces", 0.0, ProgressBar::wanted(args.progress));
@@ -52,8 +61,14 @@ int runSurfaces(const SurfacesArgs& args) {
 
   std::cout << std::fixed << std::setprecision(2) << "surfaces of " << args.dem << " ("
             << dem.geometry().cols() << " x " << dem.geometry().rows() << " cells of "
-            << dem.geometry().cellSize() << " m): clearance " << parameters.minClearance << " .. "
-            << parameters.maxClearance << " m, loiter radius " << parameters.loiterRadius << " m, map edge "
+            << dem.geometry().cellSize() << " m";
+  if (args.read.window) {
+    const Bounds b = dem.geometry().bounds();
+    std::cout << std::setprecision(1) << ", the window " << b.minX << "," << b.minY << "," << b.maxX << ","
+              << b.maxY << std::setprecision(2);
+  }
+  std::cout << "): clearance " << parameters.minClearance << " .. " << parameters.maxClearance
+            << " m, loiter radius " << parameters.loiterRadius << " m, map edge "
             << toString(parameters.mapEdge) << ", terrain " << toString(parameters.terrain)
             << ", loiter test " << toString(parameters.loiterTest)
             << "\nvalid loiter positions: " << map.validLoiterCount() << " of " << dem.geometry().cellCount()
@@ -69,6 +84,7 @@ std::function<int()> declareSurfaces(CLI::App& app) {
   SurfaceParameters& p = a->parameters;
   addPositional(app, "DEM", a->dem, "elevation raster");
   addText(app, "out", a->out, "DIR", "folder for " + layerFileList() + " (required)");
+  declareDemReadOptions(app, a->read);
   addNumber(app, "min-clearance", p.minClearance, "M", "minimum distance to terrain in metres");
   addNumber(app, "max-clearance", p.maxClearance, "M", "maximum distance to terrain in metres");
   addNumber(app, "loiter-radius", p.loiterRadius, "M", "loiter circle radius in metres");

@@ -122,7 +122,7 @@ class PlanServer::Impl {
                                                                              : "image/png";
       assets_[file] = {type, readWholeFile(leafletDir + "/" + file)};
     }
-    dem_ = std::make_shared<const ElevationGrid>(readElevationGrid(settings_.dem));
+    dem_ = std::make_shared<const ElevationGrid>(readElevationGrid(settings_.dem, settings_.read.options()));
     transform_.emplace(dem_->geometry(), settings_.output.heights, settings_.output.demVerticalCrs);
     map_ = std::make_shared<const SafetyMap>(*dem_, settings_.surfaces);
     planner_ = std::make_shared<const SafePlanner>(map_, settings_.limits, settings_.options);
