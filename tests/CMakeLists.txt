@@ -210,6 +210,17 @@ if(TARGET stp)
   stp_cli_test(plan_reads_the_window_asked_for 0
     "window: +2600500.0,1195000.0,2604000.0,1198800.0 read [(]350 x 380 cells of the raster's 500 x 500 cells[)]: asked for with --window.*status: +solved"
     plan ${_plan_query} --window 2600500,1194500,2604000,1198800)
+  # A path planned on a window is simulated on the same window of the DEM path.json names.
+  add_test(NAME cli.plan_on_a_window_writes_the_mission_files
+    COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp>
+            "-DARGS=plan;${_plan_query};--window;2600500,1194500,2604000,1198800;--out;${CMAKE_CURRENT_BINARY_DIR}/plan_window_out"
+            -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=window: .*status: +solved" -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/plan_window_out
+            "-DEXPECT_FILES=${_plan_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStpAndCheckFiles.cmake)
+  set_tests_properties(cli.plan_on_a_window_writes_the_mission_files PROPERTIES FIXTURES_SETUP plan_window_out)
+  stp_cli_test(simulate_flies_a_path_planned_on_a_window_on_that_window 0 "stayed in the band all the way"
+    simulate ${CMAKE_CURRENT_BINARY_DIR}/plan_window_out --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_window_out)
+  set_tests_properties(cli.simulate_flies_a_path_planned_on_a_window_on_that_window
+    PROPERTIES FIXTURES_REQUIRED plan_window_out)
   add_test(NAME cli.plan_of_a_dem_read_whole_reports_no_window
     COMMAND ${CMAKE_COMMAND} -DSTP=$<TARGET_FILE:stp> "-DARGS=plan;${_plan_query}" -DEXPECT_EXIT=0
             "-DEXPECT_OUTPUT=status: +solved" "-DREJECT_OUTPUT=window" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/RunStp.cmake)

@@ -44,6 +44,7 @@ struct SimulateArgs {
   std::string plan;                ///< a folder of `stp plan --out`, or a path.json file
   std::optional<std::string> dem;  ///< default: the DEM the path file names
   std::optional<std::string> out;  ///< default: the folder of the path file
+  bool allowVrt = false;           ///< the DEM may be a VRT mosaic
   /// The aircraft: the one path.json's wind envelope names, else AircraftParameters' defaults;
   /// each given option replaces its part.
   std::optional<double> airspeed;
@@ -188,12 +189,29 @@ SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pa
                                " m/s must be below the airspeed " + std::to_string(run.aircraft.airspeed) +
                                " m/s: the aircraft could not hold its track against it");
   run.demFile = args.dem.value_or(run.record.dem.file);
-  run.dem = readElevationGrid(run.demFile);
-  if (!run.record.dem.sameGrid(run.dem->geometry()))
-    throw InvalidArgumentError("'" + run.demFile + "' is not the grid " + pathFile.string() +
-                               " was planned on (" + std::to_string(run.record.dem.cols) + " x " +
-                               std::to_string(run.record.dem.rows) + " cells of " +
-                               std::to_string(run.record.dem.cellSize) + " m); give that DEM with --dem");
+  const PlannedDem& planned = run.record.dem;
+  const auto notTheGrid = [&] {
+    return InvalidArgumentError("'" + run.demFile + "' is not the grid " + pathFile.string() +
+                                " was planned on (" + std::to_string(planned.cols) + " x " +
+                                std::to_string(planned.rows) + " cells of " +
+                                std::to_string(planned.cellSize) + " m); give that DEM with --dem");
+  };
+  RasterReadOptions read;
+  read.allowVrt = args.allowVrt;
+  if (!planned.sameGrid(describeElevationRaster(run.demFile, read).geometry)) {
+    // A path planned on a window of the DEM: the box of the planned cells' centres is read, which
+    // is exactly those cells when the grids are aligned (and is refused below otherwise).
+    const double g = planned.cellSize;
+    read.window =
+        Bounds{planned.originX + 0.5 * g, planned.originY - (static_cast<double>(planned.rows) - 0.5) * g,
+               planned.originX + (static_cast<double>(planned.cols) - 0.5) * g, planned.originY - 0.5 * g};
+  }
+  try {
+    run.dem = readElevationGrid(run.demFile, read);
+  } catch (const OffMapError&) {
+    throw notTheGrid();
+  }
+  if (!planned.sameGrid(run.dem->geometry())) throw notTheGrid();
   run.band = std::make_unique<SafetyMap>(*run.dem, run.record.band);
   run.wind = steadyWindWithGusts(windComingFrom(args.windSpeed, headingFromYaw(args.windFrom)),
                                  args.gustSigma, args.seed);
@@ -378,7 +396,10 @@ int runSimulate(const SimulateArgs& args) {
 std::function<int()> declareSimulate(CLI::App& app) {
   auto a = std::make_shared<SimulateArgs>();
   addPositional(app, "PLAN", a->plan, "a folder written by stp plan --out, or its path.json");
-  addText(app, "dem", a->dem, "DEM", "the DEM the path was planned on (default: the one path.json names)");
+  addText(app, "dem", a->dem, "DEM",
+          "the DEM the path was planned on (default: the one path.json names); of a path planned on a "
+          "window, the same window is read");
+  addFlag(app, "allow-vrt", a->allowVrt, "the DEM may be a VRT mosaic (as for stp plan --allow-vrt)");
   addText(app, "out", a->out, "DIR",
           "write flight.csv flight.png flight_profile.png into DIR (default: the folder of path.json)");
   // The aircraft's defaults: the one the path was planned for (path.json), else the library's.
