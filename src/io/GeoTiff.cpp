@@ -237,11 +237,13 @@ class OpenRaster {
     const GDALDriverH identified = GDALIdentifyDriverEx(path.c_str(), GDAL_OF_RASTER, nullptr, nullptr);
     const bool isVrt = identified != nullptr && std::string(GDALGetDriverShortName(identified)) == "VRT";
     if (isVrt && !options.allowVrt) {
-      throw UnsupportedFormatError(quoted(path) +
-                                   ": a VRT raster, which may point at any file or URL; only these drivers "
-                                   "are allowed: " +
-                                   allowedDriverList(options) +
-                                   " (open a VRT mosaic with RasterReadOptions::allowVrt, stp --allow-vrt)");
+      throw UnsupportedFormatError(
+          quoted(path) +
+          ": a VRT raster, which may point at any file or URL; only these drivers "
+          "are allowed: " +
+          allowedDriverList(options) +
+          " (a VRT mosaic is opened with RasterReadOptions::allowVrt: --allow-vrt of stp plan, surfaces, "
+          "serve and simulate)");
     }
     // Every source of a VRT is checked before GDAL opens it (GDAL may open sources at once).
     files = isVrt ? io::inspectVrt(path, options).files : std::vector<std::string>{path};

@@ -1,5 +1,6 @@
 #include "VrtSources.hpp"
 
+#include <cpl_conv.h>
 #include <cpl_minixml.h>
 #include <cpl_vsi.h>
 #include <gdal.h>
@@ -107,11 +108,36 @@ class Inspector {
                                      "> is not part of a plain mosaic; only VRTs that place source rasters "
                                      "are read");
       }
+      if (name == "KernelFilteredSource" || name == "AveragedSource") {
+        throw UnsupportedFormatError(quoted(vrt) + ": a <" + name +
+                                     "> smooths or averages the terrain, which can lower its peaks; only "
+                                     "sources placed cell for cell are read");
+      }
+      resampling(child, vrt);
       if (name == "SourceFilename") {
         source(child, vrt, depth);
         continue;
       }
       walk(child->psChild, vrt, depth);
+    }
+  }
+
+  /// Refuses a source whose source and destination rectangles differ in size: GDAL would resample
+  /// it, and a resampled terrain (averaged or interpolated) can lose its peaks.
+  static void resampling(const CPLXMLNode* source, const std::string& vrt) {
+    const CPLXMLNode* from = CPLGetXMLNode(source, "SrcRect");
+    const CPLXMLNode* to = CPLGetXMLNode(source, "DstRect");
+    if (from == nullptr || to == nullptr) return;
+    for (const char* size : {"xSize", "ySize"}) {
+      const double a = CPLAtof(CPLGetXMLValue(from, size, "0"));
+      const double b = CPLAtof(CPLGetXMLValue(to, size, "0"));
+      if (a != b) {
+        throw UnsupportedFormatError(
+            quoted(vrt) + ": a source is resampled (SrcRect " + size + " " + CPLGetXMLValue(from, size, "?") +
+            ", DstRect " + size + " " + CPLGetXMLValue(to, size, "?") +
+            "), which can lower the terrain's peaks; only sources placed cell for cell "
+            "are read (build the mosaic from tiles of one cell size)");
+      }
     }
   }
 

@@ -24,7 +24,9 @@ struct VrtInspection {
 /// - a VRT that references itself, directly or through a chain of VRTs, or nests deeper than 8
 ///   (IoError);
 /// - a VRT that is not a plain mosaic: a warped, pansharpened or processed dataset, a derived
-///   (pixel function) or raw band (UnsupportedFormatError);
+///   (pixel function) or raw band, a kernel-filtered or averaged source, or a source resampled
+///   (source and destination rectangles of different sizes), all of which can change the terrain
+///   (UnsupportedFormatError);
 /// - a source raster whose driver is not in options.allowedDrivers (UnsupportedFormatError);
 /// - a declared size above options.maxRasterCells, or above options.maxCells when no window is
 ///   read (ResourceLimitError); an XML file larger than 64 MiB (ResourceLimitError).

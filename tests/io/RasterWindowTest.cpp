@@ -480,6 +480,23 @@ TEST_F(HostileVrt, VrtsThatAreNotPlainMosaicsAreRefused) {
                           "<GDALWarpOptions><SourceDataset>tile.tif</SourceDataset></GDALWarpOptions>"
                           "</VRTDataset>\n")),
             ErrorCode::kUnsupportedFormat);
+  // Sources that would change the terrain: smoothed, averaged or resampled.
+  const std::string plain = vrtText(16, 12, {"tile.tif"});
+  const auto replaced = [&plain](const std::string& from, const std::string& to) {
+    std::string text = plain;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+    return text;
+  };
+  for (const std::string kind : {"KernelFilteredSource", "AveragedSource"}) {
+    EXPECT_EQ(refusal(write("filtered.vrt", replaced("SimpleSource", kind))), ErrorCode::kUnsupportedFormat);
+    EXPECT_TRUE(said(kind) && said("lower its peaks")) << message_;
+  }
+  EXPECT_EQ(
+      refusal(write("resampled.vrt", replaced("<DstRect xOff=\"0\" yOff=\"0\" xSize=\"8\" ySize=\"6\"/>",
+                                              "<DstRect xOff=\"0\" yOff=\"0\" xSize=\"16\" ySize=\"12\"/>"))),
+      ErrorCode::kUnsupportedFormat);
+  EXPECT_TRUE(said("resampled (SrcRect xSize 8, DstRect xSize 16)")) << message_;
   EXPECT_EQ(refusal(write("sizeless.vrt", "<VRTDataset></VRTDataset>\n")), ErrorCode::kUnsupportedFormat);
   EXPECT_TRUE(said("declares no rasterXSize")) << message_;
   EXPECT_EQ(refusal(write("broken.vrt", "<VRTDataset rasterXSize=\"8\" rasterYSize=\"6\"><VRTRasterBand>\n")),

@@ -21,8 +21,9 @@ struct RasterReadOptions {
   /// and every VRT it references are inspected before GDAL opens them, and refused when a source
   /// is not a local file (a /vsi path such as /vsicurl/, a URL, a connection string, inline XML),
   /// is missing, is the VRT itself (directly or through a chain), is a raster of a driver outside
-  /// allowedDrivers, or when the VRT is not a plain mosaic (warped, derived, raw or pansharpened)
-  /// or declares more cells than the caps. "VRT" itself is never named in allowedDrivers.
+  /// allowedDrivers, or when the VRT is not a plain mosaic (warped, derived, raw or pansharpened;
+  /// a filtered, averaged or resampled source, which can lower the terrain's peaks) or declares
+  /// more cells than the caps. "VRT" itself is never named in allowedDrivers.
   bool allowVrt = false;
   /// Refuse to read more cells than this before allocating anything (2^28 cells = 1 GiB of
   /// float32): the whole raster, or the window when one is given.
