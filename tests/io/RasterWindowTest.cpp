@@ -2,11 +2,16 @@
 // nodata and geometry, bit for bit), a mosaic of tiles is the raster it was cut from, and hostile
 // VRTs are refused before GDAL opens their sources.
 
+#include <cpl_conv.h>
 #include <cpl_string.h>
 #include <gdal.h>
 #include <gdal_utils.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -414,6 +419,60 @@ TEST_F(HostileVrt, NetworkAndVirtualFileSystemSourcesAreRefused) {
   EXPECT_EQ(refusal(write("inline.vrt", vrtText(8, 6, {"&lt;VRTDataset rasterXSize=\"8\"/&gt;"}))),
             ErrorCode::kIo);
   EXPECT_TRUE(said("inline XML")) << message_;
+}
+
+/// A loopback TCP port that listens and counts nothing but whether anyone connected.
+class LoopbackListener {
+ public:
+  LoopbackListener() : fd_(socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0)) {
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof address;
+    if (fd_ < 0 || bind(fd_, reinterpret_cast<sockaddr*>(&address), length) != 0 || listen(fd_, 4) != 0 ||
+        getsockname(fd_, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+      throw std::runtime_error("cannot listen on the loopback interface");
+    }
+    port_ = ntohs(address.sin_port);
+  }
+  ~LoopbackListener() { close(fd_); }
+  LoopbackListener(const LoopbackListener&) = delete;
+  LoopbackListener& operator=(const LoopbackListener&) = delete;
+  int port() const { return port_; }
+  /// Whether a connection is waiting (accepted and closed at once).
+  bool contacted() const {
+    const int client = accept(fd_, nullptr, nullptr);
+    if (client < 0) return !(errno == EAGAIN || errno == EWOULDBLOCK);
+    close(client);
+    return true;
+  }
+
+ private:
+  int fd_;
+  int port_ = 0;
+};
+
+TEST_F(HostileVrt, NoRefusedSourceIsEverFetched) {
+  const LoopbackListener server;
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/dem.tif";
+  write("remote_inner.vrt", vrtText(8, 6, {"/vsicurl/" + url}));
+  for (const std::string& source : {"/vsicurl/" + url, url, std::string("remote_inner.vrt")}) {
+    SCOPED_TRACE(source);
+    EXPECT_EQ(refusal(write("remote.vrt", vrtText(8, 6, {"tile.tif", source}))), ErrorCode::kIo);
+    EXPECT_FALSE(server.contacted());
+  }
+  // The same URL handed to GDAL does reach the listener: the check above can fail.
+  GDALAllRegister();
+  CPLPushErrorHandler(CPLQuietErrorHandler);
+  // The listener never answers: give up after a second instead of GDAL's default wait.
+  CPLSetThreadLocalConfigOption("GDAL_HTTP_TIMEOUT", "1");
+  CPLSetThreadLocalConfigOption("GDAL_HTTP_MAX_RETRY", "0");
+  GDALDatasetH opened = GDALOpen(("/vsicurl/" + url).c_str(), GA_ReadOnly);
+  CPLSetThreadLocalConfigOption("GDAL_HTTP_TIMEOUT", nullptr);
+  CPLSetThreadLocalConfigOption("GDAL_HTTP_MAX_RETRY", nullptr);
+  CPLPopErrorHandler();
+  if (opened != nullptr) GDALClose(opened);
+  EXPECT_TRUE(server.contacted());
 }
 
 TEST_F(HostileVrt, ASelfReferenceDirectOrThroughAChainIsRefused) {
