@@ -234,6 +234,8 @@ if(TARGET stp)
     plan ${_plan_query} --window 0,0,1000,1000)
   stp_cli_test(plan_window_margin_with_a_window_is_a_usage_error 2 "cannot be combined with --window"
     plan ${_plan_query} --window 2600500,1195000,2604000,1198800 --window-margin 100)
+  stp_cli_test(plan_negative_window_margin_is_a_usage_error 2 "--window-margin must be >= 0"
+    plan ${_plan_query} --window-margin -5)
   stp_cli_test(surfaces_computes_the_layers_of_a_window 0
     "500 x 400 cells of 10.00 m, the window 2600000.0,1196000.0,2605000.0,1200000.0[)].*valid loiter positions"
     surfaces ${_demo} --window 2599000,1196000,2606000,1201000 --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_window)

@@ -98,10 +98,10 @@ PlanRequest planRequest(const PlanArgs& a) {
   r.goal = *a.goal;
   resolvePlanningOptions(a.planning, r);
   checkExportOptions(r.output);
-  if (r.windowMargin && r.read.window)
+  if (r.windowMargin && r.read.window) {
     throw UsageError(
-        "--window-margin is for the window stp plan chooses; "
-        "it cannot be combined with --window");
+        "--window-margin is for the window stp plan chooses; it cannot be combined with --window");
+  }
   if (r.windowMargin && !(*r.windowMargin >= 0.0)) throw UsageError("--window-margin must be >= 0");
   return r;
 }
