@@ -42,6 +42,17 @@
 // |                                       |   cli.missing_file_is_a_bad_input                               |
 // | empty file, garbage bytes             | GeoTiffTest: EmptyAndGarbageFilesGiveIoErrors;                  |
 // |                                       |   fuzz/GeoTiffFuzzer (libFuzzer, .ci/fuzz)                      |
+// | VRT not asked for (RasterReadOptions  | RasterWindowTest: HostileVrt.APlainMosaicOfTheTileIsRead;      |
+// |   ::allowVrt, --allow-vrt)            |   cli.plan_refuses_a_vrt_unless_allowed                         |
+// | VRT source on /vsicurl/, /vsi*, a URL,| RasterWindowTest: HostileVrt.NetworkAndVirtualFileSystem...,   |
+// |   a connection string, inline XML     |   HostileVrt.NoRefusedSourceIsEverFetched                       |
+// | VRT referencing itself (or a chain)   | RasterWindowTest: HostileVrt.ASelfReferenceDirectOrThrough...   |
+// | VRT with a missing or special source  | RasterWindowTest: HostileVrt.MissingOrNonRegularSources...      |
+// | VRT declaring a huge size             | RasterWindowTest: HostileVrt.AHugeDeclaredSizeIsRefused...      |
+// | VRT warped, derived, filtered,        | RasterWindowTest: HostileVrt.VrtsThatAreNotPlainMosaics...      |
+// |   resampled, other source drivers     |                                                                 |
+// | NaN, reversed or off-map window       | RasterWindowTest: RasterWindow.BadAndOffMapWindowsAreRefused;   |
+// |                                       |   cli.plan_window_*, cli.plan_reversed_window_*                 |
 // | bad parameters at every entry point   | here: Every*Names*; SafetyMapTest: RejectsBadParameters;        |
 // |                                       |   dubins: RejectsInvalidLimitsAndStates                         |
 // | malformed command lines               | tests/CMakeLists.txt cli.*; fuzz/CommandLineFuzzer              |
