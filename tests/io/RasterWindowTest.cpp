@@ -370,7 +370,9 @@ std::string vrtText(long long cols, long long rows, const std::vector<std::strin
 class HostileVrt : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = scratchDir("vrt_hostile");
+    // One folder per test: ctest runs the tests of this fixture in parallel processes.
+    dir_ = scratchDir(std::string("vrt_hostile_") +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
     RasterSpec spec;
     writeRaster((dir_ / "tile.tif").string(), spec, test::rampValues(spec.cols, spec.rows));
     allow_.allowVrt = true;
