@@ -200,6 +200,9 @@ if(TARGET stp)
 <SrcRect xOff=\"0\" yOff=\"0\" xSize=\"500\" ySize=\"500\"/><DstRect xOff=\"10000\" yOff=\"10000\" xSize=\"500\" ySize=\"500\"/>
 </SimpleSource></VRTRasterBand></VRTDataset>\n")
   set(_mosaic_query ${_mosaic} --start 2600855,1198315,ccw --goal 2603335,1195145 --budget 1 --snap)
+  stp_cli_test(info_summarises_the_window_of_a_mosaic 0
+    "size: +500 x 500 cells .*extent: +x 2600000.00 .. 2605000.00, y 1195000.00 .. 1200000.00 m"
+    info ${_mosaic} --allow-vrt --window 2600000,1195000,2605000,1200000)
   stp_cli_test(plan_refuses_a_vrt_unless_allowed 3 "a VRT raster.*--allow-vrt" plan ${_mosaic_query})
   stp_cli_test(plan_chooses_and_reports_the_window_of_a_dem_too_large_to_read_whole 0
     "window: +2598530.0,1192820.0,2605660.0,1200640.0 read [(]713 x 782 cells of the raster's 20000 x 20000 cells[)]: the raster's 400000000 cells exceed the read cap of 268435456[;] chosen around the start and goal circles [(]R 66.7 m[)] [+] 2012.4 m for detours [+] 236.7 m of layer halo.*status: +solved"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "Commands.hpp"
+#include "Planning.hpp"
 #include "io/Json.hpp"
 #include "stp/io/GeoTiff.hpp"
 
@@ -13,12 +14,13 @@ namespace {
 
 struct InfoArgs {
   std::string dem;
+  DemReadRequest read;
   bool json = false;
 };
 
 int runInfo(const InfoArgs& args) {
   const std::string& path = args.dem;
-  const ElevationGrid dem = readElevationGrid(path);
+  const ElevationGrid dem = readElevationGrid(path, args.read.options());
   const GridGeometry& g = dem.geometry();
   const Bounds b = g.bounds();
   const ElevationStats& s = dem.stats();
@@ -66,6 +68,7 @@ int runInfo(const InfoArgs& args) {
 std::function<int()> declareInfo(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   addPositional(app, "DEM", args->dem, "elevation raster (GeoTIFF or any GDAL raster)");
+  declareDemReadOptions(app, args->read);
   addFlag(app, "json", args->json, "print a machine-readable JSON summary");
   return [&app, args] {
     requirePositional(app, "DEM", "expected exactly one DEM file");
@@ -77,7 +80,7 @@ std::function<int()> declareInfo(CLI::App& app) {
 
 Command infoCommand() {
   return {"info", "summarise an elevation raster: size, cell size, CRS, extent, heights, nodata",
-          "stp info DEM [--json]", &declareInfo};
+          "stp info DEM [--window XMIN,YMIN,XMAX,YMAX] [--allow-vrt] [--json]", &declareInfo};
 }
 
 }  // namespace stp::cli
