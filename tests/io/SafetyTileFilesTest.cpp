@@ -39,7 +39,7 @@ ElevationGrid alpineWithHoles() {
 /// A mosaic read back through GDAL's VRT driver, as QGIS and `stp plan` would open it.
 FloatGrid readMosaic(const std::string& path) {
   RasterReadOptions options;
-  options.allowedDrivers = {"VRT"};
+  options.allowVrt = true;
   return readElevationGrid(path, options).heights();
 }
 
