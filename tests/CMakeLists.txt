@@ -167,7 +167,7 @@ if(TARGET stp)
     simulate ${CMAKE_CURRENT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
 
   # The files of stp plan --out read back through the library: path.json is the planned path.
-  stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp)
+  stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp cli/SurfacesTilesTest.cpp)
   add_dependencies(cli_test stp)
   target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_test PRIVATE STP_EXE="$<TARGET_FILE:stp>"
@@ -270,6 +270,14 @@ if(TARGET stp)
     surfaces ${_demo} --window 2599000,1196000,2606000,1201000 --map-edge ignore --out ${CMAKE_CURRENT_BINARY_DIR}/x)
   stp_cli_test(surfaces_refuse_a_vrt_too_large_to_read_whole 3 "20000 x 20000 cells.*maxCells.*read a window"
     surfaces ${_mosaic} --allow-vrt --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic)
+  # Tiled, each tile reads only its window: one tile of the mosaic too large to read whole is
+  # computed alone, over the demo DEM's data or over the nodata around it.
+  stp_cli_test(surfaces_one_tile_of_a_mosaic_too_large_to_read_whole 0
+    "40 x 40 tiles of 500 cells, halo 17 cells.*computed 1 tile[(]s[)] [(][1-9][0-9]* valid loiter positions[)].*1 of 1600 tiles done"
+    surfaces ${_mosaic} --allow-vrt --tile-size 500 --tile 20,20 --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic_tiles)
+  stp_cli_test(surfaces_one_tile_over_the_nodata_of_a_mosaic 0
+    "computed 1 tile[(]s[)] [(]0 valid loiter positions[)]"
+    surfaces ${_mosaic} --allow-vrt --tile-size 500 --tile 3,3 --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic_gap)
   # An output path that cannot be written is refused before the DEM is even read (so before any
   # planning budget is spent): the missing DEM would be the error otherwise.
   stp_cli_test(plan_refuses_an_output_folder_it_cannot_create_before_loading 3

@@ -44,10 +44,28 @@ TileIndex parseTileIndex(const std::string& text) {
                    static_cast<std::ptrdiff_t>(parseInteger(text.substr(comma + 1), "--tile J", 0, most))};
 }
 
-/// The heights of one tile's window. Today a crop of the DEM read whole: the one place to read a
-/// window of the file instead.
-ElevationGrid windowHeights(const ElevationGrid& dem, const CellRect& window) {
-  return ElevationGrid(cropGrid(dem.heights(), window));
+/// The grid `stp surfaces` computes the layers of: the DEM, or the window of it that was asked
+/// for, known without reading a pixel.
+GridGeometry layerGrid(const SurfacesArgs& args) {
+  const RasterReadOptions options = args.read.options();
+  const GridGeometry raster = describeElevationRaster(args.dem, options).geometry;
+  return options.window ? rasterWindow(raster, *options.window) : raster;
+}
+
+/// The heights of one tile's window of `grid`, read from the file alone, so that a worker holds
+/// no more than its tile and halo. A window without a known height is a tile over a gap: its
+/// layers are unknown, not an error.
+ElevationGrid windowHeights(const SurfacesArgs& args, const GridGeometry& grid, const CellRect& window) {
+  RasterReadOptions options = args.read.options();
+  const GridGeometry wanted = subGeometry(grid, window);
+  options.window = wanted.bounds();
+  options.acceptAllUnknown = true;
+  ElevationGrid heights = readElevationGrid(args.dem, options);
+  if (heights.geometry() != wanted) {
+    throw IoError("'" + args.dem + "': the window read for cells (" + std::to_string(window.col) + ", " +
+                  std::to_string(window.row) + ") is not the tile's window of the grid");
+  }
+  return heights;
 }
 
 /// `--tile-size N`: every tile (or the one of --tile) computed alone from its window and written
@@ -56,15 +74,14 @@ ElevationGrid windowHeights(const ElevationGrid& dem, const CellRect& window) {
 /// inside its kernels instead. The VRT mosaics are written once every tile is there.
 int runTiledSurfaces(const SurfacesArgs& args) {
   const std::string& out = *args.out;
-  const ElevationGrid dem = readElevationGrid(args.dem);
+  const GridGeometry grid = layerGrid(args);
   SurfaceParameters tileParameters = args.parameters;
   const int threads = args.parameters.threads;
   // One tile at a time: its kernels take the threads; several: each thread takes whole tiles.
   const auto tilesAlong = [&](std::ptrdiff_t cells) { return (cells + *args.tileSize - 1) / *args.tileSize; };
-  const bool oneTile =
-      args.tile || tilesAlong(dem.geometry().cols()) * tilesAlong(dem.geometry().rows()) == 1;
+  const bool oneTile = args.tile || tilesAlong(grid.cols()) * tilesAlong(grid.rows()) == 1;
   tileParameters.threads = oneTile ? threads : 1;
-  const SafetyTiling tiling(dem.geometry(), tileParameters, *args.tileSize);
+  const SafetyTiling tiling(grid, tileParameters, *args.tileSize);
   if (args.tile && (args.tile->i >= tiling.tileColumns() || args.tile->j >= tiling.tileRows())) {
     throw UsageError("--tile " + std::to_string(args.tile->i) + "," + std::to_string(args.tile->j) +
                      " is outside the " + std::to_string(tiling.tileColumns()) + " x " +
@@ -95,7 +112,7 @@ int runTiledSurfaces(const SurfacesArgs& args) {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       try {
         const SafetyLayers layers =
-            tiling.computeTile(todo[k], windowHeights(dem, tiling.window(todo[k])), scratch);
+            tiling.computeTile(todo[k], windowHeights(args, grid, tiling.window(todo[k])), scratch);
         writeSafetyTile(layers, out, todo[k]);
         valid += layers.validLoiterCount;
       } catch (...) {
@@ -123,10 +140,10 @@ int runTiledSurfaces(const SurfacesArgs& args) {
   for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
     for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) done += safetyTileDone(out, {i, j}) ? 1 : 0;
   }
-  std::cout << std::fixed << std::setprecision(2) << "tiled surfaces of " << args.dem << " ("
-            << dem.geometry().cols() << " x " << dem.geometry().rows() << " cells of "
-            << dem.geometry().cellSize() << " m): " << tiling.tileColumns() << " x " << tiling.tileRows()
-            << " tiles of " << tiling.tileSize() << " cells, halo " << tiling.halo() << " cells\n"
+  std::cout << std::fixed << std::setprecision(2) << "tiled surfaces of " << args.dem << " (" << grid.cols()
+            << " x " << grid.rows() << " cells of " << grid.cellSize() << " m): " << tiling.tileColumns()
+            << " x " << tiling.tileRows() << " tiles of " << tiling.tileSize() << " cells, halo "
+            << tiling.halo() << " cells\n"
             << "computed " << todo.size() << " tile(s) (" << valid.load() << " valid loiter positions) in "
             << std::setprecision(3) << seconds * 1000.0 << " ms on "
             << (oneTile ? static_cast<std::size_t>(threads) : workers) << " thread(s); skipped " << skipped

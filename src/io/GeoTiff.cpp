@@ -389,7 +389,7 @@ ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions
     }
   }
   ElevationGrid dem(std::move(heights));
-  if (dem.stats().validCells == 0) {
+  if (dem.stats().validCells == 0 && !options.acceptAllUnknown) {
     // Such a grid would load as a map on which every place is unsafe: each later step would
     // answer "nothing valid", which looks like a planning outcome when it is a wrong file.
     std::ostringstream unknown;

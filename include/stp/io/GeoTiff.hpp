@@ -35,6 +35,10 @@ struct RasterReadOptions {
   /// outward to whole source cells and clipped to the raster, and the grid read has the same
   /// cell centres (and values) as the same cells of a whole read. See rasterWindow.
   std::optional<Bounds> window;
+  /// Return a read in which no cell has a known height as a grid of unknown cells instead of
+  /// refusing it with NodataError: what a tile of a larger map over a gap or the sea is. Off by
+  /// default, where such a file is almost always the wrong one.
+  bool acceptAllUnknown = false;
   /// Heights outside this range [m] are refused as an undeclared nodata value (-32768, -9999,
   /// FLT_MAX, ...): terrain on Earth lies between about -430 m and 8849 m.
   double minPlausibleHeight = -1000.0;

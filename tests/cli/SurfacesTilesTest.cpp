@@ -1,0 +1,69 @@
+// `stp surfaces --tile-size N` run as a user runs it: each tile reads only its own window of the
+// DEM file, and the mosaics it writes are the whole-map layers bit for bit, also where a whole
+// tile lies over a gap in the data.
+
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/io/GeoTiff.hpp"
+#include "stp/io/SafetyLayerFiles.hpp"
+#include "support/TestData.hpp"
+
+namespace stp {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Runs `stp surfaces` with `arguments` and returns its exit status; its output goes to log.
+int runSurfaces(const std::string& arguments, const fs::path& log) {
+  const std::string command =
+      "'" + std::string(STP_EXE) + "' surfaces " + arguments + " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// A layer file read back as GDAL gives it (a mosaic through the VRT driver), unknown cells kept.
+FloatGrid readLayer(const fs::path& file) {
+  RasterReadOptions options;
+  options.allowVrt = true;
+  options.acceptAllUnknown = true;
+  return readElevationGrid(file.string(), options).heights();
+}
+
+TEST(SurfacesTiles, TilesReadTheirOwnWindowsAndTheMosaicsAreTheWholeMapLayersBitForBit) {
+  // 150 x 120 cells in tiles of 50: tile (0, 0) has no known height at all, so its window read
+  // alone is all unknown, while the file as a whole is a valid DEM.
+  const GridGeometry g(2600000.0, 1200000.0, 10.0, 150, 120, crsWktFromDefinition("EPSG:2056"));
+  FloatGrid heights = makeTerrain(g, AlpineTerrain{3, 1500.0, 500.0}).heights();
+  for (long r = 0; r < 50; ++r)
+    for (long c = 0; c < 50; ++c) heights(c, r) = std::numeric_limits<float>::quiet_NaN();
+  heights(120, 90) = std::numeric_limits<float>::quiet_NaN();
+  const fs::path dir = test::scratchDir("surfaces_tiles");
+  const fs::path dem = dir / "gap.tif";
+  writeGeoTiff(heights, dem.string());
+
+  ASSERT_EQ(runSurfaces("'" + dem.string() + "' --out '" + (dir / "whole").string() + "'", dir / "whole.log"),
+            0);
+  ASSERT_EQ(runSurfaces(
+                "'" + dem.string() + "' --out '" + (dir / "tiled").string() + "' --tile-size 50 --threads 2",
+                dir / "tiled.log"),
+            0);
+  for (const char* file : kSafetyLayerFiles) {
+    const std::string layer = fs::path(file).stem().string();
+    const FloatGrid whole = readLayer(dir / "whole" / file);
+    const FloatGrid tiled = readLayer(dir / "tiled" / (layer + ".vrt"));
+    ASSERT_EQ(whole.geometry(), tiled.geometry()) << layer;
+    EXPECT_EQ(std::memcmp(whole.data(), tiled.data(), whole.size() * sizeof(float)), 0) << layer;
+  }
+}
+
+}  // namespace
+}  // namespace stp
