@@ -271,13 +271,19 @@ if(TARGET stp)
   stp_cli_test(surfaces_refuse_a_vrt_too_large_to_read_whole 3 "20000 x 20000 cells.*maxCells.*read a window"
     surfaces ${_mosaic} --allow-vrt --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic)
   # Tiled, each tile reads only its window: one tile of the mosaic too large to read whole is
-  # computed alone, over the demo DEM's data or over the nodata around it.
+  # computed alone, over the demo DEM's data or over the nodata around it (in fresh folders: a
+  # finished tile would be skipped).
+  add_test(NAME cli.setup_surfaces_mosaic_tiles COMMAND ${CMAKE_COMMAND} -E rm -rf
+    ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic_tiles ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic_gap)
+  set_tests_properties(cli.setup_surfaces_mosaic_tiles PROPERTIES FIXTURES_SETUP surfaces_mosaic_clean)
   stp_cli_test(surfaces_one_tile_of_a_mosaic_too_large_to_read_whole 0
     "40 x 40 tiles of 500 cells, halo 17 cells.*computed 1 tile[(]s[)] [(][1-9][0-9]* valid loiter positions[)].*1 of 1600 tiles done"
     surfaces ${_mosaic} --allow-vrt --tile-size 500 --tile 20,20 --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic_tiles)
   stp_cli_test(surfaces_one_tile_over_the_nodata_of_a_mosaic 0
     "computed 1 tile[(]s[)] [(]0 valid loiter positions[)]"
     surfaces ${_mosaic} --allow-vrt --tile-size 500 --tile 3,3 --out ${CMAKE_CURRENT_BINARY_DIR}/surfaces_mosaic_gap)
+  set_tests_properties(cli.surfaces_one_tile_of_a_mosaic_too_large_to_read_whole
+    cli.surfaces_one_tile_over_the_nodata_of_a_mosaic PROPERTIES FIXTURES_REQUIRED surfaces_mosaic_clean)
   # An output path that cannot be written is refused before the DEM is even read (so before any
   # planning budget is spent): the missing DEM would be the error otherwise.
   stp_cli_test(plan_refuses_an_output_folder_it_cannot_create_before_loading 3
