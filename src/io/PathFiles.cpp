@@ -6,6 +6,7 @@
 
 #include "ExportDetail.hpp"
 #include "Json.hpp"
+#include "XmlText.hpp"
 #include "stp/Error.hpp"
 #include "stp/io/MissionExport.hpp"
 
@@ -41,29 +42,6 @@ Json lineString(const std::vector<DubinsState>& states, const GeodeticTransform&
   Json coordinates = Json::array();
   for (const DubinsState& s : states) coordinates.push_back(lonLatHeight(transform.toWgs84(s.x, s.y, s.z)));
   return Json{{"type", "LineString"}, {"coordinates", std::move(coordinates)}};
-}
-
-std::string kmlEscape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string kmlCoordinates(const std::vector<DubinsState>& states, const GeodeticTransform& transform) {
@@ -128,7 +106,7 @@ std::string pathGeoJson(const MissionDescription& mission, const GeodeticTransfo
 
 std::string pathKml(const MissionDescription& mission, const GeodeticTransform& transform, double step) {
   const std::vector<PathSample> samples = samplePath(mission.path, step);
-  const std::string description = kmlEscape(format(
+  const std::string description = detail::xmlEscaped(format(
       "Safe path planned by stp over %s. Length %.1f m; band %.0f-%.0f m above terrain; turn radius %.2f m; "
       "climb/descent %.2f/%.2f deg. Horizontal: %s, transformed to WGS 84. Altitudes (absolute): %s.",
       mission.source.c_str(), mission.path.length(), mission.minClearance, mission.maxClearance,
@@ -145,8 +123,8 @@ std::string pathKml(const MissionDescription& mission, const GeodeticTransform& 
       "  <Style id=\"loiter\"><LineStyle><color>ffff7f00</color><width>2</width></LineStyle></Style>\n";
   auto placemark = [&](const std::string& name, const std::string& style, const std::string& text,
                        const std::vector<DubinsState>& states) {
-    kml += "  <Placemark>\n    <name>" + kmlEscape(name) + "</name>\n    <description>" + kmlEscape(text) +
-           "</description>\n    <styleUrl>#" + style +
+    kml += "  <Placemark>\n    <name>" + detail::xmlEscaped(name) + "</name>\n    <description>" +
+           detail::xmlEscaped(text) + "</description>\n    <styleUrl>#" + style +
            "</styleUrl>\n    <LineString>\n      <altitudeMode>absolute</altitudeMode>\n      <coordinates>" +
            kmlCoordinates(states, transform) + "</coordinates>\n    </LineString>\n  </Placemark>\n";
   };

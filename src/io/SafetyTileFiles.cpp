@@ -8,6 +8,8 @@
 #include <sstream>
 #include <system_error>
 
+#include "XmlText.hpp"
+
 namespace stp {
 namespace {
 
@@ -54,36 +56,12 @@ std::string manifest(const SafetyTiling& tiling) {
   return out.str();
 }
 
-/// Text for XML character data and attribute values.
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string mosaic(const SafetyTiling& tiling, const std::string& file, bool mask) {
   const GridGeometry& g = tiling.map();
   std::ostringstream out;
   out.precision(17);
   out << "<VRTDataset rasterXSize=\"" << g.cols() << "\" rasterYSize=\"" << g.rows() << "\">\n";
-  if (!g.crsWkt().empty()) out << "  <SRS>" << xmlEscaped(g.crsWkt()) << "</SRS>\n";
+  if (!g.crsWkt().empty()) out << "  <SRS>" << detail::xmlEscaped(g.crsWkt()) << "</SRS>\n";
   out << "  <GeoTransform>" << g.originX() << ", " << g.cellSize() << ", 0, " << g.originY() << ", 0, "
       << -g.cellSize() << "</GeoTransform>\n";
   out << "  <VRTRasterBand dataType=\"" << (mask ? "Byte" : "Float32") << "\" band=\"1\">\n";

@@ -14,6 +14,7 @@
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
+#include "support/ErrorChecks.hpp"
 #include "support/RasterFixtures.hpp"
 #include "support/TestData.hpp"
 
@@ -25,18 +26,7 @@ using test::RasterSpec;
 using test::scratchDir;
 using test::writeRaster;
 
-/// Runs `f` and returns the code of the stp::Error it throws; fails the test if none.
-template <typename F>
-ErrorCode errorCodeOf(F&& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (message != nullptr) *message = e.what();
-    return e.code();
-  }
-  ADD_FAILURE() << "expected an stp::Error";
-  return ErrorCode::kIo;
-}
+using test::errorCodeOf;
 
 std::string pathIn(const std::string& test, const std::string& file) {
   return (scratchDir(test) / file).string();

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "stp/io/GeoTiff.hpp"
+#include "support/ErrorChecks.hpp"
 #include "support/RasterFixtures.hpp"
 #include "support/TestData.hpp"
 
@@ -33,17 +34,7 @@ using test::RasterSpec;
 using test::scratchDir;
 using test::writeRaster;
 
-template <typename F>
-ErrorCode errorCodeOf(F&& f, std::string* message = nullptr) {
-  try {
-    f();
-  } catch (const Error& e) {
-    if (message != nullptr) *message = e.what();
-    return e.code();
-  }
-  ADD_FAILURE() << "expected an stp::Error";
-  return ErrorCode::kIo;
-}
+using test::errorCodeOf;
 
 std::uint32_t bitsOf(float value) {
   std::uint32_t bits = 0;

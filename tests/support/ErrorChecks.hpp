@@ -8,6 +8,8 @@
 #include <exception>
 #include <string>
 
+#include "stp/Error.hpp"
+
 namespace stp::test {
 
 /// Runs `f`, which must throw an E whose message contains `needle`; `what` names the case in the
@@ -23,6 +25,20 @@ void expectErrorNaming(F&& f, const std::string& needle, const std::string& what
   } catch (const std::exception& e) {
     ADD_FAILURE() << what << ": wrong exception type: " << e.what();
   }
+}
+
+/// Runs `f` and returns the code of the stp::Error it throws (its message into `message` when
+/// given); fails the test when it throws none.
+template <typename F>
+ErrorCode errorCodeOf(F&& f, std::string* message = nullptr) {
+  try {
+    f();
+  } catch (const Error& e) {
+    if (message != nullptr) *message = e.what();
+    return e.code();
+  }
+  ADD_FAILURE() << "expected an stp::Error";
+  return ErrorCode::kIo;
 }
 
 }  // namespace stp::test
