@@ -276,6 +276,13 @@ std::vector<MissionOutcome> flyMissions(const SafetyMap& band, const std::vector
   for (std::size_t q = 0; q < planned.size(); ++q)
     if (planned[q].solved)
       for (int d = 0; d < kDirections; ++d) jobs.push_back({q, d});
+  // The exported mission of each solved query, as stp plan writes it: once per query.
+  std::vector<WaypointMission> missions(planned.size());
+  parallelFor(planned.size(), [&](std::size_t q) {
+    if (!planned[q].solved) return;
+    const MissionWaypoints waypoints = bandSafeWaypoints(planned[q].path, band, kWaypointTolerance);
+    missions[q] = WaypointMission::fromSamples(waypoints.waypoints, planned[q].goal);
+  });
   std::vector<MissionOutcome> outcomes(jobs.size());
   const double gustSigma = wind.gustSigma < 0.0 ? settings.gustSigma : wind.gustSigma;
   MissionFlightOptions options;
@@ -284,13 +291,11 @@ std::vector<MissionOutcome> flyMissions(const SafetyMap& band, const std::vector
   parallelFor(jobs.size(), [&](std::size_t j) {
     const auto [query, direction] = jobs[j];
     const Planned& p = planned[query];
-    const MissionWaypoints waypoints = bandSafeWaypoints(p.path, band, kWaypointTolerance);
-    const WaypointMission mission = WaypointMission::fromSamples(waypoints.waypoints, p.goal);
     const double from = kTwoPi * direction / kDirections;
     const std::uint64_t seed = seedBase + 1000 * query + static_cast<std::uint64_t>(direction);
     const WindParameters air =
         steadyWindWithGusts(windComingFrom(wind.speed, headingFromYaw(from)), gustSigma, seed);
-    const MissionFlightLog log = simulateMission(mission, aircraft, air, options);
+    const MissionFlightLog log = simulateMission(missions[query], aircraft, air, options);
     const FlightBandReport r = auditFlightInBand(band, log.flight.samples);
     const std::vector<double> distance = horizontalDistanceToPath(p.path, p.goal, log.flight.samples);
     MissionOutcome& o = outcomes[j];
