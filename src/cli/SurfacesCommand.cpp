@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <functional>
 #include <iomanip>
@@ -56,16 +57,27 @@ GridGeometry layerGrid(const SurfacesArgs& args) {
 /// no more than its tile and halo. A window without a known height is a tile over a gap: its
 /// layers are unknown, not an error.
 ElevationGrid windowHeights(const SurfacesArgs& args, const GridGeometry& grid, const CellRect& window) {
-  RasterReadOptions options = args.read.options();
   const GridGeometry wanted = subGeometry(grid, window);
-  options.window = wanted.bounds();
+  // The box of the window's cells a quarter cell inside its edges: it selects exactly these cells
+  // however origin + column * cell size rounds, which can differ in the last bit between the
+  // raster's cells and those of a window of it.
+  const double inset = 0.25 * grid.cellSize();
+  const Bounds edges = wanted.bounds();
+  RasterReadOptions options = args.read.options();
+  options.window = Bounds{edges.minX + inset, edges.minY + inset, edges.maxX - inset, edges.maxY - inset};
   options.acceptAllUnknown = true;
-  ElevationGrid heights = readElevationGrid(args.dem, options);
-  if (heights.geometry() != wanted) {
+  const ElevationGrid read = readElevationGrid(args.dem, options);
+  const GridGeometry& got = read.geometry();
+  const double tolerance = 1e-6 * grid.cellSize();
+  if (got.cols() != wanted.cols() || got.rows() != wanted.rows() ||
+      std::abs(got.originX() - wanted.originX()) > tolerance ||
+      std::abs(got.originY() - wanted.originY()) > tolerance) {
     throw IoError("'" + args.dem + "': the window read for cells (" + std::to_string(window.col) + ", " +
                   std::to_string(window.row) + ") is not the tile's window of the grid");
   }
-  return heights;
+  // The same cells under the tiling's own georeference of them.
+  const FloatGrid& values = read.heights();
+  return ElevationGrid(FloatGrid(wanted, std::vector<float>(values.data(), values.data() + values.size())));
 }
 
 /// `--tile-size N`: every tile (or the one of --tile) computed alone from its window and written
