@@ -102,6 +102,7 @@ target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 
 stp_add_component(io
   src/io/GeoTiff.cpp
+  src/io/MosaicVrt.cpp
   src/io/VrtSources.cpp
   src/io/SafetyLayerFiles.cpp
   src/io/SafetyTileFiles.cpp

@@ -10,7 +10,9 @@
 // Counters: ns_per_cell; x_brute = brute-force ns per cell / ours; x_stream = ours / streaming
 // pass over warm memory (how many memory passes the layer costs); x_fresh_stream = ours / the same
 // pass writing freshly allocated memory (page faults included, as for every layer a map keeps).
-// tiled_stack: every tile of the map computed alone (SafetyTiling), x_whole = tiled / whole map.
+// tiled_stack: every tile of the map computed alone (SafetyTiling), x_whole = tiled / whole map;
+// tiles_differing = tiles whose layers are not the whole map's bit for bit (must be 0), also on
+// a synthetic DEM with nodata holes (synthetic_holes).
 
 #include <benchmark/benchmark.h>
 
@@ -58,6 +60,17 @@ Dataset& dataset(const std::string& name) {
       // about 4 million cells of alpine terrain at 2 m
       const GridGeometry g(2600000.0, 1200000.0, 2.0, 2000, 2000);
       d.dem = std::make_unique<ElevationGrid>(makeTerrain(g, AlpineTerrain{5, 1500.0, 700.0}));
+    } else if (name == "synthetic_holes") {
+      // 10 m alpine terrain with nodata: a lake, a strip along the west edge and lone cells
+      const GridGeometry g(2600000.0, 1200000.0, 10.0, 700, 500);
+      FloatGrid heights = makeTerrain(g, AlpineTerrain{9, 1500.0, 1000.0}).heights();
+      const float nodata = std::numeric_limits<float>::quiet_NaN();
+      for (std::ptrdiff_t r = 200; r < 260; ++r)
+        for (std::ptrdiff_t c = 300; c < 380; ++c) heights(c, r) = nodata;
+      for (std::ptrdiff_t r = 0; r < 500; ++r)
+        for (std::ptrdiff_t c = 0; c < 3; ++c) heights(c, r) = nodata;
+      for (std::ptrdiff_t k = 0; k < 40; ++k) heights((k * 97) % 700, (k * 61) % 500) = nodata;
+      d.dem = std::make_unique<ElevationGrid>(std::move(heights));
     } else {
       d.dem = std::make_unique<ElevationGrid>(readElevationGrid(demPaths.at(name)));
     }
@@ -297,10 +310,36 @@ void runLayer(benchmark::State& state, const std::string& name, Layer layer) {
   }
 }
 
+/// The tiles of `tiling` whose layers differ in any bit from the same rectangle of `whole`'s.
+std::size_t tilesDifferingFromTheWholeMap(const SafetyTiling& tiling, const ElevationGrid& dem,
+                                          const SafetyMap& whole) {
+  const auto same = [](const auto& tile, const auto& layer, const CellRect& rect) {
+    const auto expected = cropGrid(layer, rect);
+    return std::memcmp(tile.data(), expected.data(), tile.size() * sizeof(*tile.data())) == 0;
+  };
+  std::size_t differing = 0;
+  for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+    for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+      const CellRect t = tiling.tile({i, j});
+      const SafetyLayers l =
+          tiling.computeTile({i, j}, ElevationGrid(cropGrid(dem.heights(), tiling.window({i, j}))));
+      const bool equal = same(l.minSurface, whole.minSurfaceLayer(), t) &&
+                         same(l.maxSurface, whole.maxSurfaceLayer(), t) &&
+                         same(l.loiterFloor, whole.loiterFloorLayer(), t) &&
+                         same(l.loiterCeiling, whole.loiterCeilingLayer(), t) &&
+                         same(l.loiterAltitude, whole.loiterAltitudeLayer(), t) &&
+                         same(l.validLoiter, whole.validLoiterMask(), t);
+      differing += equal ? 0 : 1;
+    }
+  }
+  return differing;
+}
+
 /// Every tile of the map computed alone from a copy of its window (as a windowed read would give
 /// it), against the whole map built in the same run (best of 3 / of the iterations): x_whole =
 /// tiled time / whole time, the price of the halo and of the copies (or the gain of working in
-/// cache-sized windows).
+/// cache-sized windows). Then, untimed, every tile is compared with the whole map bit for bit
+/// (tiles_differing, which must be 0; the run is marked as an error otherwise).
 void runTiled(benchmark::State& state, const std::string& name) {
   Dataset& d = dataset(name);
   if (!d.dem) {
@@ -358,6 +397,26 @@ void runTiled(benchmark::State& state, const std::string& name) {
   state.counters["cpu_ns_per_cell"] = tiledCpu * 1e9 / cells;
   state.counters["whole_cpu_ns_per_cell"] = wholeCpu * 1e9 / cells;
   state.counters["x_whole_cpu"] = tiledCpu / wholeCpu;
+  const std::size_t differing = tilesDifferingFromTheWholeMap(tiling, dem, SafetyMap(dem, p));
+  state.counters["tiles_differing"] = static_cast<double>(differing);
+  if (differing > 0) {
+    state.SkipWithError((std::to_string(differing) + " tiles differ from the whole map's layers").c_str());
+  }
+}
+
+/// tiled_stack in both modes; tiles of 8 cells are smaller than the halo (17 cells for the
+/// defaults at 10 m, 92 at 2 m, where 64 is too).
+void registerTiled(const std::string& name) {
+  auto* tiled = benchmark::RegisterBenchmark(("tiled_stack/" + name).c_str(),
+                                             [name](benchmark::State& s) { runTiled(s, name); });
+  tiled->ArgNames({"defaults", "tile"})->Unit(benchmark::kMillisecond)->UseRealTime();
+  const bool large = name == "synthetic_2m";
+  for (const int mode : {1, 0}) {
+    for (const int tile : {8, 64, 256, 1024}) {
+      if (!(large && tile == 8)) tiled->Args({mode, tile});
+    }
+  }
+  if (large) tiled->Iterations(1);
 }
 
 void registerAll() {
@@ -379,12 +438,9 @@ void registerAll() {
       if (layer == Layer::kFullStack) b->Args({0, 2})->Args({1, 2});
       if (std::string(name) == "synthetic_2m") b->Iterations(1);
     }
-    auto* tiled = benchmark::RegisterBenchmark(("tiled_stack/" + name).c_str(),
-                                               [n = name](benchmark::State& s) { runTiled(s, n); });
-    tiled->ArgNames({"defaults", "tile"})->Unit(benchmark::kMillisecond)->UseRealTime();
-    for (const int tile : {64, 256, 1024}) tiled->Args({1, tile});
-    if (name == "synthetic_2m") tiled->Iterations(1);
+    registerTiled(name);
   }
+  registerTiled("synthetic_holes");
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ if(TARGET stp)
   stp_cli_test(plan_refuses_an_unsafe_centre_and_names_the_nearest 3 "nearest valid centre" plan ${_demo}
     --start 2604255,1197495 --goal 2603335,1195145 --budget 1)
   stp_cli_test(plan_rejects_a_malformed_centre 2 "expects X,Y" plan ${_demo} --start 12 --goal 1,2)
+  stp_cli_test(synth_tiles_need_a_vrt_name 2 "--out must end in .vrt" synth flat --tile-size 64
+    --out ${CMAKE_CURRENT_BINARY_DIR}/tiles.tif)
   stp_cli_test(geographic_crs_is_a_bad_input 3 "geographic" synth flat --crs EPSG:4326
     --out ${CMAKE_CURRENT_BINARY_DIR}/geo.tif)
   stp_cli_test(surfaces_writes_the_layers_and_the_valid_share 0 "valid loiter positions: .*%.*computed in"
@@ -167,7 +169,8 @@ if(TARGET stp)
     simulate ${CMAKE_CURRENT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/simulate_bad)
 
   # The files of stp plan --out read back through the library: path.json is the planned path.
-  stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp cli/SurfacesTilesTest.cpp)
+  stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp cli/SurfacesTilesTest.cpp
+                      cli/SynthTilesTest.cpp)
   add_dependencies(cli_test stp)
   target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_test PRIVATE STP_EXE="$<TARGET_FILE:stp>"

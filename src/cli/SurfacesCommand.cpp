@@ -101,7 +101,10 @@ int runTiledSurfaces(const SurfacesArgs& args) {
                      std::to_string(tiling.tileColumns()) + ", J < " + std::to_string(tiling.tileRows()) +
                      ")");
   }
-  prepareSafetyTileFolder(out, tiling);
+  const std::size_t stale = prepareSafetyTileFolder(out, tiling);
+  if (stale > 0) {
+    std::cout << "removed " << stale << " unfinished file(s) of killed runs on this machine\n";
+  }
 
   std::vector<TileIndex> todo;
   std::size_t skipped = 0;

@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "Commands.hpp"
 #include "OutputPaths.hpp"
@@ -25,6 +28,8 @@ struct SynthArgs {
   double originX = 2600000.0;
   double originY = 1200000.0;
   std::string crs = "EPSG:2056";
+  /// --tile-size: write tiles of this many cells and a VRT mosaic over them instead of one file.
+  std::optional<std::ptrdiff_t> tileSize;
   // The shape's parameters; not given, each kind takes its library default (SyntheticTerrain.hpp).
   std::optional<double> height;
   std::optional<double> slope;    // [rad]
@@ -83,8 +88,44 @@ TerrainShape shapeFrom(const SynthArgs& a) {
   throw UsageError("unknown terrain kind '" + kind + "' (flat, plane, cone, valley, step, alpine)");
 }
 
+/// Where the tiles of mosaic `vrt` go: "<name>_tiles" beside it ("alps.vrt": "alps_tiles/").
+std::filesystem::path tileFolderOf(const std::string& vrt) {
+  const std::filesystem::path path(vrt);
+  return path.parent_path() / (path.stem().string() + "_tiles");
+}
+
+/// Writes the terrain tile by tile (one tile in memory at a time) and the mosaic over them last,
+/// so that the mosaic exists only once every tile does. Returns the range of heights [m].
+std::pair<double, double> writeTiledTerrain(const GridGeometry& map, const TerrainShape& shape,
+                                            std::ptrdiff_t tileSize, const std::string& vrt) {
+  const std::filesystem::path folder = tileFolderOf(vrt);
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw IoError("cannot create the tile folder '" + folder.string() + "': " + error.message());
+  std::vector<MosaicTile> tiles;
+  double low = HUGE_VAL;
+  double high = -HUGE_VAL;
+  for (std::ptrdiff_t row = 0; row < map.rows(); row += tileSize) {
+    for (std::ptrdiff_t col = 0; col < map.cols(); col += tileSize) {
+      const CellRect cells{col, row, std::min(tileSize, map.cols() - col),
+                           std::min(tileSize, map.rows() - row)};
+      const std::string name = std::to_string(col / tileSize) + "_" + std::to_string(row / tileSize) + ".tif";
+      const ElevationGrid tile = makeTerrain(map, shape, cells);
+      writeGeoTiff(tile.heights(), (folder / name).string());
+      low = std::min(low, tile.stats().minHeight);
+      high = std::max(high, tile.stats().maxHeight);
+      tiles.push_back({(folder.filename() / name).string(), cells});
+    }
+  }
+  writeMosaicVrt(vrt, map, tiles, MosaicBand::kFloat32);
+  return {low, high};
+}
+
 int runSynth(const SynthArgs& args) {
   if (!args.out) throw UsageError("--out FILE is required");
+  if (args.tileSize && std::filesystem::path(*args.out).extension() != ".vrt") {
+    throw UsageError("--tile-size writes a VRT mosaic: --out must end in .vrt, got '" + *args.out + "'");
+  }
   const TerrainShape shape = shapeFrom(args);
   checkOutputFile(*args.out);
   std::string crsWkt = crsWktFromDefinition(args.crs);
@@ -93,11 +134,20 @@ int runSynth(const SynthArgs& args) {
   }
   const GridGeometry geometry(args.originX, args.originY, args.cellSize, args.cols, args.rows,
                               std::move(crsWkt));
-  const ElevationGrid dem = makeTerrain(geometry, shape);
-  writeGeoTiff(dem.heights(), *args.out);
+  std::pair<double, double> heights;
   std::cout << "wrote " << *args.out << ": " << args.cols << " x " << args.rows << " cells of "
-            << args.cellSize << " m, heights " << dem.stats().minHeight << " .. " << dem.stats().maxHeight
-            << " m\n";
+            << args.cellSize << " m";
+  if (args.tileSize) {
+    heights = writeTiledTerrain(geometry, shape, *args.tileSize, *args.out);
+    const auto along = [&](std::ptrdiff_t cells) { return (cells + *args.tileSize - 1) / *args.tileSize; };
+    std::cout << " in " << along(args.cols) << " x " << along(args.rows) << " tiles of " << *args.tileSize
+              << " cells (" << tileFolderOf(*args.out).string() << "/)";
+  } else {
+    const ElevationGrid dem = makeTerrain(geometry, shape);
+    writeGeoTiff(dem.heights(), *args.out);
+    heights = {dem.stats().minHeight, dem.stats().maxHeight};
+  }
+  std::cout << ", heights " << heights.first << " .. " << heights.second << " m\n";
   return kExitOk;
 }
 
@@ -111,13 +161,16 @@ std::function<int()> declareSynth(CLI::App& app) {
   const VerticalStep step;
   const AlpineTerrain alpine;
   addPositional(app, "KIND", a->kind, "flat, plane, cone, valley, step or alpine");
-  addText(app, "out", a->out, "FILE", "GeoTIFF to write (required)");
+  addText(app, "out", a->out, "FILE", "GeoTIFF to write, or VRT with --tile-size (required)");
   addInteger(app, "cols", a->cols, 1, 100000, "columns");
   addInteger(app, "rows", a->rows, 1, 100000, "rows");
   addNumber(app, "cell-size", a->cellSize, "M", "cell size in metres");
   addNumber(app, "origin-x", a->originX, "M", "easting of the west edge");
   addNumber(app, "origin-y", a->originY, "M", "northing of the north edge");
   addText(app, "crs", a->crs, "DEF", withDefault("metric CRS, e.g. EPSG:2056", a->crs));
+  addInteger(app, "tile-size", a->tileSize, 16, 100000,
+             "write GeoTIFF tiles of N x N cells into <out>_tiles/ and a VRT mosaic over them at --out "
+             "(FILE.vrt), holding one tile in memory at a time: a map too large for one file");
   addNumber(app, "height", a->height, "M",
             "base / floor / centre height in metres (default " + formatNumber(FlatTerrain{}.height) +
                 "; alpine " + formatNumber(alpine.valleyFloorHeight) + ")");
@@ -146,8 +199,8 @@ std::function<int()> declareSynth(CLI::App& app) {
 }  // namespace
 
 Command synthCommand() {
-  return {"synth", "generate an analytic or procedural terrain as a GeoTIFF",
-          "stp synth flat|plane|cone|valley|step|alpine --out FILE [options]", &declareSynth};
+  return {"synth", "generate an analytic or procedural terrain as a GeoTIFF (or a VRT of tiles)",
+          "stp synth flat|plane|cone|valley|step|alpine --out FILE [--tile-size N] [options]", &declareSynth};
 }
 
 }  // namespace stp::cli

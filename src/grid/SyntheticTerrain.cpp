@@ -172,14 +172,19 @@ double terrainHeight(const TerrainShape& shape, double dx, double dy) {
 }
 
 ElevationGrid makeTerrain(const GridGeometry& geometry, const TerrainShape& shape) {
-  FloatGrid heights(geometry);
-  const double cx = geometry.centreX();
-  const double cy = geometry.centreY();
-  for (std::ptrdiff_t row = 0; row < geometry.rows(); ++row) {
-    float* out = heights.row(row);
-    const double dy = geometry.cellCentreY(row) - cy;
-    for (std::ptrdiff_t col = 0; col < geometry.cols(); ++col) {
-      out[col] = static_cast<float>(terrainHeight(shape, geometry.cellCentreX(col) - cx, dy));
+  return makeTerrain(geometry, shape, CellRect{0, 0, geometry.cols(), geometry.rows()});
+}
+
+ElevationGrid makeTerrain(const GridGeometry& map, const TerrainShape& shape, const CellRect& cells) {
+  FloatGrid heights(subGeometry(map, cells));
+  // Positions come from the map's own cell centres, so that a tile's values are the map's.
+  const double cx = map.centreX();
+  const double cy = map.centreY();
+  for (std::ptrdiff_t r = 0; r < cells.rows; ++r) {
+    float* out = heights.row(r);
+    const double dy = map.cellCentreY(cells.row + r) - cy;
+    for (std::ptrdiff_t c = 0; c < cells.cols; ++c) {
+      out[c] = static_cast<float>(terrainHeight(shape, map.cellCentreX(cells.col + c) - cx, dy));
     }
   }
   return ElevationGrid(std::move(heights));

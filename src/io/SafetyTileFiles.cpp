@@ -1,14 +1,12 @@
 #include "stp/io/SafetyTileFiles.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
-#include "XmlText.hpp"
+#include "AtomicFile.hpp"
+#include "stp/io/GeoTiff.hpp"
 
 namespace stp {
 namespace {
@@ -16,30 +14,6 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string tileName(TileIndex index) { return std::to_string(index.i) + "_" + std::to_string(index.j); }
-
-/// A name no other writer uses at the same time: this process and a counter.
-std::string uniqueSuffix() {
-  static std::atomic<unsigned long> counter{0};
-  return std::to_string(::getpid()) + "-" + std::to_string(counter++);
-}
-
-/// Writes `text` to `path` through a temporary file and a rename, so that a reader sees the old
-/// file or the whole new one.
-void writeFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path temporary = path.string() + ".partial-" + uniqueSuffix();
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw IoError("cannot write '" + temporary.string() + "'");
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error) {
-    fs::remove(temporary, error);
-    throw IoError("cannot rename a temporary file to '" + path.string() + "'");
-  }
-}
 
 std::string manifest(const SafetyTiling& tiling) {
   const GridGeometry& g = tiling.map();
@@ -56,44 +30,28 @@ std::string manifest(const SafetyTiling& tiling) {
   return out.str();
 }
 
-std::string mosaic(const SafetyTiling& tiling, const std::string& file, bool mask) {
-  const GridGeometry& g = tiling.map();
-  std::ostringstream out;
-  out.precision(17);
-  out << "<VRTDataset rasterXSize=\"" << g.cols() << "\" rasterYSize=\"" << g.rows() << "\">\n";
-  if (!g.crsWkt().empty()) out << "  <SRS>" << detail::xmlEscaped(g.crsWkt()) << "</SRS>\n";
-  out << "  <GeoTransform>" << g.originX() << ", " << g.cellSize() << ", 0, " << g.originY() << ", 0, "
-      << -g.cellSize() << "</GeoTransform>\n";
-  out << "  <VRTRasterBand dataType=\"" << (mask ? "Byte" : "Float32") << "\" band=\"1\">\n";
-  if (!mask) out << "    <NoDataValue>nan</NoDataValue>\n";
+/// The tiles of one layer file, as the mosaic over them places them.
+std::vector<MosaicTile> layerTiles(const SafetyTiling& tiling, const std::string& file) {
+  std::vector<MosaicTile> tiles;
   for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
     for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
-      const CellRect t = tiling.tile({i, j});
-      out << "    <SimpleSource>\n"
-          << "      <SourceFilename relativeToVRT=\"1\">tiles/" << tileName({i, j}) << "/" << file
-          << "</SourceFilename>\n"
-          << "      <SourceBand>1</SourceBand>\n"
-          << "      <SrcRect xOff=\"0\" yOff=\"0\" xSize=\"" << t.cols << "\" ySize=\"" << t.rows << "\"/>\n"
-          << "      <DstRect xOff=\"" << t.col << "\" yOff=\"" << t.row << "\" xSize=\"" << t.cols
-          << "\" ySize=\"" << t.rows << "\"/>\n"
-          << "    </SimpleSource>\n";
+      tiles.push_back({"tiles/" + tileName({i, j}) + "/" + file, tiling.tile({i, j})});
     }
   }
-  out << "  </VRTRasterBand>\n</VRTDataset>\n";
-  return out.str();
+  return tiles;
 }
 
 }  // namespace
 
-void prepareSafetyTileFolder(const std::string& folder, const SafetyTiling& tiling) {
+std::size_t prepareSafetyTileFolder(const std::string& folder, const SafetyTiling& tiling) {
   std::error_code error;
   fs::create_directories(fs::path(folder) / "tiles", error);
   if (error) throw IoError("cannot create output folder '" + folder + "': " + error.message());
   const fs::path path = fs::path(folder) / "tiling.txt";
   const std::string expected = manifest(tiling);
   if (!fs::exists(path, error)) {
-    writeFileAtomically(path, expected);
-    return;
+    detail::writeFileAtomically(path, expected);
+    return 0;
   }
   std::ifstream in(path, std::ios::binary);
   std::ostringstream found;
@@ -104,6 +62,7 @@ void prepareSafetyTileFolder(const std::string& folder, const SafetyTiling& tili
                                "):\n" + found.str() + "not of this one:\n" + expected +
                                "use another --out folder or remove it");
   }
+  return detail::removeStalePartials(fs::path(folder) / "tiles") + detail::removeStalePartials(folder);
 }
 
 std::string safetyTileFolder(const std::string& folder, TileIndex index) {
@@ -118,7 +77,7 @@ bool safetyTileDone(const std::string& folder, TileIndex index) {
 void writeSafetyTile(const SafetyLayers& layers, const std::string& folder, TileIndex index,
                      const SafetyLayerWriteOptions& options) {
   const fs::path final = safetyTileFolder(folder, index);
-  const fs::path temporary = final.string() + ".partial-" + uniqueSuffix();
+  const fs::path temporary = final.string() + detail::kPartialSuffix + detail::uniqueSuffix();
   std::error_code error;
   fs::remove_all(temporary, error);
   try {
@@ -142,7 +101,9 @@ std::vector<std::string> writeSafetyTileMosaics(const std::string& folder, const
   for (std::size_t k = 0; k < kSafetyLayerFiles.size(); ++k) {
     const std::string file = kSafetyLayerFiles[k];
     const fs::path path = fs::path(folder) / (file.substr(0, file.size() - 4) + ".vrt");
-    writeFileAtomically(path, mosaic(tiling, file, k + 1 == kSafetyLayerFiles.size()));
+    const bool mask = k + 1 == kSafetyLayerFiles.size();
+    writeMosaicVrt(path.string(), tiling.map(), layerTiles(tiling, file),
+                   mask ? MosaicBand::kMask : MosaicBand::kFloat32);
     paths.push_back(path.string());
   }
   return paths;

@@ -60,19 +60,6 @@ ElevationGrid onGeometry(const ElevationGrid& heights, const GridGeometry& expec
 
 }  // namespace
 
-GridGeometry subGeometry(const GridGeometry& map, const CellRect& rect) {
-  if (rect.cols < 1 || rect.rows < 1 || rect.col < 0 || rect.row < 0 || rect.col + rect.cols > map.cols() ||
-      rect.row + rect.rows > map.rows()) {
-    throw InvalidArgumentError("cell rectangle " + rectText(rect) + " is not inside the " +
-                               std::to_string(map.cols()) + " x " + std::to_string(map.rows()) + " grid");
-  }
-  if (rect.cols == map.cols() && rect.rows == map.rows()) return map;
-  const double g = map.cellSize();
-  return GridGeometry(map.originX() + static_cast<double>(rect.col) * g,
-                      map.originY() - static_cast<double>(rect.row) * g, g, rect.cols, rect.rows,
-                      map.crsWkt());
-}
-
 std::ptrdiff_t safetyLayerHalo(const SurfaceParameters& parameters, double cellSize) {
   const SurfaceParameters& p = parameters;
   p.validate();

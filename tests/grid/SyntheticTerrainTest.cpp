@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "stp/grid/SyntheticTerrain.hpp"
 
@@ -98,6 +99,26 @@ TEST(SyntheticTerrain, ParametersOutsideTheirRangeAreRefused) {
   EXPECT_THROW(makeTerrain(g, Cone{1000.0, 1200.0, 0.0}), InvalidArgumentError);
   EXPECT_THROW(makeTerrain(g, FlatTerrain{std::nan("")}), InvalidArgumentError);
   EXPECT_THROW(makeTerrain(g, AlpineTerrain{1, 1500.0, -5.0}), InvalidArgumentError);
+}
+
+TEST(SyntheticTerrain, ATileIsTheSameCellsOfTheWholeTerrainBitForBit) {
+  // An origin and cell size whose sums round: a tile's positions must still be the map's.
+  const GridGeometry map(2600000.7, 1200000.1, 0.3, 97, 61);
+  const std::vector<TerrainShape> shapes{FlatTerrain{}, InclinedPlane{}, Cone{},
+                                         VValley{},     VerticalStep{},  AlpineTerrain{}};
+  const CellRect rect{33, 17, 41, 29};
+  for (const TerrainShape& shape : shapes) {
+    const FloatGrid whole = makeTerrain(map, shape).heights();
+    const FloatGrid tile = makeTerrain(map, shape, rect).heights();
+    ASSERT_EQ(tile.geometry(), subGeometry(map, rect));
+    for (std::ptrdiff_t r = 0; r < rect.rows; ++r) {
+      for (std::ptrdiff_t c = 0; c < rect.cols; ++c) {
+        ASSERT_EQ(tile(c, r), whole(rect.col + c, rect.row + r)) << shape.index() << " " << c << " " << r;
+      }
+    }
+  }
+  EXPECT_THROW(makeTerrain(map, FlatTerrain{}, CellRect{90, 0, 8, 1}), InvalidArgumentError);
+  EXPECT_THROW(makeTerrain(map, FlatTerrain{}, CellRect{0, 0, 0, 1}), InvalidArgumentError);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -34,6 +35,29 @@ ElevationGrid alpineWithHoles() {
   }
   heights(70, 20) = std::numeric_limits<float>::quiet_NaN();
   return ElevationGrid(std::move(heights));
+}
+
+std::string thisHost() {
+  char name[HOST_NAME_MAX + 1] = {};
+  EXPECT_EQ(::gethostname(name, sizeof name - 1), 0);
+  return name;
+}
+
+/// The id of a process that has exited and been reaped.
+pid_t goneProcess() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+/// The files and folders directly in `folder` whose name holds ".partial-".
+std::size_t partialsIn(const fs::path& folder) {
+  std::size_t n = 0;
+  for (const auto& entry : fs::directory_iterator(folder))
+    n += entry.path().filename().string().find(".partial-") != std::string::npos ? 1 : 0;
+  return n;
 }
 
 /// A mosaic read back through GDAL's VRT driver, as QGIS and `stp plan` would open it.
@@ -103,7 +127,8 @@ TEST(SafetyTileFiles, AFinishedTileIsKeptAndAFolderOfAnotherComputationIsRefused
   EXPECT_EQ(fs::last_write_time(fs::path(safetyTileFolder(dir, {1, 0})) / kSafetyLayerFiles[0]), written);
   // What a writer killed mid-tile leaves: a partial folder, which is no finished tile; the next
   // writer of that tile finishes it.
-  const fs::path partial = safetyTileFolder(dir, {0, 1}) + ".partial-999999-0";
+  const fs::path partial =
+      safetyTileFolder(dir, {0, 1}) + ".partial-" + thisHost() + "-" + std::to_string(goneProcess()) + "-0";
   fs::create_directories(partial);
   std::ofstream(partial / kSafetyLayerFiles[0]) << "half a GeoTIFF";
   EXPECT_FALSE(safetyTileDone(dir, {0, 1}));
@@ -114,6 +139,22 @@ TEST(SafetyTileFiles, AFinishedTileIsKeptAndAFolderOfAnotherComputationIsRefused
                 .geometry()
                 .cellCount(),
             tiling.tile({0, 1}).cellCount());
+  // Resuming removes the dead writer's temporaries, in the tiles and beside the manifest, and
+  // keeps those of a live writer here (this process) and of writers on other machines.
+  const std::string live = ".partial-" + thisHost() + "-" + std::to_string(::getpid()) + "-7";
+  const std::string elsewhere = ".partial-" + thisHost() + "x-" + std::to_string(goneProcess()) + "-0";
+  fs::create_directories(safetyTileFolder(dir, {1, 1}) + live);
+  fs::create_directories(safetyTileFolder(dir, {1, 1}) + elsewhere);
+  std::ofstream(fs::path(dir) /
+                ("min_surface.vrt.partial-" + thisHost() + "-" + std::to_string(goneProcess()) + "-3"))
+      << "<VRTDataset";
+  EXPECT_EQ(prepareSafetyTileFolder(dir, tiling), 2u);
+  EXPECT_FALSE(fs::exists(partial));
+  EXPECT_TRUE(fs::exists(safetyTileFolder(dir, {1, 1}) + live));
+  EXPECT_TRUE(fs::exists(safetyTileFolder(dir, {1, 1}) + elsewhere));
+  EXPECT_EQ(partialsIn(dir), 0u);
+  EXPECT_EQ(partialsIn(fs::path(dir) / "tiles"), 2u);
+  EXPECT_TRUE(safetyTileDone(dir, {0, 1}));
   SurfaceParameters other;
   other.loiterRadius = 80.0;
   EXPECT_THROW(prepareSafetyTileFolder(dir, SafetyTiling(dem.geometry(), other, 64)), InvalidArgumentError);
@@ -156,12 +197,7 @@ TEST(SafetyTileFiles, ResumingAfterAKilledWriterGivesTheSameMosaicsAsOneRun) {
     }
     return done;
   };
-  const auto partials = [&] {
-    std::size_t n = 0;
-    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "tiles"))
-      n += entry.path().filename().string().find(".partial-") != std::string::npos ? 1 : 0;
-    return n;
-  };
+  const auto partials = [&] { return partialsIn(fs::path(dir) / "tiles"); };
   // After five tiles, strike while the next one is being written (its partial folder is there).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while ((doneCount() < 5 || partials() == 0) && std::chrono::steady_clock::now() < deadline) {
@@ -189,6 +225,9 @@ TEST(SafetyTileFiles, ResumingAfterAKilledWriterGivesTheSameMosaicsAsOneRun) {
       }
     }
   }
+  // The resumed run first clears what the killed writer left half done.
+  EXPECT_EQ(prepareSafetyTileFolder(dir, tiling), partialsLeft);
+  EXPECT_EQ(partials(), 0u);
   writeMissingTiles();
   ASSERT_EQ(doneCount(), tiling.tileCount());
   const auto mosaics = writeSafetyTileMosaics(dir, tiling);

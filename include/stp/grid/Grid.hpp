@@ -125,4 +125,30 @@ inline std::optional<double> sampleBilinear(const FloatGrid& grid, double x, dou
   return north + wy * (south - north);
 }
 
+/// The values of a rectangle of a layer on the georeference `geometry` (rect's size: the place of
+/// the rectangle in a larger map, which a window's own origin may carry only up to rounding).
+/// Throws InvalidArgumentError when the rectangle is empty, not inside the layer, or not of
+/// geometry's size.
+template <typename T>
+Grid<T> cropGrid(const Grid<T>& layer, const CellRect& rect, const GridGeometry& geometry) {
+  subGeometry(layer.geometry(), rect);  // checks the rectangle
+  if (geometry.cols() != rect.cols || geometry.rows() != rect.rows) {
+    throw InvalidArgumentError("a " + std::to_string(rect.cols) + " x " + std::to_string(rect.rows) +
+                               " crop cannot take a " + std::to_string(geometry.cols()) + " x " +
+                               std::to_string(geometry.rows()) + " georeference");
+  }
+  Grid<T> out(geometry);
+  for (std::ptrdiff_t r = 0; r < rect.rows; ++r) {
+    const T* in = layer.row(rect.row + r) + rect.col;
+    std::copy(in, in + rect.cols, out.row(r));
+  }
+  return out;
+}
+
+/// The same rectangle of a layer, with subGeometry's georeference.
+template <typename T>
+Grid<T> cropGrid(const Grid<T>& layer, const CellRect& rect) {
+  return cropGrid(layer, rect, subGeometry(layer.geometry(), rect));
+}
+
 }  // namespace stp

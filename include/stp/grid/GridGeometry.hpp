@@ -132,4 +132,34 @@ class GridGeometry {
   std::string crsWkt_;
 };
 
+/// A rectangle of cells of a grid: columns [col, col + cols) and rows [row, row + rows).
+struct CellRect {
+  std::ptrdiff_t col = 0;
+  std::ptrdiff_t row = 0;
+  std::ptrdiff_t cols = 0;
+  std::ptrdiff_t rows = 0;
+  std::size_t cellCount() const { return static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows); }
+  friend bool operator==(const CellRect& a, const CellRect& b) {
+    return a.col == b.col && a.row == b.row && a.cols == b.cols && a.rows == b.rows;
+  }
+  friend bool operator!=(const CellRect& a, const CellRect& b) { return !(a == b); }
+};
+
+/// The georeference of a rectangle of `map`'s cells (same cell size and CRS). Throws
+/// InvalidArgumentError when the rectangle is empty or not inside the map.
+inline GridGeometry subGeometry(const GridGeometry& map, const CellRect& rect) {
+  if (rect.cols < 1 || rect.rows < 1 || rect.col < 0 || rect.row < 0 || rect.col + rect.cols > map.cols() ||
+      rect.row + rect.rows > map.rows()) {
+    throw InvalidArgumentError("cell rectangle (" + std::to_string(rect.col) + ", " +
+                               std::to_string(rect.row) + ") + " + std::to_string(rect.cols) + " x " +
+                               std::to_string(rect.rows) + " is not inside the " +
+                               std::to_string(map.cols()) + " x " + std::to_string(map.rows()) + " grid");
+  }
+  if (rect.cols == map.cols() && rect.rows == map.rows()) return map;
+  const double g = map.cellSize();
+  return GridGeometry(map.originX() + static_cast<double>(rect.col) * g,
+                      map.originY() - static_cast<double>(rect.row) * g, g, rect.cols, rect.rows,
+                      map.crsWkt());
+}
+
 }  // namespace stp

@@ -61,7 +61,13 @@ using TerrainShape = std::variant<FlatTerrain, InclinedPlane, Cone, VValley, Ver
 /// InvalidArgumentError on parameters outside their documented range.
 double terrainHeight(const TerrainShape& shape, double dx, double dy);
 
-/// Samples a shape at every cell centre of `geometry` (values rounded to float32).
+/// Samples a shape at every cell centre of `geometry` (values rounded to float32), placed about
+/// the grid's centre.
 ElevationGrid makeTerrain(const GridGeometry& geometry, const TerrainShape& shape);
+
+/// The cells `cells` of makeTerrain(map, shape), bit for bit, on subGeometry(map, cells): a tile
+/// of a terrain too large to hold whole. Throws InvalidArgumentError when `cells` is empty or not
+/// inside the map.
+ElevationGrid makeTerrain(const GridGeometry& map, const TerrainShape& shape, const CellRect& cells);
 
 }  // namespace stp

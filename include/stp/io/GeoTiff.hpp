@@ -119,6 +119,28 @@ void writeGeoTiff(const FloatGrid& layer, const std::string& path, const GeoTiff
 /// Writes a uint8 mask (0/1) as a compressed GeoTIFF with the mask's georeference and CRS.
 void writeGeoTiff(const MaskGrid& mask, const std::string& path, const GeoTiffWriteOptions& options = {});
 
+/// One raster of a mosaic: its file, relative to the mosaic's folder, and the cells of the mosaic
+/// it fills (the raster has exactly that many columns and rows).
+struct MosaicTile {
+  std::string file;
+  CellRect cells;
+};
+
+/// What a mosaic's band holds.
+enum class MosaicBand {
+  kFloat32,  ///< float32 values, NaN as nodata (heights, safety layers)
+  kMask,     ///< uint8 values (masks)
+};
+
+/// Writes a GDAL VRT at `path` that places `tiles` into one raster of `map`'s size, georeference
+/// and CRS: what GDAL and QGIS open as one raster, and readElevationGrid with
+/// RasterReadOptions::allowVrt (its sources are plain local files). Cells no tile covers read as
+/// nodata. The file is written to a temporary name and renamed, so that a reader sees the whole
+/// file or none. Throws InvalidArgumentError for a tile outside the map or a file name that is
+/// empty or absolute, and IoError when the file cannot be written.
+void writeMosaicVrt(const std::string& path, const GridGeometry& map, const std::vector<MosaicTile>& tiles,
+                    MosaicBand band);
+
 /// WKT of a CRS given as "EPSG:2056", PROJ or WKT text; throws GeoreferenceError when GDAL
 /// cannot resolve it.
 std::string crsWktFromDefinition(const std::string& definition);

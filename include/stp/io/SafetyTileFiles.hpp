@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -13,13 +14,18 @@ namespace stp {
 ///   DIR/tiles/<i>_<j>/<layer>.tif  the files of kSafetyLayerFiles for tile (i, j)
 ///   DIR/<layer>.vrt                one GDAL VRT mosaic per layer over every tile (min_surface.vrt, ...)
 /// A tile's folder appears only by renaming a complete temporary folder, so a tile folder that
-/// exists is complete; a killed writer leaves only a "<i>_<j>.partial-*" folder, never read.
+/// exists is complete; a killed writer leaves only a "<i>_<j>.partial-<host>-<pid>-<n>" folder,
+/// never read, and removed by the next prepareSafetyTileFolder on that host once process <pid> is
+/// gone.
 
 /// Creates `folder` and its manifest tiling.txt for `tiling`, or checks that an existing one was
 /// made for the same map, tile size and layer parameters (the thread count aside), so that a
-/// resumed run never mixes tiles of two computations. Throws InvalidArgumentError when it was not
-/// and IoError when the folder or the manifest cannot be written or read.
-void prepareSafetyTileFolder(const std::string& folder, const SafetyTiling& tiling);
+/// resumed run never mixes tiles of two computations. In a folder that is resumed, it removes the
+/// temporaries of writers on this machine whose process is gone (killed or crashed) and returns
+/// how many; those of live writers, and of writers on other machines sharing the folder, stay.
+/// Throws InvalidArgumentError when the folder holds another computation and IoError when the
+/// folder or the manifest cannot be written or read.
+std::size_t prepareSafetyTileFolder(const std::string& folder, const SafetyTiling& tiling);
 
 /// The folder of tile `index` under `folder`: folder/tiles/<i>_<j>.
 std::string safetyTileFolder(const std::string& folder, TileIndex index);

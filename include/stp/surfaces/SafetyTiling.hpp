@@ -1,6 +1,5 @@
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -10,49 +9,6 @@
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp {
-
-/// A rectangle of cells of a grid: columns [col, col + cols) and rows [row, row + rows).
-struct CellRect {
-  std::ptrdiff_t col = 0;
-  std::ptrdiff_t row = 0;
-  std::ptrdiff_t cols = 0;
-  std::ptrdiff_t rows = 0;
-  std::size_t cellCount() const { return static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows); }
-  friend bool operator==(const CellRect& a, const CellRect& b) {
-    return a.col == b.col && a.row == b.row && a.cols == b.cols && a.rows == b.rows;
-  }
-  friend bool operator!=(const CellRect& a, const CellRect& b) { return !(a == b); }
-};
-
-/// The georeference of a rectangle of `map`'s cells (same cell size and CRS). Throws
-/// InvalidArgumentError when the rectangle is empty or not inside the map.
-GridGeometry subGeometry(const GridGeometry& map, const CellRect& rect);
-
-/// The values of a rectangle of a layer on the georeference `geometry` (rect's size: the place of
-/// the rectangle in a larger map, which a window's own origin may carry only up to rounding).
-/// Throws InvalidArgumentError when the rectangle is empty, not inside the layer, or not of
-/// geometry's size.
-template <typename T>
-Grid<T> cropGrid(const Grid<T>& layer, const CellRect& rect, const GridGeometry& geometry) {
-  subGeometry(layer.geometry(), rect);  // checks the rectangle
-  if (geometry.cols() != rect.cols || geometry.rows() != rect.rows) {
-    throw InvalidArgumentError("a " + std::to_string(rect.cols) + " x " + std::to_string(rect.rows) +
-                               " crop cannot take a " + std::to_string(geometry.cols()) + " x " +
-                               std::to_string(geometry.rows()) + " georeference");
-  }
-  Grid<T> out(geometry);
-  for (std::ptrdiff_t r = 0; r < rect.rows; ++r) {
-    const T* in = layer.row(rect.row + r) + rect.col;
-    std::copy(in, in + rect.cols, out.row(r));
-  }
-  return out;
-}
-
-/// The same rectangle of a layer, with subGeometry's georeference.
-template <typename T>
-Grid<T> cropGrid(const Grid<T>& layer, const CellRect& rect) {
-  return cropGrid(layer, rect, subGeometry(layer.geometry(), rect));
-}
 
 /// The halo [cells] that makes the safety layers of a rectangle exact: every layer value at a
 /// cell depends only on the heights within this Chebyshev distance of it (and on which of those
