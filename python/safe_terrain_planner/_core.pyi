@@ -1790,6 +1790,21 @@ class PlannerOptions(metaclass=_pybind11_type):
     @wind_envelope.setter
     def wind_envelope(self, value: Optional[WindEnvelope]) -> None: ...
 
+class RasterDescription(metaclass=_pybind11_type):
+    """a raster as read_elevation_grid would read it, without its pixels"""
+    @property
+    def geometry(self) -> GridGeometry:
+        """the whole raster, north-up"""
+        ...
+    @property
+    def driver(self) -> str:
+        """'GTiff' or 'VRT'"""
+        ...
+    @property
+    def files(self) -> List[str]:
+        """the files it reads: the file itself and, for a VRT, every VRT and raster it references"""
+        ...
+
 class SafePlanner(metaclass=_pybind11_type):
     """Plans safe paths over one SafetyMap from a start loiter (or a state on an earlier path) to a goal
     loiter. plan() releases the GIL, so other Python threads run meanwhile.
@@ -2225,6 +2240,13 @@ def derive_wind_aware_limits(envelope: WindEnvelope) -> WindAwareLimits:
     """
     ...
 
+def describe_elevation_raster(path: str, *, allow_missing_crs: bool = ..., max_raster_cells: int = ..., allowed_drivers: List[str] = ..., allow_vrt: bool = ...) -> RasterDescription:
+    """Opens `path` under read_elevation_grid's rules and describes it without reading a pixel
+    (stp::describeElevationRaster): the size and georeference of a mosaic too large to read whole.
+    Raises as read_elevation_grid does.
+    """
+    ...
+
 def flight_csv(log: FlightLog, band: SafetyMap) -> str:
     """the flight as stp simulate's flight.csv, with the margins to `band`"""
     ...
@@ -2277,9 +2299,22 @@ def qgc_plan(mission: MissionDescription, transform: GeodeticTransform) -> str:
     """QGroundControl plan (JSON) of the mission's waypoints"""
     ...
 
-def read_elevation_grid(path: str, *, allow_missing_crs: bool = ..., max_cells: int = ..., min_plausible_height: float = ..., max_plausible_height: float = ..., allowed_drivers: List[str] = ...) -> ElevationGrid:
+def raster_window(raster: GridGeometry, box: Tuple[float, float, float, float]) -> GridGeometry:
+    """The cells of `raster` that box=(min_x, min_y, max_x, max_y) [m] touches, snapped outward to whole
+    cells and clipped (stp::rasterWindow): the grid read_elevation_grid(window=box) returns.
+    Raises InvalidArgumentError for a degenerate box, OffMapError when it misses the raster.
+    """
+    ...
+
+def read_elevation_grid(path: str, *, allow_missing_crs: bool = ..., max_cells: int = ..., max_raster_cells: int = ..., min_plausible_height: float = ..., max_plausible_height: float = ..., allowed_drivers: List[str] = ..., allow_vrt: bool = ..., window: Optional[Tuple[float, float, float, float]] = ..., accept_all_unknown: bool = ...) -> ElevationGrid:
     """Reads a one-band elevation GeoTIFF [m] in a projected or local metric CRS (stp::readElevationGrid).
-    Raises IoError, UnsupportedFormatError, GeoreferenceError, ResourceLimitError or NodataError.
+    window=(min_x, min_y, max_x, max_y) [m, the raster's CRS] reads only the cells it touches (the
+    same cells and values as a whole read); allow_vrt=True also opens a VRT mosaic of local tiles
+    (its sources are checked first); accept_all_unknown=True returns a read without any known
+    height as unknown cells instead of raising NodataError. max_cells caps the cells read (the
+    window's), max_raster_cells the raster's declared size.
+    Raises IoError, UnsupportedFormatError, GeoreferenceError, ResourceLimitError, NodataError,
+    InvalidArgumentError (a degenerate window) or OffMapError (a window off the raster).
     """
     ...
 

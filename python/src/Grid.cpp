@@ -2,6 +2,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -27,6 +28,10 @@ FloatGrid layerFrom(const py::array_t<float, py::array::c_style | py::array::for
   }
   std::vector<float> values(heights.data(), heights.data() + heights.size());
   return FloatGrid(geometry, std::move(values));
+}
+
+Bounds boundsOf(const std::tuple<double, double, double, double>& box) {
+  return {std::get<0>(box), std::get<1>(box), std::get<2>(box), std::get<3>(box)};
 }
 
 }  // namespace
@@ -129,26 +134,77 @@ void bindGrid(py::module_& m) {
       .def("try_height", &ElevationGrid::tryHeight, py::arg("x"), py::arg("y"),
            "bilinear height at (x, y) [m], or None off the grid or next to unknown cells");
 
+  py::class_<RasterDescription>(m, "RasterDescription",
+                                "a raster as read_elevation_grid would read it, without its pixels")
+      .def_readonly("geometry", &RasterDescription::geometry, "the whole raster, north-up")
+      .def_readonly("driver", &RasterDescription::driver, "'GTiff' or 'VRT'")
+      .def_readonly("files", &RasterDescription::files,
+                    "the files it reads: the file itself and, for a VRT, every VRT and raster it references");
+
   m.def(
       "read_elevation_grid",
-      [](const std::string& path, bool allowMissingCrs, std::size_t maxCells, double minPlausibleHeight,
-         double maxPlausibleHeight, std::vector<std::string> allowedDrivers) {
+      [](const std::string& path, bool allowMissingCrs, std::size_t maxCells, std::size_t maxRasterCells,
+         double minPlausibleHeight, double maxPlausibleHeight, std::vector<std::string> allowedDrivers,
+         bool allowVrt, std::optional<std::tuple<double, double, double, double>> window,
+         bool acceptAllUnknown) {
         RasterReadOptions options;
         options.allowMissingCrs = allowMissingCrs;
         options.maxCells = maxCells;
+        options.maxRasterCells = maxRasterCells;
         options.minPlausibleHeight = minPlausibleHeight;
         options.maxPlausibleHeight = maxPlausibleHeight;
         options.allowedDrivers = std::move(allowedDrivers);
+        options.allowVrt = allowVrt;
+        if (window) options.window = boundsOf(*window);
+        options.acceptAllUnknown = acceptAllUnknown;
         return std::make_shared<ElevationGrid>(readElevationGrid(path, options));
       },
       py::arg("path"), py::kw_only(), py::arg("allow_missing_crs") = RasterReadOptions{}.allowMissingCrs,
       py::arg("max_cells") = RasterReadOptions{}.maxCells,
+      py::arg("max_raster_cells") = RasterReadOptions{}.maxRasterCells,
       py::arg("min_plausible_height") = RasterReadOptions{}.minPlausibleHeight,
       py::arg("max_plausible_height") = RasterReadOptions{}.maxPlausibleHeight,
       py::arg("allowed_drivers") = RasterReadOptions{}.allowedDrivers,
+      py::arg("allow_vrt") = RasterReadOptions{}.allowVrt, py::arg("window") = py::none(),
+      py::arg("accept_all_unknown") = RasterReadOptions{}.acceptAllUnknown,
       py::call_guard<py::gil_scoped_release>(),
       "Reads a one-band elevation GeoTIFF [m] in a projected or local metric CRS (stp::readElevationGrid).\n"
-      "Raises IoError, UnsupportedFormatError, GeoreferenceError, ResourceLimitError or NodataError.");
+      "window=(min_x, min_y, max_x, max_y) [m, the raster's CRS] reads only the cells it touches (the\n"
+      "same cells and values as a whole read); allow_vrt=True also opens a VRT mosaic of local tiles\n"
+      "(its sources are checked first); accept_all_unknown=True returns a read without any known\n"
+      "height as unknown cells instead of raising NodataError. max_cells caps the cells read (the\n"
+      "window's), max_raster_cells the raster's declared size.\n"
+      "Raises IoError, UnsupportedFormatError, GeoreferenceError, ResourceLimitError, NodataError,\n"
+      "InvalidArgumentError (a degenerate window) or OffMapError (a window off the raster).");
+
+  m.def(
+      "describe_elevation_raster",
+      [](const std::string& path, bool allowMissingCrs, std::size_t maxRasterCells,
+         std::vector<std::string> allowedDrivers, bool allowVrt) {
+        RasterReadOptions options;
+        options.allowMissingCrs = allowMissingCrs;
+        options.maxRasterCells = maxRasterCells;
+        options.allowedDrivers = std::move(allowedDrivers);
+        options.allowVrt = allowVrt;
+        return describeElevationRaster(path, options);
+      },
+      py::arg("path"), py::kw_only(), py::arg("allow_missing_crs") = RasterReadOptions{}.allowMissingCrs,
+      py::arg("max_raster_cells") = RasterReadOptions{}.maxRasterCells,
+      py::arg("allowed_drivers") = RasterReadOptions{}.allowedDrivers,
+      py::arg("allow_vrt") = RasterReadOptions{}.allowVrt, py::call_guard<py::gil_scoped_release>(),
+      "Opens `path` under read_elevation_grid's rules and describes it without reading a pixel\n"
+      "(stp::describeElevationRaster): the size and georeference of a mosaic too large to read whole.\n"
+      "Raises as read_elevation_grid does.");
+
+  m.def(
+      "raster_window",
+      [](const GridGeometry& raster, const std::tuple<double, double, double, double>& box) {
+        return rasterWindow(raster, boundsOf(box));
+      },
+      py::arg("raster"), py::arg("box"),
+      "The cells of `raster` that box=(min_x, min_y, max_x, max_y) [m] touches, snapped outward to whole\n"
+      "cells and clipped (stp::rasterWindow): the grid read_elevation_grid(window=box) returns.\n"
+      "Raises InvalidArgumentError for a degenerate box, OffMapError when it misses the raster.");
 
   // Synthetic terrains: h(dx, dy) [m] of the offset (dx east, dy north) [m] from the grid centre.
   py::class_<FlatTerrain>(m, "FlatTerrain", "h = height [m]")

@@ -132,3 +132,45 @@ def test_read_options_are_passed_on(demo_dem_path):
         stp.read_elevation_grid(demo_dem_path, max_plausible_height=2000.0)
     with pytest.raises(stp.UnsupportedFormatError):
         stp.read_elevation_grid(demo_dem_path, allowed_drivers=["PNG"])
+
+
+def test_a_window_reads_the_same_cells_as_a_whole_read(demo_dem_path):
+    whole = stp.read_elevation_grid(demo_dem_path)
+    g = whole.geometry
+    # A box whose edges fall inside cells: widened outward to whole cells.
+    box = (g.origin_x + 1234.5, g.origin_y - 2345.5, g.origin_x + 2001.0, g.origin_y - 1500.2)
+    window = stp.read_elevation_grid(demo_dem_path, window=box)
+    expected = stp.raster_window(g, box)
+    assert window.geometry == expected
+    col0 = round((expected.origin_x - g.origin_x) / g.cell_size)
+    row0 = round((g.origin_y - expected.origin_y) / g.cell_size)
+    c = g.cell_size
+    assert (col0, row0) == (math.floor(1234.5 / c), math.floor(1500.2 / c))
+    assert (col0 + expected.cols, row0 + expected.rows) == (math.ceil(2001.0 / c), math.ceil(2345.5 / c))
+    crop = whole.heights[row0:row0 + expected.rows, col0:col0 + expected.cols]
+    assert np.array_equal(window.heights, crop)
+    with pytest.raises(stp.OffMapError):
+        stp.read_elevation_grid(demo_dem_path, window=(0.0, 0.0, 10.0, 10.0))
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.read_elevation_grid(demo_dem_path, window=(g.origin_x + 10.0, g.origin_y - 10.0,
+                                                       g.origin_x + 10.0, g.origin_y - 5.0))
+
+
+def test_a_vrt_mosaic_is_read_only_when_allowed(stp_cli, out_dir):
+    vrt = out_dir / "mosaic" / "alps.vrt"
+    vrt.parent.mkdir(exist_ok=True)
+    stp_cli("synth", "alpine", "--cols", 90, "--rows", 70, "--tile-size", 32, "--out", vrt)
+    whole = out_dir / "mosaic" / "alps.tif"
+    stp_cli("synth", "alpine", "--cols", 90, "--rows", 70, "--out", whole)
+    with pytest.raises(stp.UnsupportedFormatError):
+        stp.read_elevation_grid(str(vrt))
+    described = stp.describe_elevation_raster(str(vrt), allow_vrt=True)
+    assert isinstance(described, stp.RasterDescription)
+    assert described.driver == "VRT"
+    assert (described.geometry.cols, described.geometry.rows) == (90, 70)
+    assert len(described.files) == 1 + 9  # the VRT and its 3 x 3 tiles
+    mosaic = stp.read_elevation_grid(str(vrt), allow_vrt=True)
+    assert mosaic.geometry == described.geometry
+    assert np.array_equal(mosaic.heights, stp.read_elevation_grid(str(whole)).heights)
+    with pytest.raises(stp.ResourceLimitError):
+        stp.describe_elevation_raster(str(vrt), allow_vrt=True, max_raster_cells=1000)
