@@ -468,8 +468,9 @@ TEST(ServeApi, TheMissionOfSeveralLegsIsTheirMissionsInOrder) {
   TestServer server;
   auto client = server.client();
   // Out and back, the second leg from the first one's goal loiter as "Continue from the goal" sends it.
+  // Budgets of a second: each leg must be solved also when the tests share the cores with a build.
   const auto first =
-      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 0.3), "application/json");
+      client.Post("/api/plans", planBody(kStartX, kStartY, kGoalX, kGoalY, 1.0), "application/json");
   ASSERT_TRUE(first);
   const long id1 = json(first)["id"];
   const Json leg1 = waitForPlan(client, id1);
@@ -478,7 +479,7 @@ TEST(ServeApi, TheMissionOfSeveralLegsIsTheirMissionsInOrder) {
   const std::string back = Json{
       {"start", {{"x", goal["x"]}, {"y", goal["y"]}, {"direction", goal["direction"]}}},
       {"goal", {{"x", kStartX}, {"y", kStartY}}},
-      {"budget_s", 0.3}}.dump();
+      {"budget_s", 1.0}}.dump();
   const auto second = client.Post("/api/plans", back, "application/json");
   ASSERT_TRUE(second);
   ASSERT_EQ(second->status, 202) << second->body;
