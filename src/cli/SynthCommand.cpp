@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -135,19 +136,20 @@ int runSynth(const SynthArgs& args) {
   const GridGeometry geometry(args.originX, args.originY, args.cellSize, args.cols, args.rows,
                               std::move(crsWkt));
   std::pair<double, double> heights;
-  std::cout << "wrote " << *args.out << ": " << args.cols << " x " << args.rows << " cells of "
-            << args.cellSize << " m";
+  std::ostringstream layout;
   if (args.tileSize) {
     heights = writeTiledTerrain(geometry, shape, *args.tileSize, *args.out);
     const auto along = [&](std::ptrdiff_t cells) { return (cells + *args.tileSize - 1) / *args.tileSize; };
-    std::cout << " in " << along(args.cols) << " x " << along(args.rows) << " tiles of " << *args.tileSize
-              << " cells (" << tileFolderOf(*args.out).string() << "/)";
+    layout << " in " << along(args.cols) << " x " << along(args.rows) << " tiles of " << *args.tileSize
+           << " cells (" << tileFolderOf(*args.out).string() << "/)";
   } else {
     const ElevationGrid dem = makeTerrain(geometry, shape);
     writeGeoTiff(dem.heights(), *args.out);
     heights = {dem.stats().minHeight, dem.stats().maxHeight};
   }
-  std::cout << ", heights " << heights.first << " .. " << heights.second << " m\n";
+  std::cout << "wrote " << *args.out << ": " << args.cols << " x " << args.rows << " cells of "
+            << args.cellSize << " m" << layout.str() << ", heights " << heights.first << " .. "
+            << heights.second << " m\n";
   return kExitOk;
 }
 
