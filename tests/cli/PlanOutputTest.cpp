@@ -1,12 +1,9 @@
 // `stp plan --out DIR` run as a user runs it, its files read back through the library: path.json
 // is the path the planner returns for the same query, bit for bit, and agrees with the other files.
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -15,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "RunStp.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/PathFile.hpp"
@@ -43,11 +41,10 @@ constexpr std::size_t kIterations = 300;
 int runPlan(const std::filesystem::path& dir) {
   std::ostringstream command;
   command.precision(17);
-  command << "'" << STP_EXE << "' plan '" << kDemo << "' --start " << kStartX << "," << kStartY
-          << ",ccw --goal " << kGoalX << "," << kGoalY << " --seed " << kSeed << " --iterations "
-          << kIterations << " --budget 60 --out '" << dir.string() << "' > '" << dir.string() << ".log' 2>&1";
-  const int status = std::system(command.str().c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  command << "plan '" << kDemo << "' --start " << kStartX << "," << kStartY << ",ccw --goal " << kGoalX << ","
+          << kGoalY << " --seed " << kSeed << " --iterations " << kIterations << " --budget 60 --out '"
+          << dir.string() << "'";
+  return test::runStp(command.str(), dir.string() + ".log");
 }
 
 std::string readText(const std::filesystem::path& file) {

@@ -2,16 +2,14 @@
 // DEM file, and the mosaics it writes are the whole-map layers bit for bit, also where a whole
 // tile lies over a gap in the data.
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <limits>
 #include <string>
 
+#include "RunStp.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
@@ -22,12 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Runs `stp surfaces` with `arguments` and returns its exit status; its output goes to log.
 int runSurfaces(const std::string& arguments, const fs::path& log) {
-  const std::string command =
-      "'" + std::string(STP_EXE) + "' surfaces " + arguments + " > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::runStp("surfaces " + arguments, log);
 }
 
 /// A layer file read back as GDAL gives it (a mosaic through the VRT driver), unknown cells kept.

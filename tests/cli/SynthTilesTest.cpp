@@ -1,15 +1,13 @@
 // `stp synth --tile-size N` run as a user runs it: the VRT mosaic of tiles it writes is, read as
 // one raster, the terrain `stp synth` writes as one file, bit for bit.
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
 
+#include "RunStp.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "support/TestData.hpp"
@@ -20,10 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int runSynth(const std::string& arguments, const fs::path& log) {
-  const std::string command =
-      "'" + std::string(STP_EXE) + "' synth " + arguments + " > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::runStp("synth " + arguments, log);
 }
 
 bool sameBits(const FloatGrid& a, const FloatGrid& b) {
