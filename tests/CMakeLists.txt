@@ -443,6 +443,7 @@ stp_add_test_module(io safe_terrain_planner::safe_terrain_planner
   io/RealDemMissionTest.cpp
   io/PathFileTest.cpp
   io/SafetyTileFilesTest.cpp
+  io/ReprojectionTest.cpp
 )
 # The io tests write hostile rasters with GDAL directly (tests/support/RasterFixtures.hpp) and read
 # the exports back with GDAL/OGR, as QGIS does.

@@ -8,6 +8,7 @@
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/grid/TerrainEnvelope.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/GeodeticTransform.hpp"
 #include "stp/io/MissionExport.hpp"

@@ -7,6 +7,7 @@
 
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/Grid.hpp"
+#include "stp/grid/TerrainEnvelope.hpp"
 
 /// Raster I/O. GDAL does the work inside src/io; nothing of it leaks into this header.
 namespace stp {
@@ -56,7 +57,8 @@ struct RasterReadOptions {
 /// a missing or unreadable file, a directory, a FIFO or a device (IoError); a driver outside the
 /// allow-list, several bands or a complex band (UnsupportedFormatError); a missing, rotated,
 /// sheared or non-square geotransform, a geographic CRS in degrees, a non-metre unit or a
-/// missing CRS (GeoreferenceError; reproject with `gdalwarp -t_srs EPSG:<metric code> -tr g g`);
+/// missing CRS (GeoreferenceError; read a geographic DEM with readReprojectedElevation, or
+/// reproject it with `gdalwarp -t_srs EPSG:<metric code> -tr g g`);
 /// more cells than allowed (ResourceLimitError); a height outside the plausible range, or no
 /// known height at all, every cell nodata, NaN or masked (NodataError); a truncated file (IoError
 /// with GDAL's message). A grid built in memory may be all unknown (a tile not yet filled): the
@@ -66,6 +68,60 @@ struct RasterReadOptions {
 /// the caps on cells read apply to the window, so a window of a raster too large to read whole
 /// can be read. With options.allowVrt, a VRT mosaic under the rules of RasterReadOptions::allowVrt.
 ElevationGrid readElevationGrid(const std::string& path, const RasterReadOptions& options = {});
+
+/// How readReprojectedElevation resamples a DEM onto a metric grid.
+struct ReprojectOptions {
+  /// The target CRS: "auto" for the UTM zone (WGS 84, EPSG:326zz north, EPSG:327zz south of the
+  /// equator) of the raster's centre, or any projected CRS in metres GDAL resolves ("EPSG:32632",
+  /// PROJ or WKT text).
+  std::string targetCrs = "auto";
+  /// Edge of the target's square cells [m], > 0.
+  double resolution = 0.0;
+};
+
+/// The UTM zone CRS of a point [deg, WGS 84 longitude and latitude]: "EPSG:326zz" at or north of
+/// the equator, "EPSG:327zz" south of it, zz = floor((lon + 180) / 6) + 1 (longitude wrapped into
+/// [-180, 180): 180 is -180, zone 1). The standard 6-degree zones: the Norway (32V) and Svalbard (31X -
+/// 37X) exceptions are not applied (a zone next door only means larger scale distortion, which the
+/// reprojection accounts for anyway). Throws InvalidArgumentError for a non-finite point or a
+/// latitude outside [-90, 90].
+std::string utmZoneCrs(double longitude, double latitude);
+
+/// Reads a one-band elevation raster in any CRS (a geographic DEM such as SRTM or Copernicus
+/// GLO-30 in EPSG:4326, whose cells may differ in longitude and latitude) onto a north-up grid of
+/// square cells of `reproject.resolution` m in the target CRS, conservatively for the safety layers.
+///
+/// The source terrain is the bilinear interpolation of its samples in the source's coordinates.
+/// At each target cell centre c, `upper` holds the maximum and `lower` the minimum of every source
+/// sample of every source patch (four neighbouring samples) that meets the square of half-width
+/// one target cell about c (the four target patches about c). So the bilinear terrain through
+/// `upper` lies at or above the source terrain everywhere and the one through `lower` at or below
+/// it: D- and H- from `upper` never fall below their true values, D+ and H+ from `lower` never
+/// rise above them (SafetyMap(upper, lower, ...)). The price: on a slope the band narrows by up to
+/// slope x (2 target cells + 1 source cell) on each side. A target cell any unknown sample (nodata,
+/// NaN, masked, or off the raster) would enter is unknown (NaN) in both. Heights keep the source's
+/// vertical datum.
+///
+/// How: the target cell centres, with a ring beyond the grid, are transformed back to the source
+/// (PROJ through OGR, longitude as x); the square about c is bounded by its 9 lattice points (corners
+/// and edge midpoints are neighbouring centres), widened by the largest second difference of those
+/// points (8 times the bend of the map over a half edge) plus 1e-3 source cell for rounding. GDAL's
+/// warper (-r max / -r min) is not used: it takes the source pixels under a target pixel's footprint,
+/// not those of every patch the four target patches about a centre meet, and its set cannot be
+/// shown to bound the interpolated terrain.
+///
+/// The target grid covers the raster's footprint (its outline, densified, transformed), its edges on
+/// multiples of the resolution. options.window is a box [m] in the target CRS: the cells of that
+/// grid the box touches (rasterWindow), from a source window read alone (the image of the
+/// lattice's outline, two samples wider, clipped to the raster); its values equal the same cells of
+/// the whole read. The caps: maxRasterCells on the raster and the target grid, maxCells on the
+/// target grid (or window) and on the source window read. Opening follows readElevationGrid
+/// (drivers, allowVrt, files, plausible heights, acceptAllUnknown); a raster without a CRS is
+/// refused. Throws InvalidArgumentError for a resolution not finite and > 0, GeoreferenceError for a
+/// target CRS that is unknown or not projected in metres, or a transformation PROJ has only a
+/// ballpark for; OffMapError for a window off the raster's footprint, and as readElevationGrid does.
+TerrainEnvelope readReprojectedElevation(const std::string& path, const ReprojectOptions& reproject,
+                                         const RasterReadOptions& options = {});
 
 /// A raster as readElevationGrid would read it, without its pixels.
 struct RasterDescription {

@@ -1,0 +1,342 @@
+// Conservative reprojection of geographic DEMs: the UTM zone chosen, the two terrains bracketing the
+// source's bilinear terrain at dense points (transformed by PROJ point by point), a naive warp that
+// does not, nodata, caps, windows equal to crops, and the refusal without the option.
+
+#include <gdal.h>
+#include <gtest/gtest.h>
+#include <ogr_srs_api.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stp/io/GeoTiff.hpp"
+#include "stp/surfaces/SafetyTiling.hpp"
+#include "support/ErrorChecks.hpp"
+#include "support/RasterFixtures.hpp"
+#include "support/TestData.hpp"
+
+namespace stp {
+namespace {
+
+using test::errorCodeOf;
+using test::RasterSpec;
+using test::scratchDir;
+using test::writeRaster;
+
+constexpr double kArcSecond = 1.0 / 3600.0;
+
+/// A steep synthetic DEM in EPSG:4326, 1" cells, about 3 x 3 km about (lonC, latC).
+struct GeoRaster {
+  std::string path;
+  double lon0 = 0.0;  ///< west edge [deg]
+  double lat0 = 0.0;  ///< north edge [deg]
+  int cols = 0;
+  int rows = 0;
+  std::vector<double> values;  ///< file rows, north first
+  /// The source samples on a grid in degrees, for the source's bilinear terrain.
+  FloatGrid degrees() const {
+    FloatGrid grid(GridGeometry(lon0, lat0, kArcSecond, cols, rows));
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        grid(c, r) = static_cast<float>(values[static_cast<std::size_t>(r * cols + c)]);
+      }
+    }
+    return grid;
+  }
+};
+
+GeoRaster writeGeoRaster(const std::string& path, double lonC, double latC, std::optional<double> nodata = {},
+                         int holeCol = -1, int holeRow = -1) {
+  GeoRaster raster;
+  raster.path = path;
+  raster.rows = 100;
+  raster.cols = static_cast<int>(std::ceil(100.0 / std::cos(latC * M_PI / 180.0)));
+  raster.lon0 = lonC - 0.5 * raster.cols * kArcSecond;
+  raster.lat0 = latC + 0.5 * raster.rows * kArcSecond;
+  raster.values.resize(static_cast<std::size_t>(raster.cols * raster.rows));
+  const double mx = 111320.0 * std::cos(latC * M_PI / 180.0);
+  for (int r = 0; r < raster.rows; ++r) {
+    for (int c = 0; c < raster.cols; ++c) {
+      const double x = ((c + 0.5) * kArcSecond + raster.lon0 - lonC) * mx;
+      const double y = (raster.lat0 - (r + 0.5) * kArcSecond - latC) * 110574.0;
+      raster.values[static_cast<std::size_t>(r * raster.cols + c)] =
+          1500.0 + 400.0 * std::sin(x / 170.0) * std::cos(y / 230.0) + 0.3 * x;
+    }
+  }
+  if (nodata) raster.values[static_cast<std::size_t>(holeRow * raster.cols + holeCol)] = *nodata;
+  RasterSpec spec;
+  spec.cols = raster.cols;
+  spec.rows = raster.rows;
+  spec.crs = "EPSG:4326";
+  spec.geoTransform = {raster.lon0, kArcSecond, 0.0, raster.lat0, 0.0, -kArcSecond};
+  spec.nodata = nodata;
+  writeRaster(path, spec, raster.values);
+  return raster;
+}
+
+/// PROJ, one point at a time, between a CRS and WGS 84 longitude / latitude.
+class PointTransform {
+ public:
+  PointTransform(const std::string& from, const std::string& to)
+      : from_(OSRNewSpatialReference(nullptr)), to_(OSRNewSpatialReference(nullptr)) {
+    OSRSetFromUserInput(from_, from.c_str());
+    OSRSetFromUserInput(to_, to.c_str());
+    OSRSetAxisMappingStrategy(from_, OAMS_TRADITIONAL_GIS_ORDER);
+    OSRSetAxisMappingStrategy(to_, OAMS_TRADITIONAL_GIS_ORDER);
+    transform_ = OCTNewCoordinateTransformation(from_, to_);
+  }
+  ~PointTransform() {
+    OCTDestroyCoordinateTransformation(transform_);
+    OSRDestroySpatialReference(from_);
+    OSRDestroySpatialReference(to_);
+  }
+  PointTransform(const PointTransform&) = delete;
+  PointTransform& operator=(const PointTransform&) = delete;
+  std::pair<double, double> operator()(double x, double y) const {
+    OCTTransform(transform_, 1, &x, &y, nullptr);
+    return {x, y};
+  }
+
+ private:
+  OGRSpatialReferenceH from_;
+  OGRSpatialReferenceH to_;
+  OGRCoordinateTransformationH transform_ = nullptr;
+};
+
+std::string authorityOf(const GridGeometry& geometry) { return describeCrs(geometry.crsWkt()).authority; }
+
+struct Site {
+  const char* name;
+  double lon;
+  double lat;
+  const char* zone;
+};
+
+class ReprojectionSiteTest : public ::testing::TestWithParam<Site> {};
+
+// The bilinear terrain through `upper` lies at or above the source's bilinear terrain at every point
+// where both are known, the one through `lower` at or below it; a naive bilinear warp of the source
+// onto the same cell centres does not (so the check can fail).
+TEST_P(ReprojectionSiteTest, AutoPicksTheZoneAndBracketsTheSourceTerrain) {
+  const Site site = GetParam();
+  const auto dir = scratchDir(std::string("reprojection_") + site.name);
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), site.lon, site.lat);
+  const TerrainEnvelope envelope = readReprojectedElevation(raster.path, ReprojectOptions{"auto", 30.0});
+  ASSERT_EQ(authorityOf(envelope.geometry()), site.zone);
+  const GridGeometry& g = envelope.geometry();
+  EXPECT_EQ(g.cellSize(), 30.0);
+  EXPECT_EQ(std::fmod(g.originX(), 30.0), 0.0);
+  EXPECT_EQ(std::fmod(g.originY(), 30.0), 0.0);
+  // The grid covers the footprint (about 3.1 x 3.1 km).
+  EXPECT_GT(g.bounds().width(), 3000.0);
+  EXPECT_GT(g.bounds().height(), 3000.0);
+
+  const FloatGrid source = raster.degrees();
+  const PointTransform toLonLat(site.zone, "EPSG:4326");
+  // The naive warp: the source's bilinear value at each target cell centre.
+  FloatGrid naive(g, std::numeric_limits<float>::quiet_NaN());
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      const auto [lon, lat] = toLonLat(g.cellCentreX(c), g.cellCentreY(r));
+      if (auto h = sampleBilinear(source, lon, lat)) naive(c, r) = static_cast<float>(*h);
+    }
+  }
+  std::size_t checked = 0;
+  double naiveWorst = 0.0;
+  double widest = 0.0;
+  const int steps = 3;
+  for (std::ptrdiff_t r = 0; r < g.rows() * steps; ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols() * steps; ++c) {
+      const double x = g.originX() + (static_cast<double>(c) + 0.5) * g.cellSize() / steps;
+      const double y = g.originY() - (static_cast<double>(r) + 0.5) * g.cellSize() / steps;
+      const auto up = envelope.upper.tryHeight(x, y);
+      const auto low = envelope.lower.tryHeight(x, y);
+      ASSERT_EQ(up.has_value(), low.has_value());
+      if (!up) continue;
+      const auto [lon, lat] = toLonLat(x, y);
+      const auto truth = sampleBilinear(source, lon, lat);
+      ASSERT_TRUE(truth) << "a known target value over unknown ground at " << x << ", " << y;
+      ASSERT_GE(*up, *truth - 1e-6) << "upper below the source terrain at " << x << ", " << y;
+      ASSERT_LE(*low, *truth + 1e-6) << "lower above the source terrain at " << x << ", " << y;
+      widest = std::max(widest, *up - *low);
+      ++checked;
+      if (auto n = sampleBilinear(naive, x, y)) naiveWorst = std::max(naiveWorst, *truth - *n);
+    }
+  }
+  // Cells within two target cells of the footprint's edge may be unknown, the rest must be known.
+  EXPECT_GT(checked, static_cast<std::size_t>(0.8 * static_cast<double>(g.cellCount() * steps * steps)));
+  EXPECT_GT(naiveWorst, 1.0) << "a naive bilinear warp should cut below some ridge";
+  // Not absurdly wide: the slope (at most about 2.5) times a few cells.
+  EXPECT_LT(widest, 2.5 * (2 * 30.0 + 31.0) * 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sites, ReprojectionSiteTest,
+                         ::testing::Values(Site{"alps", 7.6, 46.0, "EPSG:32632"},
+                                           Site{"andes", -70.1, -33.4, "EPSG:32719"},
+                                           // centre 12.02 E: east of the 12 E border of zones 32/33
+                                           Site{"zone_border", 12.02, 47.3, "EPSG:32633"}),
+                         [](const ::testing::TestParamInfo<Site>& site) {
+                           return std::string(site.param.name);
+                         });
+
+TEST(UtmZoneTest, StandardFormula) {
+  EXPECT_EQ(utmZoneCrs(7.6, 46.0), "EPSG:32632");
+  EXPECT_EQ(utmZoneCrs(6.0, 0.0), "EPSG:32632");
+  EXPECT_EQ(utmZoneCrs(5.999, 0.0), "EPSG:32631");
+  EXPECT_EQ(utmZoneCrs(-70.1, -33.4), "EPSG:32719");
+  EXPECT_EQ(utmZoneCrs(-180.0, 10.0), "EPSG:32601");
+  EXPECT_EQ(utmZoneCrs(180.0, 10.0), "EPSG:32601");
+  EXPECT_EQ(utmZoneCrs(179.9, -10.0), "EPSG:32760");
+  EXPECT_EQ(utmZoneCrs(190.0, 10.0), "EPSG:32602");
+  // Bergen lies in 32V by the Norway exception; the standard formula gives 31.
+  EXPECT_EQ(utmZoneCrs(5.3, 60.4), "EPSG:32631");
+  EXPECT_EQ(errorCodeOf([] { utmZoneCrs(0.0, 91.0); }), ErrorCode::kInvalidArgument);
+  EXPECT_EQ(errorCodeOf([] { utmZoneCrs(std::nan(""), 0.0); }), ErrorCode::kInvalidArgument);
+}
+
+TEST(ReprojectionTest, ExplicitTargetCrs) {
+  const auto dir = scratchDir("reprojection_explicit");
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
+  // The neighbouring zone: further from its central meridian, still conservative by construction.
+  const TerrainEnvelope envelope =
+      readReprojectedElevation(raster.path, ReprojectOptions{"EPSG:32631", 25.0});
+  EXPECT_EQ(authorityOf(envelope.geometry()), "EPSG:32631");
+  EXPECT_EQ(envelope.geometry().cellSize(), 25.0);
+  EXPECT_GT(envelope.upper.stats().validCells, 10000u);
+  test::expectErrorNaming<GeoreferenceError>(
+      [&] {
+        readReprojectedElevation(raster.path, ReprojectOptions{"EPSG:4326", 25.0});
+      },
+      "not a projected CRS");
+  EXPECT_EQ(errorCodeOf([&] {
+              readReprojectedElevation(raster.path, ReprojectOptions{"EPSG:999999", 25.0});
+            }),
+            ErrorCode::kGeoreference);
+  EXPECT_EQ(errorCodeOf([&] {
+              readReprojectedElevation(raster.path, ReprojectOptions{"auto", 0.0});
+            }),
+            ErrorCode::kInvalidArgument);
+  EXPECT_EQ(errorCodeOf([&] {
+              readReprojectedElevation(raster.path, ReprojectOptions{"auto", -5.0});
+            }),
+            ErrorCode::kInvalidArgument);
+}
+
+TEST(ReprojectionTest, WithoutTheOptionAGeographicDemIsRefused) {
+  const auto dir = scratchDir("reprojection_refused");
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
+  test::expectErrorNaming<GeoreferenceError>([&] { readElevationGrid(raster.path); }, "--reproject");
+}
+
+// A nodata sample makes every target cell whose square holds it unknown in both terrains; cells
+// far enough from it stay known.
+TEST(ReprojectionTest, NodataMakesTheCoveringCellsUnknown) {
+  const auto dir = scratchDir("reprojection_nodata");
+  const int holeCol = 70;
+  const int holeRow = 50;
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0, -9999.0, holeCol, holeRow);
+  const double g = 30.0;
+  const TerrainEnvelope envelope = readReprojectedElevation(raster.path, ReprojectOptions{"auto", g});
+  const GridGeometry& geometry = envelope.geometry();
+  const PointTransform toUtm("EPSG:4326", "EPSG:32632");
+  const auto [hx, hy] =
+      toUtm(raster.lon0 + (holeCol + 0.5) * kArcSecond, raster.lat0 - (holeRow + 0.5) * kArcSecond);
+  std::size_t covering = 0;
+  std::size_t farKnown = 0;
+  for (std::ptrdiff_t r = 0; r < geometry.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < geometry.cols(); ++c) {
+      const double d =
+          std::max(std::abs(geometry.cellCentreX(c) - hx), std::abs(geometry.cellCentreY(r) - hy));
+      if (d <= g) {
+        ++covering;
+        EXPECT_FALSE(envelope.upper.hasData({c, r})) << c << ", " << r;
+        EXPECT_FALSE(envelope.lower.hasData({c, r})) << c << ", " << r;
+      } else if (d > 2 * g + 2 * 31.0 && d < 500.0) {
+        EXPECT_TRUE(envelope.upper.hasData({c, r})) << c << ", " << r;
+        ++farKnown;
+      }
+    }
+  }
+  EXPECT_GE(covering, 4u);
+  EXPECT_GT(farKnown, 100u);
+  EXPECT_EQ(envelope.upper.stats().nodataCells, envelope.lower.stats().nodataCells);
+}
+
+std::uint32_t bitsOf(float value) {
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+// A window (in the target CRS) is the same cells, bit for bit, as a crop of the whole read, and
+// reads only a window of the source: it succeeds under a cap the whole source would exceed.
+TEST(ReprojectionTest, WindowEqualsTheCropOfTheWholeRead) {
+  const auto dir = scratchDir("reprojection_window");
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
+  const ReprojectOptions reproject{"auto", 30.0};
+  const TerrainEnvelope whole = readReprojectedElevation(raster.path, reproject);
+  const Bounds b = whole.geometry().bounds();
+  RasterReadOptions windowed;
+  windowed.window = Bounds{b.minX + 0.3 * b.width() + 7.0, b.minY + 0.4 * b.height() - 3.0,
+                           b.minX + 0.6 * b.width(), b.minY + 0.7 * b.height() + 11.0};
+  windowed.maxCells = 4000;  // the whole source is 14 000 samples
+  const TerrainEnvelope part = readReprojectedElevation(raster.path, reproject, windowed);
+  const GridGeometry expected = rasterWindow(whole.geometry(), *windowed.window);
+  ASSERT_EQ(part.geometry(), expected);
+  const CellRect rect{static_cast<std::ptrdiff_t>(std::lround((expected.originX() - b.minX) / 30.0)),
+                      static_cast<std::ptrdiff_t>(std::lround((b.maxY - expected.originY()) / 30.0)),
+                      expected.cols(), expected.rows()};
+  for (const auto& [wholeTerrain, partTerrain] :
+       {std::pair{&whole.upper, &part.upper}, std::pair{&whole.lower, &part.lower}}) {
+    const FloatGrid crop = cropGrid(wholeTerrain->heights(), rect);
+    for (std::size_t i = 0; i < crop.size(); ++i) {
+      ASSERT_EQ(bitsOf(crop.data()[i]), bitsOf(partTerrain->heights().data()[i])) << i;
+    }
+  }
+  EXPECT_EQ(part.upper.stats().nodataCells, 0u);
+  // The same cap refuses the whole read, naming the source window (at 100 m cells the target
+  // grid alone, about 1000 cells, is within it).
+  RasterReadOptions capped;
+  capped.maxCells = 4000;
+  test::expectErrorNaming<ResourceLimitError>(
+      [&] {
+        readReprojectedElevation(raster.path, ReprojectOptions{"auto", 100.0}, capped);
+      },
+      "source window");
+  RasterReadOptions off;
+  off.window = Bounds{b.maxX + 1000.0, b.minY, b.maxX + 2000.0, b.maxY};
+  EXPECT_EQ(errorCodeOf([&] { readReprojectedElevation(raster.path, reproject, off); }), ErrorCode::kOffMap);
+}
+
+TEST(ReprojectionTest, CapsRefuseOversizeGrids) {
+  const auto dir = scratchDir("reprojection_caps");
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
+  RasterReadOptions small;
+  small.maxCells = 5000;  // about 10 600 target cells at 30 m
+  test::expectErrorNaming<ResourceLimitError>(
+      [&] {
+        readReprojectedElevation(raster.path, ReprojectOptions{"auto", 30.0}, small);
+      },
+      "reprojected grid");
+  RasterReadOptions tiny;
+  tiny.maxRasterCells = 1000;  // the raster itself declares 14 000
+  EXPECT_EQ(errorCodeOf([&] {
+              readReprojectedElevation(raster.path, ReprojectOptions{"auto", 30.0}, tiny);
+            }),
+            ErrorCode::kResourceLimit);
+  RasterReadOptions target;
+  target.maxRasterCells = 20000;  // 1 cm cells would make 10^11
+  test::expectErrorNaming<ResourceLimitError>(
+      [&] {
+        readReprojectedElevation(raster.path, ReprojectOptions{"auto", 0.01}, target);
+      },
+      "maxRasterCells");
+}
+
+}  // namespace
+}  // namespace stp
