@@ -21,10 +21,25 @@ std::string point(double x, double y) {
 
 }  // namespace
 
+namespace {
+
+SafetyLayers wholeMapLayers(const ElevationGrid& upper, const ElevationGrid& lower,
+                            const SurfaceParameters& parameters) {
+  TerrainEnvelope::requireSameGrid(upper, lower);
+  const GridGeometry& g = upper.geometry();
+  SafetyTiling::Scratch scratch;
+  return SafetyTiling(g, parameters, std::max(g.cols(), g.rows()))
+      .computeTile(TileIndex{0, 0}, upper, lower, scratch);
+}
+
+}  // namespace
+
 SafetyMap::SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters)
-    : SafetyMap(parameters, SafetyTiling(dem.geometry(), parameters,
-                                         std::max(dem.geometry().cols(), dem.geometry().rows()))
-                                .computeTile(TileIndex{0, 0}, dem)) {}
+    : SafetyMap(dem, dem, parameters) {}
+
+SafetyMap::SafetyMap(const ElevationGrid& upper, const ElevationGrid& lower,
+                     const SurfaceParameters& parameters)
+    : SafetyMap(parameters, wholeMapLayers(upper, lower, parameters)) {}
 
 // The whole map is the one-tile case of the tiling: one computation of the layers, so that a
 // tiled run equals it by construction of the same kernels on the same inputs.

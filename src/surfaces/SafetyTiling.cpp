@@ -135,11 +135,17 @@ SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& win
 
 SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& windowHeights,
                                        Scratch& scratch) const {
-  const CellRect tileRect = tile(index);
-  const CellRect windowRect = window(index);
-  const GridGeometry expected = subGeometry(map_, windowRect);
-  const GridGeometry& given = windowHeights.geometry();
-  const double g = map_.cellSize();
+  return computeTile(index, windowHeights, windowHeights, scratch);
+}
+
+namespace {
+
+/// `heights` on `expected`'s georeference: itself, or a copy (`copied`) when it differs in the last
+/// bits of the origin or in the CRS text. Throws when it does not cover the window.
+const ElevationGrid& onWindow(const ElevationGrid& heights, const GridGeometry& expected, TileIndex index,
+                              const CellRect& windowRect, std::optional<ElevationGrid>& copied) {
+  const GridGeometry& given = heights.geometry();
+  const double g = expected.cellSize();
   if (given.cols() != expected.cols() || given.rows() != expected.rows() ||
       std::abs(given.cellSize() - g) > 1e-9 * g ||
       std::abs(given.originX() - expected.originX()) > 1e-6 * g ||
@@ -149,9 +155,23 @@ SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& win
                                " of the map, got " + std::to_string(given.cols()) + " x " +
                                std::to_string(given.rows()) + " cells at another place or cell size");
   }
-  std::optional<ElevationGrid> copied;
-  if (given != expected) copied = onGeometry(windowHeights, expected);
-  const ElevationGrid& dem = copied ? *copied : windowHeights;
+  if (given == expected) return heights;
+  copied = onGeometry(heights, expected);
+  return *copied;
+}
+
+}  // namespace
+
+SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& upperHeights,
+                                       const ElevationGrid& lowerHeights, Scratch& scratch) const {
+  const CellRect tileRect = tile(index);
+  const CellRect windowRect = window(index);
+  const GridGeometry expected = subGeometry(map_, windowRect);
+  std::optional<ElevationGrid> upperCopy;
+  std::optional<ElevationGrid> lowerCopy;
+  const ElevationGrid& upper = onWindow(upperHeights, expected, index, windowRect, upperCopy);
+  const ElevationGrid& lower =
+      &lowerHeights == &upperHeights ? upper : onWindow(lowerHeights, expected, index, windowRect, lowerCopy);
 
   // One workspace for every kernel, and its intermediate layer becomes the loiter altitude of a
   // whole map: only the kept layers touch fresh memory (a first touch costs more than the
@@ -160,8 +180,10 @@ SafetyLayers SafetyTiling::computeTile(TileIndex index, const ElevationGrid& win
   Scratch::Buffers& b = *scratch.buffers_;
   detail::Workspace& workspace = b.workspace;
   workspace.layer.reshape(expected);
-  detail::offsetSurface(dem, p.minClearance, false, p.mapEdge, p.terrain, p.threads, b.minSurface, workspace);
-  detail::offsetSurface(dem, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, b.maxSurface, workspace);
+  detail::offsetSurface(upper, p.minClearance, false, p.mapEdge, p.terrain, p.threads, b.minSurface,
+                        workspace);
+  detail::offsetSurface(lower, p.maxClearance, true, p.mapEdge, p.terrain, p.threads, b.maxSurface,
+                        workspace);
   detail::loiterSurface(b.minSurface, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,
                         detail::Reduction::kMax, b.loiterFloor, workspace);
   detail::loiterSurface(b.maxSurface, p.loiterRadius, p.mapEdge, p.loiterTest, p.threads,

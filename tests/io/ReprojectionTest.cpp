@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <ogr_srs_api.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,8 +16,10 @@
 #include <vector>
 
 #include "stp/io/GeoTiff.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
 #include "stp/surfaces/SafetyTiling.hpp"
 #include "support/ErrorChecks.hpp"
+#include "support/Figures.hpp"
 #include "support/RasterFixtures.hpp"
 #include "support/TestData.hpp"
 
@@ -183,6 +186,102 @@ INSTANTIATE_TEST_SUITE_P(Sites, ReprojectionSiteTest,
                          [](const ::testing::TestParamInfo<Site>& site) {
                            return std::string(site.param.name);
                          });
+
+/// The source samples as 3D points in the target CRS [m], bucketed by target cell.
+struct SamplePoints {
+  GridGeometry grid;
+  std::vector<std::vector<std::array<double, 3>>> buckets;
+  SamplePoints(const GeoRaster& raster, const GridGeometry& target, const std::string& crs)
+      : grid(target), buckets(target.cellCount()) {
+    const PointTransform toTarget("EPSG:4326", crs);
+    for (int r = 0; r < raster.rows; ++r) {
+      for (int c = 0; c < raster.cols; ++c) {
+        const double z = raster.values[static_cast<std::size_t>(r * raster.cols + c)];
+        const auto [x, y] =
+            toTarget(raster.lon0 + (c + 0.5) * kArcSecond, raster.lat0 - (r + 0.5) * kArcSecond);
+        if (const auto cell = target.cellAt(x, y)) buckets[target.linearIndex(*cell)].push_back({x, y, z});
+      }
+    }
+  }
+  /// max over samples s within d of (x, y) of z_s + sqrt(d^2 - |(x, y) - s|^2): the lowest height
+  /// at least d from every sample (a floor, D-), or the highest within d of one (a ceiling, D+).
+  std::optional<double> offset(double x, double y, double d) const {
+    const auto reach = static_cast<std::ptrdiff_t>(std::ceil(d / grid.cellSize())) + 1;
+    const auto centre = grid.cellAt(x, y);
+    std::optional<double> best;
+    for (std::ptrdiff_t r = centre->row - reach; r <= centre->row + reach; ++r) {
+      for (std::ptrdiff_t c = centre->col - reach; c <= centre->col + reach; ++c) {
+        if (!grid.contains(CellIndex{c, r})) continue;
+        for (const auto& s : buckets[grid.linearIndex({c, r})]) {
+          const double squared = (s[0] - x) * (s[0] - x) + (s[1] - y) * (s[1] - y);
+          if (squared > d * d) continue;
+          const double h = s[2] + std::sqrt(d * d - squared);
+          if (!best || h > *best) best = h;
+        }
+      }
+    }
+    return best;
+  }
+};
+
+// The layers of the envelope against brute force on the source samples transformed into the
+// target CRS as 3D points: D- (from `upper`) at every target cell centre at or above the sampled
+// D-, D+ (from `lower`) at or below the sampled D+ (the ceiling's far-corner weights, g sqrt 2
+// farther, cover a source sample's distance from a target centre, at most half a source cell
+// diagonal, here 19 m < 42 m). A naive bilinear warp of the same samples onto the same grid puts
+// D- below the sampled one somewhere: the check can fail.
+TEST(ReprojectionTest, LayersOfTheEnvelopeAreConservativeAgainstTheSourceSamples) {
+  const auto dir = scratchDir("reprojection_layers");
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
+  const TerrainEnvelope envelope = readReprojectedElevation(raster.path, ReprojectOptions{"auto", 30.0});
+  const GridGeometry& g = envelope.geometry();
+  const SurfaceParameters p;
+  const SafetyMap map(envelope, p);
+  const SamplePoints samples(raster, g, "EPSG:32632");
+
+  const FloatGrid source = raster.degrees();
+  const PointTransform toLonLat("EPSG:32632", "EPSG:4326");
+  FloatGrid naiveHeights(g, std::numeric_limits<float>::quiet_NaN());
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      const auto [lon, lat] = toLonLat(g.cellCentreX(c), g.cellCentreY(r));
+      if (auto h = sampleBilinear(source, lon, lat)) naiveHeights(c, r) = static_cast<float>(*h);
+    }
+  }
+  const SafetyMap naive(ElevationGrid(std::move(naiveHeights)), p);
+
+  std::size_t floors = 0;
+  std::size_t ceilings = 0;
+  double naiveWorst = 0.0;
+  // The layers are stored as float32: about 1e-4 m of rounding at these heights.
+  const double rounding = 1e-3;
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      const double x = g.cellCentreX(c);
+      const double y = g.cellCentreY(r);
+      const float floor = map.minSurfaceLayer()(c, r);
+      const float ceiling = map.maxSurfaceLayer()(c, r);
+      if (!std::isnan(floor)) {
+        const auto reference = samples.offset(x, y, p.minClearance);
+        ASSERT_TRUE(reference);
+        ASSERT_GE(floor, *reference - rounding) << "D- below the sampled D- at cell " << c << ", " << r;
+        ++floors;
+        const float naiveFloor = naive.minSurfaceLayer()(c, r);
+        if (!std::isnan(naiveFloor)) naiveWorst = std::max(naiveWorst, *reference - naiveFloor);
+      }
+      if (!std::isnan(ceiling)) {
+        const auto reference = samples.offset(x, y, p.maxClearance);
+        ASSERT_TRUE(reference);
+        ASSERT_LE(ceiling, *reference + rounding) << "D+ above the sampled D+ at cell " << c << ", " << r;
+        ++ceilings;
+      }
+    }
+  }
+  EXPECT_GT(floors, g.cellCount() / 2);
+  EXPECT_GT(ceilings, g.cellCount() / 2);
+  EXPECT_GT(naiveWorst, 0.1) << "a naive bilinear warp should put D- below the sampled D- somewhere";
+  test::recordFigure("reprojection_naive_floor_deficit_m", naiveWorst);
+}
 
 TEST(UtmZoneTest, StandardFormula) {
   EXPECT_EQ(utmZoneCrs(7.6, 46.0), "EPSG:32632");

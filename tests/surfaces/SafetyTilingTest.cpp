@@ -251,6 +251,70 @@ TEST(SafetyTiling, TiledLayersEqualTheWholeMapBitForBitInEveryModeAndTileSize) {
   }
 }
 
+// Two terrains: the floor layers are those of the upper terrain, the ceiling layers those of the
+// lower one, the loiters follow from them; tiled equals whole, and one grid given twice is the
+// one-DEM map bit for bit.
+TEST(SafetyTiling, TwoTerrainsTakeTheFloorFromTheUpperAndTheCeilingFromTheLower) {
+  const ElevationGrid alpine = alpineWithHoles(90, 70, 10.0);
+  const ElevationGrid rough = test::randomTerrain(90, 70, 10.0, 17, 12.0, 0.01);
+  // upper >= lower where both are known: the alpine ground raised by the rough one's relief.
+  FloatGrid raised = alpine.heights();
+  for (std::size_t i = 0; i < raised.size(); ++i) {
+    raised.data()[i] += std::abs(rough.heights().data()[i] - static_cast<float>(rough.stats().minHeight));
+  }
+  const ElevationGrid upper(std::move(raised));
+  const ElevationGrid& lower = alpine;
+  for (const SurfaceParameters& p : everyMode(50.0, 120.0, 66.67)) {
+    const SafetyMap both(upper, lower, p);
+    const SafetyMap fromUpper(upper, p);
+    const SafetyMap fromLower(lower, p);
+    ASSERT_TRUE(sameBits(both.minSurfaceLayer(), fromUpper.minSurfaceLayer())) << describe(p);
+    ASSERT_TRUE(sameBits(both.loiterFloorLayer(), fromUpper.loiterFloorLayer())) << describe(p);
+    ASSERT_TRUE(sameBits(both.maxSurfaceLayer(), fromLower.maxSurfaceLayer())) << describe(p);
+    ASSERT_TRUE(sameBits(both.loiterCeilingLayer(), fromLower.loiterCeilingLayer())) << describe(p);
+    std::size_t valid = 0;
+    for (std::size_t i = 0; i < both.validLoiterMask().size(); ++i) {
+      const bool inside = both.loiterCeilingLayer().data()[i] > both.loiterFloorLayer().data()[i];
+      ASSERT_EQ(both.validLoiterMask().data()[i] != 0, inside) << describe(p) << " cell " << i;
+      valid += inside ? 1 : 0;
+    }
+    EXPECT_EQ(valid, both.validLoiterCount());
+    // A raised floor never widens the band: fewer loiters than on the lower ground alone.
+    EXPECT_LT(both.validLoiterCount(), fromLower.validLoiterCount()) << describe(p);
+    const SafetyTiling tiling(lower.geometry(), p, 17);
+    SafetyTiling::Scratch scratch;
+    for (std::ptrdiff_t j = 0; j < tiling.tileRows(); ++j) {
+      for (std::ptrdiff_t i = 0; i < tiling.tileColumns(); ++i) {
+        const CellRect w = tiling.window({i, j});
+        const CellRect t = tiling.tile({i, j});
+        const SafetyLayers layers =
+            tiling.computeTile({i, j}, test::window(upper, w.col, w.row, w.cols, w.rows),
+                               test::window(lower, w.col, w.row, w.cols, w.rows), scratch);
+        ASSERT_TRUE(sameBits(layers.minSurface, cropGrid(both.minSurfaceLayer(), t))) << describe(p);
+        ASSERT_TRUE(sameBits(layers.maxSurface, cropGrid(both.maxSurfaceLayer(), t))) << describe(p);
+        ASSERT_TRUE(sameBits(layers.loiterAltitude, cropGrid(both.loiterAltitudeLayer(), t))) << describe(p);
+        ASSERT_TRUE(sameBits(layers.validLoiter, cropGrid(both.validLoiterMask(), t))) << describe(p);
+      }
+    }
+  }
+  const SurfaceParameters p;
+  const SafetyMap twice(alpine, alpine, p);
+  const SafetyMap once(alpine, p);
+  EXPECT_TRUE(sameBits(twice.minSurfaceLayer(), once.minSurfaceLayer()));
+  EXPECT_TRUE(sameBits(twice.maxSurfaceLayer(), once.maxSurfaceLayer()));
+  EXPECT_TRUE(sameBits(twice.loiterAltitudeLayer(), once.loiterAltitudeLayer()));
+  // Two grids of different georeference are refused.
+  const ElevationGrid shifted = test::window(alpine, 1, 0, 89, 70);
+  EXPECT_THROW(SafetyMap(shifted, test::window(alpine, 0, 0, 89, 70), p), InvalidArgumentError);
+  EXPECT_THROW(TerrainEnvelope(shifted, alpine), InvalidArgumentError);
+  const SafetyTiling tiling(alpine.geometry(), p, 30);
+  SafetyTiling::Scratch scratch;
+  const CellRect w = tiling.window({0, 0});
+  EXPECT_THROW(tiling.computeTile({0, 0}, test::window(alpine, w.col, w.row, w.cols, w.rows),
+                                  test::window(alpine, w.col + 1, w.row, w.cols, w.rows), scratch),
+               InvalidArgumentError);
+}
+
 TEST(SafetyTiling, SingleCellTilesEqualTheWholeMap) {
   const ElevationGrid dem = test::randomTerrain(40, 31, 10.0, 5, 15.0, 0.02);
   const SurfaceParameters p;

@@ -5,6 +5,7 @@
 
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/Grid.hpp"
+#include "stp/grid/TerrainEnvelope.hpp"
 #include "stp/surfaces/SafetyTiling.hpp"
 #include "stp/surfaces/SurfaceParameters.hpp"
 
@@ -30,6 +31,15 @@ class SafetyMap {
   /// SurfaceParameters::validate) and ResourceLimitError when a clearance or the loiter radius
   /// spans more than 1024 cells.
   SafetyMap(const ElevationGrid& dem, const SurfaceParameters& parameters);
+
+  /// The layers of a terrain known only between two bounds (a conservative reprojection,
+  /// readReprojectedElevation): D- and H- from `upper`, D+ and H+ from `lower` (see
+  /// SafetyTiling::computeTile), so that the band never reaches below the floor or above the
+  /// ceiling of any ground between them. SafetyMap(dem, p) is SafetyMap(dem, dem, p). Throws
+  /// InvalidArgumentError when the two grids differ in georeference, and as the constructor above.
+  SafetyMap(const ElevationGrid& upper, const ElevationGrid& lower, const SurfaceParameters& parameters);
+  SafetyMap(const TerrainEnvelope& terrain, const SurfaceParameters& parameters)
+      : SafetyMap(terrain.upper, terrain.lower, parameters) {}
 
   const SurfaceParameters& parameters() const { return parameters_; }
   const GridGeometry& geometry() const { return minSurface_.geometry(); }

@@ -6,6 +6,7 @@
 
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/Grid.hpp"
+#include "stp/grid/TerrainEnvelope.hpp"
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp {
@@ -86,9 +87,18 @@ class SafetyTiling {
   /// georeference of subGeometry(map(), window(index)), as a windowed read returns it). Throws
   /// OffMapError for an index off the tile grid and InvalidArgumentError when the heights do
   /// not cover exactly that window (size, cell size, or origin off by more than 1e-6 cell).
+  /// The same as computeTile(index, windowHeights, windowHeights).
   SafetyLayers computeTile(TileIndex index, const ElevationGrid& windowHeights) const;
   /// The same, working in `scratch`.
   SafetyLayers computeTile(TileIndex index, const ElevationGrid& windowHeights, Scratch& scratch) const;
+  /// The layers of tile `index` from two terrains over window(index) that enclose the ground
+  /// (TerrainEnvelope): the floor layers D- and H- from `upperHeights`, the ceiling layers D+ and
+  /// H+ from `lowerHeights`, the valid loiters and their altitudes from those. Higher ground can only
+  /// raise D- (and H-, a maximum of D-), lower ground can only lower D+ (and H+), so the band
+  /// lies within the band of any ground between the two. Given the same grid twice, the layers of
+  /// that one DEM. Throws as computeTile(index, windowHeights), for either terrain.
+  SafetyLayers computeTile(TileIndex index, const ElevationGrid& upperHeights,
+                           const ElevationGrid& lowerHeights, Scratch& scratch) const;
 
  private:
   void requireTile(TileIndex index) const;
