@@ -20,7 +20,8 @@ struct InfoArgs {
 
 int runInfo(const InfoArgs& args) {
   const std::string& path = args.dem;
-  const ElevationGrid dem = readElevationGrid(path, args.read.options());
+  const DemTerrain terrain = args.read.read(path, args.read.options());
+  const ElevationGrid& dem = *terrain.upper;
   const GridGeometry& g = dem.geometry();
   const Bounds b = g.bounds();
   const ElevationStats& s = dem.stats();
@@ -41,6 +42,16 @@ int runInfo(const InfoArgs& args) {
       json["min_height_m"] = s.minHeight;
       json["max_height_m"] = s.maxHeight;
     }
+    if (terrain.reprojection) {
+      const ElevationStats& lower = terrain.lower->stats();
+      json["reprojection"] = {{"target_crs", terrain.reprojection->targetCrs},
+                              {"resolution_m", terrain.reprojection->resolution},
+                              {"heights", "upper: the max of the source samples about each cell"}};
+      if (lower.validCells > 0) {
+        json["reprojection"]["lower_min_height_m"] = lower.minHeight;
+        json["reprojection"]["lower_max_height_m"] = lower.maxHeight;
+      }
+    }
     std::cout << util::jsonText(json);
     return kExitOk;
   }
@@ -48,6 +59,10 @@ int runInfo(const InfoArgs& args) {
   std::ostringstream out;
   out << std::fixed;
   out << "file:        " << path << "\n";
+  if (terrain.reprojection) {
+    out << "reprojected: to " << reprojectionText(*terrain.reprojection, g)
+        << "; the figures below are of the upper terrain (the max)\n";
+  }
   out << "size:        " << g.cols() << " x " << g.rows() << " cells (" << g.cellCount() << ")\n";
   out << "cell size:   " << std::setprecision(3) << g.cellSize() << " m\n";
   out << "CRS:         " << crs.name << (crs.authority.empty() ? "" : " (" + crs.authority + ")") << "\n";
@@ -56,6 +71,9 @@ int runInfo(const InfoArgs& args) {
       << b.width() / 1000.0 << " x " << b.height() / 1000.0 << " km)\n";
   if (s.validCells > 0) {
     out << "height:      " << s.minHeight << " .. " << s.maxHeight << " m\n";
+    const ElevationStats& lower = terrain.lower->stats();
+    if (terrain.reprojection && lower.validCells > 0)
+      out << "lower:       " << lower.minHeight << " .. " << lower.maxHeight << " m (the min)\n";
   } else {
     out << "height:      no valid cells\n";
   }
@@ -80,7 +98,9 @@ std::function<int()> declareInfo(CLI::App& app) {
 
 Command infoCommand() {
   return {"info", "summarise an elevation raster: size, cell size, CRS, extent, heights, nodata",
-          "stp info DEM [--window XMIN,YMIN,XMAX,YMAX] [--allow-vrt] [--json]", &declareInfo};
+          "stp info DEM [--window XMIN,YMIN,XMAX,YMAX] [--allow-vrt] [--reproject auto|CRS --resolution M] "
+          "[--json]",
+          &declareInfo};
 }
 
 }  // namespace stp::cli

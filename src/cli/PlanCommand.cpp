@@ -126,7 +126,8 @@ std::string cellCount(const GridGeometry& g) {
 /// (chooseWindow). `start` and `goal` come back as absolute coordinates.
 void readDem(const PlanRequest& request, PlanRun& run, CentreArg& start, CentreArg& goal) {
   RasterReadOptions read = request.read.options();
-  const GridGeometry raster = describeElevationRaster(request.dem, read).geometry;
+  // With --reproject, the reprojected grid: centres, windows and the read cap are in its CRS.
+  const GridGeometry raster = request.read.describe(request.dem, read).geometry;
   if (request.relative) {
     for (CentreArg* c : {&start, &goal}) {
       c->x += raster.centreX();
@@ -148,7 +149,10 @@ void readDem(const PlanRequest& request, PlanRun& run, CentreArg& start, CentreA
                                      : "asked for with --window-margin";
     run.window = DemWindow{raster, rasterWindow(raster, *read.window), true, why + "; chosen " + reason};
   }
-  run.dem = std::make_shared<const ElevationGrid>(readElevationGrid(request.dem, read));
+  DemTerrain terrain = request.read.read(request.dem, read);
+  run.dem = std::move(terrain.upper);
+  run.lowerDem = std::move(terrain.lower);
+  run.reprojection = std::move(terrain.reprojection);
 }
 
 PlanRun planRun(const PlanRequest& request) {
@@ -164,7 +168,7 @@ PlanRun planRun(const PlanRequest& request) {
   const bool progress = ProgressBar::wanted(request.progress);
   {
     ProgressBar bar("terrain surfaces", 0.0, progress);
-    run.map = std::make_shared<const SafetyMap>(*run.dem, request.surfaces);
+    run.map = std::make_shared<const SafetyMap>(*run.dem, *run.lowerDem, request.surfaces);
   }
   const SafePlanner planner(run.map, request.limits, request.options);
   run.start = loiterFor(planner, start, request.snap);
@@ -194,6 +198,9 @@ std::string reportText(const PlanRequest& request, const PlanRun& run,
   const Loiter& start = run.start;
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
+  if (run.reprojection)
+    out << "dem:          reprojected to " << reprojectionText(*run.reprojection, run.dem->geometry())
+        << "\n";
   if (run.window) {
     const Bounds b = run.window->read.bounds();
     out << "window:       " << b.minX << "," << b.minY << "," << b.maxX << "," << b.maxY << " read ("

@@ -37,6 +37,7 @@ PlannedPathRecord pathRecord(const PlanRequest& request, const PlanRun& run) {
   record.limits = run.mission->limits;
   record.band = request.surfaces;
   record.dem = PlannedDem::of(request.dem, run.dem->geometry(), run.transform->demCrsName());
+  record.dem.reprojection = run.reprojection;
   record.trackingMargin = request.options.trackingMargin;
   record.windEnvelope = request.options.windEnvelope;
   return record;
@@ -94,6 +95,54 @@ RasterReadOptions DemReadRequest::options() const {
   return options;
 }
 
+std::optional<ReprojectOptions> DemReadRequest::reprojection() const {
+  if (crs.has_value() != resolution.has_value()) {
+    throw UsageError(crs ? "--reproject needs --resolution M (the target cell size in metres)"
+                         : "--resolution is the cell size of --reproject; give both");
+  }
+  if (!crs) return std::nullopt;
+  if (!(*resolution > 0.0)) throw UsageError("--resolution must be positive [m]");
+  if (crs->empty()) throw UsageError("--reproject expects auto or a metric CRS such as EPSG:32632");
+  return ReprojectOptions{*crs, *resolution};
+}
+
+RasterDescription DemReadRequest::describe(const std::string& path, const RasterReadOptions& options) const {
+  if (const auto reproject = reprojection()) return describeReprojectedElevation(path, *reproject, options);
+  return describeElevationRaster(path, options);
+}
+
+DemTerrain DemReadRequest::read(const std::string& path, const RasterReadOptions& options) const {
+  DemTerrain terrain;
+  const auto reproject = reprojection();
+  if (!reproject) {
+    terrain.upper = std::make_shared<const ElevationGrid>(readElevationGrid(path, options));
+    terrain.lower = terrain.upper;
+    return terrain;
+  }
+  TerrainEnvelope envelope = readReprojectedElevation(path, *reproject, options);
+  terrain.reprojection = reproject;
+  if (reproject->targetCrs == "auto") {
+    const CrsDescription chosen = describeCrs(envelope.geometry().crsWkt());
+    if (!chosen.authority.empty()) terrain.reprojection->targetCrs = chosen.authority;
+  }
+  terrain.upper = std::make_shared<const ElevationGrid>(std::move(envelope.upper));
+  terrain.lower = std::make_shared<const ElevationGrid>(std::move(envelope.lower));
+  return terrain;
+}
+
+SafetyMap DemTerrain::safetyMap(const SurfaceParameters& parameters) const {
+  return SafetyMap(*upper, *lower, parameters);
+}
+
+std::string reprojectionText(const ReprojectOptions& reprojection, const GridGeometry& grid) {
+  const CrsDescription crs = describeCrs(grid.crsWkt());
+  std::ostringstream out;
+  out << crs.name << (crs.authority.empty() ? "" : " (" + crs.authority + ")") << " at "
+      << formatNumber(reprojection.resolution)
+      << " m cells, conservatively (D- from the max, D+ from the min of the source samples about each cell)";
+  return out.str();
+}
+
 Bounds parseWindow(const std::string& text) {
   std::vector<std::string> parts;
   std::string part;
@@ -111,11 +160,19 @@ Bounds parseWindow(const std::string& text) {
 }
 
 void declareDemReadOptions(CLI::App& app, DemReadRequest& read) {
-  addValue(app, "window", "XMIN,YMIN,XMAX,YMAX",
-           "read only this box of the DEM [m, DEM CRS], widened to whole cells and clipped to the DEM",
-           [&read](const std::string& text) { read.window = parseWindow(text); });
+  addValue(
+      app, "window", "XMIN,YMIN,XMAX,YMAX",
+      "read only this box of the DEM [m, DEM CRS; with --reproject, its CRS], widened to whole cells and "
+      "clipped to the DEM",
+      [&read](const std::string& text) { read.window = parseWindow(text); });
   addFlag(app, "allow-vrt", read.allowVrt,
           "the DEM may be a VRT mosaic (its sources must be local files of the allowed formats)");
+  addText(app, "reproject", read.crs, "auto|CRS",
+          "read a DEM in another CRS (e.g. geographic, EPSG:4326) onto a metric grid: auto (the UTM zone of "
+          "its centre) or a projected CRS in metres such as EPSG:32632; conservative (D- from the max, D+ "
+          "from the min of the source samples about each cell); needs --resolution; --window is then in "
+          "this CRS");
+  addNumber(app, "resolution", read.resolution, "M", "cell size of the --reproject grid [m]");
 }
 
 Bounds chooseWindow(double startX, double startY, double goalX, double goalY, double margin,
@@ -239,6 +296,10 @@ util::Json summaryJson(const PlanRequest& request, const PlanRun& run, bool desc
   json["message"] = result.diagnostics.message;
   json["planner"] = toString(result.planner);
   json["dem"] = request.dem;
+  if (run.reprojection) {
+    json["reprojection"] = {{"target_crs", run.reprojection->targetCrs},
+                            {"resolution_m", run.reprojection->resolution}};
+  }
   if (run.window) {
     const Bounds b = run.window->read.bounds();
     json["window"] = {{"xmin", b.minX},

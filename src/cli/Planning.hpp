@@ -18,6 +18,7 @@
 #include "stp/planner/SafePlanner.hpp"
 #include "stp/safety/MissionWaypoints.hpp"
 #include "stp/sim/WindAwareLimits.hpp"
+#include "stp/surfaces/SafetyMap.hpp"
 #include "stp/surfaces/SurfaceParameters.hpp"
 
 namespace stp::cli {
@@ -40,17 +41,45 @@ struct OutputRequest {
   double cruiseSpeed = MissionDescription{}.cruiseSpeed;  ///< [m/s], written into mission.plan
 };
 
-/// How the DEM is read: `--window` and `--allow-vrt` (stp plan, stp serve, stp surfaces).
-struct DemReadRequest {
-  std::optional<Bounds> window;  ///< --window: only these cells [m, DEM CRS]
-  bool allowVrt = false;         ///< --allow-vrt: a VRT mosaic may be opened (its sources checked)
-  RasterReadOptions options() const;
+/// A DEM as the commands read it: its grid, or the two terrains of a conservative reprojection
+/// (readReprojectedElevation).
+struct DemTerrain {
+  /// The DEM; reprojected, the terrain at or above the ground: the one pictures, clearance reports
+  /// and mission heights use (never below the ground, so heights above it are never overstated).
+  std::shared_ptr<const ElevationGrid> upper;
+  /// The same grid, or reprojected the terrain at or below the ground.
+  std::shared_ptr<const ElevationGrid> lower;
+  /// The reprojection applied (its target CRS resolved: auto becomes the zone's EPSG code).
+  std::optional<ReprojectOptions> reprojection;
+  /// SafetyMap(upper, lower, parameters): floor layers from upper, ceiling layers from lower.
+  SafetyMap safetyMap(const SurfaceParameters& parameters) const;
 };
+
+/// How the DEM is read: `--window`, `--allow-vrt`, `--reproject` and `--resolution` (stp info,
+/// plan, serve, surfaces).
+struct DemReadRequest {
+  /// --window: only these cells [m, in the DEM's CRS, or the target CRS with --reproject]
+  std::optional<Bounds> window;
+  bool allowVrt = false;             ///< --allow-vrt: a VRT mosaic may be opened (its sources checked)
+  std::optional<std::string> crs;    ///< --reproject: auto or a metric CRS
+  std::optional<double> resolution;  ///< --resolution [m]
+  RasterReadOptions options() const;
+  /// The reprojection asked for, if any. Throws UsageError when only one of --reproject and
+  /// --resolution is given, or the resolution is not > 0.
+  std::optional<ReprojectOptions> reprojection() const;
+  /// The grid the DEM is read onto, whole: the raster's, or the reprojected one (without pixels).
+  RasterDescription describe(const std::string& path, const RasterReadOptions& options) const;
+  /// Reads the DEM under `options` (from options(), perhaps with another window).
+  DemTerrain read(const std::string& path, const RasterReadOptions& options) const;
+};
+
+/// "NAME (AUTH) at G m cells, conservatively (...)": what a DEM was reprojected to, for reports.
+std::string reprojectionText(const ReprojectOptions& reprojection, const GridGeometry& grid);
 
 /// "XMIN,YMIN,XMAX,YMAX" [m]; UsageError unless four finite numbers with XMIN < XMAX, YMIN < YMAX.
 Bounds parseWindow(const std::string& text);
 
-/// Declares --window and --allow-vrt into `read`.
+/// Declares --window, --allow-vrt, --reproject and --resolution into `read`.
 void declareDemReadOptions(CLI::App& app, DemReadRequest& read);
 
 /// What one planning run is asked to do, in the library's types and units; the defaults are the
@@ -130,7 +159,11 @@ Bounds chooseWindow(double startX, double startY, double goalX, double goalY, do
 
 /// Everything one run made and measured.
 struct PlanRun {
+  /// The DEM, or the upper terrain of a reprojection (DemTerrain::upper).
   std::shared_ptr<const ElevationGrid> dem;
+  /// The same grid, or the lower terrain of a reprojection.
+  std::shared_ptr<const ElevationGrid> lowerDem;
+  std::optional<ReprojectOptions> reprojection;
   std::optional<DemWindow> window;             ///< set when the DEM was not read whole
   std::optional<GeodeticTransform> transform;  ///< with files: to WGS 84 in the requested heights
   std::shared_ptr<const SafetyMap> map;

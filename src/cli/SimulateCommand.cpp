@@ -18,6 +18,7 @@
 
 #include "Commands.hpp"
 #include "OutputPaths.hpp"
+#include "Planning.hpp"
 #include "io/Json.hpp"
 #include "render/MissionPictures.hpp"
 #include "render/PngWriter.hpp"
@@ -196,9 +197,16 @@ SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pa
                                 std::to_string(planned.rows) + " cells of " +
                                 std::to_string(planned.cellSize) + " m); give that DEM with --dem");
   };
-  RasterReadOptions read;
-  read.allowVrt = args.allowVrt;
-  if (!planned.sameGrid(describeElevationRaster(run.demFile, read).geometry)) {
+  // A path planned on a reprojected DEM: the same reprojection (path.json records it) rebuilds the
+  // same grid and both its terrains.
+  DemReadRequest request;
+  request.allowVrt = args.allowVrt;
+  if (planned.reprojection) {
+    request.crs = planned.reprojection->targetCrs;
+    request.resolution = planned.reprojection->resolution;
+  }
+  RasterReadOptions read = request.options();
+  if (!planned.sameGrid(request.describe(run.demFile, read).geometry)) {
     // A path planned on a window of the DEM: the box of the planned cells' centres is read, which
     // is exactly those cells when the grids are aligned (and is refused below otherwise).
     const double g = planned.cellSize;
@@ -206,13 +214,15 @@ SimulationRun simulate(const SimulateArgs& args, const std::filesystem::path& pa
         Bounds{planned.originX + 0.5 * g, planned.originY - (static_cast<double>(planned.rows) - 0.5) * g,
                planned.originX + (static_cast<double>(planned.cols) - 0.5) * g, planned.originY - 0.5 * g};
   }
+  DemTerrain terrain;
   try {
-    run.dem = readElevationGrid(run.demFile, read);
+    terrain = request.read(run.demFile, read);
   } catch (const OffMapError&) {
     throw notTheGrid();
   }
+  run.dem = *terrain.upper;
   if (!planned.sameGrid(run.dem->geometry())) throw notTheGrid();
-  run.band = std::make_unique<SafetyMap>(*run.dem, run.record.band);
+  run.band = std::make_unique<SafetyMap>(terrain.safetyMap(run.record.band));
   run.wind = steadyWindWithGusts(windComingFrom(args.windSpeed, headingFromYaw(args.windFrom)),
                                  args.gustSigma, args.seed);
   if (args.mission) {

@@ -49,14 +49,15 @@ TileIndex parseTileIndex(const std::string& text) {
 /// for, known without reading a pixel.
 GridGeometry layerGrid(const SurfacesArgs& args) {
   const RasterReadOptions options = args.read.options();
-  const GridGeometry raster = describeElevationRaster(args.dem, options).geometry;
+  const GridGeometry raster = args.read.describe(args.dem, options).geometry;
   return options.window ? rasterWindow(raster, *options.window) : raster;
 }
 
 /// The heights of one tile's window of `grid`, read from the file alone, so that a worker holds
-/// no more than its tile and halo. A window without a known height is a tile over a gap: its
-/// layers are unknown, not an error.
-ElevationGrid windowHeights(const SurfacesArgs& args, const GridGeometry& grid, const CellRect& window) {
+/// no more than its tile and halo (with --reproject, both terrains of the window, reprojected from
+/// the source window they need, which equal the same cells of the whole reprojection). A window
+/// without a known height is a tile over a gap: its layers are unknown, not an error.
+DemTerrain windowHeights(const SurfacesArgs& args, const GridGeometry& grid, const CellRect& window) {
   const GridGeometry wanted = subGeometry(grid, window);
   // The box of the window's cells a quarter cell inside its edges: it selects exactly these cells
   // however origin + column * cell size rounds, which can differ in the last bit between the
@@ -66,8 +67,8 @@ ElevationGrid windowHeights(const SurfacesArgs& args, const GridGeometry& grid, 
   RasterReadOptions options = args.read.options();
   options.window = Bounds{edges.minX + inset, edges.minY + inset, edges.maxX - inset, edges.maxY - inset};
   options.acceptAllUnknown = true;
-  const ElevationGrid read = readElevationGrid(args.dem, options);
-  const GridGeometry& got = read.geometry();
+  const DemTerrain read = args.read.read(args.dem, options);
+  const GridGeometry& got = read.upper->geometry();
   const double tolerance = 1e-6 * grid.cellSize();
   if (got.cols() != wanted.cols() || got.rows() != wanted.rows() ||
       std::abs(got.originX() - wanted.originX()) > tolerance ||
@@ -76,8 +77,16 @@ ElevationGrid windowHeights(const SurfacesArgs& args, const GridGeometry& grid, 
                   std::to_string(window.row) + ") is not the tile's window of the grid");
   }
   // The same cells under the tiling's own georeference of them.
-  const FloatGrid& values = read.heights();
-  return ElevationGrid(FloatGrid(wanted, std::vector<float>(values.data(), values.data() + values.size())));
+  const auto onWanted = [&wanted](const ElevationGrid& heights) {
+    const FloatGrid& values = heights.heights();
+    return std::make_shared<const ElevationGrid>(
+        FloatGrid(wanted, std::vector<float>(values.data(), values.data() + values.size())));
+  };
+  DemTerrain tile;
+  tile.upper = onWanted(*read.upper);
+  tile.lower = read.lower == read.upper ? tile.upper : onWanted(*read.lower);
+  tile.reprojection = read.reprojection;
+  return tile;
 }
 
 /// `--tile-size N`: every tile (or the one of --tile) computed alone from its window and written
@@ -126,8 +135,8 @@ int runTiledSurfaces(const SurfacesArgs& args) {
     SafetyTiling::Scratch scratch;
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       try {
-        const SafetyLayers layers =
-            tiling.computeTile(todo[k], windowHeights(args, grid, tiling.window(todo[k])), scratch);
+        const DemTerrain heights = windowHeights(args, grid, tiling.window(todo[k]));
+        const SafetyLayers layers = tiling.computeTile(todo[k], *heights.upper, *heights.lower, scratch);
         writeSafetyTile(layers, out, todo[k]);
         valid += layers.validLoiterCount;
       } catch (...) {
@@ -158,8 +167,10 @@ int runTiledSurfaces(const SurfacesArgs& args) {
   std::cout << std::fixed << std::setprecision(2) << "tiled surfaces of " << args.dem << " (" << grid.cols()
             << " x " << grid.rows() << " cells of " << grid.cellSize() << " m): " << tiling.tileColumns()
             << " x " << tiling.tileRows() << " tiles of " << tiling.tileSize() << " cells, halo "
-            << tiling.halo() << " cells\n"
-            << "computed " << todo.size() << " tile(s) (" << valid.load() << " valid loiter positions) in "
+            << tiling.halo() << " cells\n";
+  if (const auto reprojection = args.read.reprojection())
+    std::cout << "reprojected to " << reprojectionText(*reprojection, grid) << "\n";
+  std::cout << "computed " << todo.size() << " tile(s) (" << valid.load() << " valid loiter positions) in "
             << std::setprecision(3) << seconds * 1000.0 << " ms on "
             << (oneTile ? static_cast<std::size_t>(threads) : workers) << " thread(s); skipped " << skipped
             << " finished tile(s)\n";
@@ -194,11 +205,12 @@ int runSurfaces(const SurfacesArgs& args) {
   if (args.tile && !args.tileSize) throw UsageError("--tile I,J needs --tile-size N");
   if (args.tileSize) return runTiledSurfaces(args);
 
-  const ElevationGrid dem = readElevationGrid(args.dem, args.read.options());
+  const DemTerrain terrain = args.read.read(args.dem, args.read.options());
+  const ElevationGrid& dem = *terrain.upper;
   const auto start = std::chrono::steady_clock::now();
   const SafetyMap map = [&] {
     ProgressBar bar("terrain surfaces", 0.0, ProgressBar::wanted(args.progress));
-    return SafetyMap(dem, parameters);
+    return terrain.safetyMap(parameters);
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -217,6 +229,8 @@ int runSurfaces(const SurfacesArgs& args) {
     std::cout << std::setprecision(1) << ", the window " << b.minX << "," << b.minY << "," << b.maxX << ","
               << b.maxY << std::setprecision(2);
   }
+  if (terrain.reprojection)
+    std::cout << "; reprojected to " << reprojectionText(*terrain.reprojection, dem.geometry());
   std::cout << "): clearance " << parameters.minClearance << " .. " << parameters.maxClearance
             << " m, loiter radius " << parameters.loiterRadius << " m, map edge "
             << toString(parameters.mapEdge) << ", terrain " << toString(parameters.terrain)

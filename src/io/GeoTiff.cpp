@@ -573,78 +573,112 @@ std::string utmZoneCrs(double longitude, double latitude) {
   return "EPSG:" + std::to_string((latitude >= 0.0 ? 32600 : 32700) + zone);
 }
 
+namespace {
+
+/// The target of a reprojection of an opened raster: its CRS, the transformations both ways and
+/// the target grid over the raster's whole footprint.
+struct Reprojection {
+  OGRSpatialReference sourceSrs;
+  OGRSpatialReference targetSrs;
+  std::string targetDefinition;  ///< as given, or the UTM zone chosen for auto
+  TransformPtr toTarget{nullptr, &destroyTransform};
+  TransformPtr toSource{nullptr, &destroyTransform};
+  GridGeometry whole;
+
+  Reprojection(const OpenRaster& raster, const std::string& path, const ReprojectOptions& reproject,
+               const RasterReadOptions& options) {
+    io::GdalErrorCapture gdalErrors;
+    const double g = reproject.resolution;
+    if (!std::isfinite(g) || g <= 0.0) {
+      throw InvalidArgumentError("the reprojection's resolution must be a finite cell size > 0 [m], got " +
+                                 std::to_string(g));
+    }
+    if (reproject.targetCrs.empty()) {
+      throw InvalidArgumentError(
+          "the reprojection's target CRS is empty (give auto or a CRS such as EPSG:32632)");
+    }
+    const Georeference& src = raster.georeference();
+    const std::string what = quoted(path);
+    sourceSrs = traditionalOrder(src.crsWkt, what);
+
+    // The target CRS: for auto, the UTM zone of the raster's centre (standard 6-degree zones; the
+    // Norway and Svalbard exceptions are not applied).
+    targetDefinition = reproject.targetCrs;
+    if (targetDefinition == "auto") {
+      OGRSpatialReference geographic;
+      if (geographic.CopyGeogCSFrom(&sourceSrs) != OGRERR_NONE)
+        throw GeoreferenceError(what +
+                                ": the raster's CRS has no geographic base CRS for choosing a UTM zone");
+      geographic.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
+      std::vector<double> cx{src.originX + 0.5 * static_cast<double>(src.cols) * src.dx};
+      std::vector<double> cy{src.originY - 0.5 * static_cast<double>(src.rows) * src.dy};
+      if (!sourceSrs.IsGeographic()) transformPoints(*strictTransform(sourceSrs, geographic, what), cx, cy);
+      if (!std::isfinite(cx[0]))
+        throw GeoreferenceError(what + ": the raster's centre has no longitude and latitude");
+      targetDefinition = utmZoneCrs(cx[0], cy[0]);
+    }
+    targetSrs = traditionalOrder(targetDefinition, "the reprojection");
+    {
+      const bool planar = targetSrs.IsProjected() || targetSrs.IsLocal();
+      if (!planar || std::abs(targetSrs.GetLinearUnits(nullptr) - 1.0) > 1e-12) {
+        throw GeoreferenceError("the reprojection's target CRS '" + targetDefinition +
+                                "' is not a projected CRS in metres");
+      }
+    }
+    const std::string targetWkt = wktOf(targetSrs, what);
+    toTarget = strictTransform(sourceSrs, targetSrs, what);
+    toSource = strictTransform(targetSrs, sourceSrs, what);
+
+    // The target grid covering the raster's footprint, its edges on multiples of the resolution.
+    std::vector<double> ox;
+    std::vector<double> oy;
+    rasterOutline(src, ox, oy);
+    transformPoints(*toTarget, ox, oy);
+    Bounds footprint{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < ox.size(); ++i) {
+      if (std::isnan(ox[i])) {
+        throw GeoreferenceError(what + ": PROJ cannot transform the raster's outline to " + targetDefinition);
+      }
+      footprint = {std::min(footprint.minX, ox[i]), std::min(footprint.minY, oy[i]),
+                   std::max(footprint.maxX, ox[i]), std::max(footprint.maxY, oy[i])};
+    }
+    const double west = std::floor(footprint.minX / g) * g;
+    const double north = std::ceil(footprint.maxY / g) * g;
+    const double colsExact = std::ceil((footprint.maxX - west) / g);
+    const double rowsExact = std::ceil((north - footprint.minY) / g);
+    if (!(colsExact * rowsExact <= static_cast<double>(options.maxRasterCells))) {
+      std::ostringstream message;
+      message << what << ": reprojected at " << g << " m it would have " << colsExact << " x " << rowsExact
+              << " cells, over the budget of " << options.maxRasterCells
+              << " (RasterReadOptions::maxRasterCells)";
+      throw ResourceLimitError(message.str());
+    }
+    whole = GridGeometry(west, north, g, std::max<std::ptrdiff_t>(1, static_cast<std::ptrdiff_t>(colsExact)),
+                         std::max<std::ptrdiff_t>(1, static_cast<std::ptrdiff_t>(rowsExact)), targetWkt);
+  }
+};
+
+}  // namespace
+
+RasterDescription describeReprojectedElevation(const std::string& path, const ReprojectOptions& reproject,
+                                               const RasterReadOptions& options) {
+  RasterReadOptions whole = options;
+  whole.window.reset();
+  const OpenRaster raster(path, whole, ReadMode::kReprojectionSource);
+  const Reprojection target(raster, path, reproject, whole);
+  return {target.whole, raster.driver(), raster.files()};
+}
+
 TerrainEnvelope readReprojectedElevation(const std::string& path, const ReprojectOptions& reproject,
                                          const RasterReadOptions& options) {
-  const double g = reproject.resolution;
-  if (!std::isfinite(g) || g <= 0.0) {
-    throw InvalidArgumentError("the reprojection's resolution must be a finite cell size > 0 [m], got " +
-                               std::to_string(g));
-  }
-  if (reproject.targetCrs.empty()) {
-    throw InvalidArgumentError(
-        "the reprojection's target CRS is empty (give auto or a CRS such as EPSG:32632)");
-  }
   const OpenRaster raster(path, options, ReadMode::kReprojectionSource);
+  const Reprojection reprojection(raster, path, reproject, options);
   const Georeference& src = raster.georeference();
-  io::GdalErrorCapture gdalErrors;
   const std::string what = quoted(path);
-  const OGRSpatialReference sourceSrs = traditionalOrder(src.crsWkt, what);
-
-  // The target CRS: for auto, the UTM zone of the raster's centre (standard 6-degree zones; the
-  // Norway and Svalbard exceptions are not applied).
-  std::string targetDefinition = reproject.targetCrs;
-  if (targetDefinition == "auto") {
-    OGRSpatialReference geographic;
-    if (geographic.CopyGeogCSFrom(&sourceSrs) != OGRERR_NONE)
-      throw GeoreferenceError(what + ": the raster's CRS has no geographic base CRS for choosing a UTM zone");
-    geographic.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    std::vector<double> cx{src.originX + 0.5 * static_cast<double>(src.cols) * src.dx};
-    std::vector<double> cy{src.originY - 0.5 * static_cast<double>(src.rows) * src.dy};
-    if (!sourceSrs.IsGeographic()) transformPoints(*strictTransform(sourceSrs, geographic, what), cx, cy);
-    if (!std::isfinite(cx[0]))
-      throw GeoreferenceError(what + ": the raster's centre has no longitude and latitude");
-    targetDefinition = utmZoneCrs(cx[0], cy[0]);
-  }
-  const OGRSpatialReference targetSrs = traditionalOrder(targetDefinition, "the reprojection");
-  {
-    const bool planar = targetSrs.IsProjected() || targetSrs.IsLocal();
-    if (!planar || std::abs(targetSrs.GetLinearUnits(nullptr) - 1.0) > 1e-12) {
-      throw GeoreferenceError("the reprojection's target CRS '" + targetDefinition +
-                              "' is not a projected CRS in metres");
-    }
-  }
-  const std::string targetWkt = wktOf(targetSrs, what);
-  const TransformPtr toTarget = strictTransform(sourceSrs, targetSrs, what);
-  const TransformPtr toSource = strictTransform(targetSrs, sourceSrs, what);
-
-  // The target grid covering the raster's footprint, its edges on multiples of the resolution.
-  std::vector<double> ox;
-  std::vector<double> oy;
-  rasterOutline(src, ox, oy);
-  transformPoints(*toTarget, ox, oy);
-  Bounds footprint{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                   -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  for (std::size_t i = 0; i < ox.size(); ++i) {
-    if (std::isnan(ox[i])) {
-      throw GeoreferenceError(what + ": PROJ cannot transform the raster's outline to " + targetDefinition);
-    }
-    footprint = {std::min(footprint.minX, ox[i]), std::min(footprint.minY, oy[i]),
-                 std::max(footprint.maxX, ox[i]), std::max(footprint.maxY, oy[i])};
-  }
-  const double west = std::floor(footprint.minX / g) * g;
-  const double north = std::ceil(footprint.maxY / g) * g;
-  const double colsExact = std::ceil((footprint.maxX - west) / g);
-  const double rowsExact = std::ceil((north - footprint.minY) / g);
-  if (!(colsExact * rowsExact <= static_cast<double>(options.maxRasterCells))) {
-    std::ostringstream message;
-    message << what << ": reprojected at " << g << " m it would have " << colsExact << " x " << rowsExact
-            << " cells, over the budget of " << options.maxRasterCells
-            << " (RasterReadOptions::maxRasterCells)";
-    throw ResourceLimitError(message.str());
-  }
-  const GridGeometry whole(west, north, g,
-                           std::max<std::ptrdiff_t>(1, static_cast<std::ptrdiff_t>(colsExact)),
-                           std::max<std::ptrdiff_t>(1, static_cast<std::ptrdiff_t>(rowsExact)), targetWkt);
+  io::GdalErrorCapture gdalErrors;
+  const GridGeometry& whole = reprojection.whole;
+  OGRCoordinateTransformation& toSource = *reprojection.toSource;
   const GridGeometry target = options.window ? rasterWindow(whole, *options.window) : whole;
   requireCellBudget(path, options.window ? "reprojected window" : "reprojected grid", target.cols(),
                     target.rows(), options.maxCells);
@@ -657,7 +691,7 @@ TerrainEnvelope readReprojectedElevation(const std::string& path, const Reprojec
     v.assign(static_cast<std::size_t>(latticeCols), target.cellCentreY(row));
     for (std::ptrdiff_t k = 0; k < latticeCols; ++k)
       u[static_cast<std::size_t>(k)] = target.cellCentreX(k - 1);
-    transformPoints(*toSource, u, v);
+    transformPoints(toSource, u, v);
     for (std::size_t k = 0; k < u.size(); ++k) {
       u[k] = (u[k] - src.originX) / src.dx - 0.5;
       v[k] = (src.originY - v[k]) / src.dy - 0.5;
@@ -684,7 +718,7 @@ TerrainEnvelope readReprojectedElevation(const std::string& path, const Reprojec
       sideY.push_back(target.cellCentreY(row));
     }
   }
-  transformPoints(*toSource, sideX, sideY);
+  transformPoints(toSource, sideX, sideY);
   for (std::size_t k = 0; k < sideX.size(); ++k) {
     ringU.push_back((sideX[k] - src.originX) / src.dx - 0.5);
     ringV.push_back((src.originY - sideY[k]) / src.dy - 0.5);

@@ -69,6 +69,13 @@ std::optional<Problem> recordProblem(const PlannedPathRecord& r) {
   if (r.dem.cols < 1) return Problem{"dem.cols", "the grid needs at least one column"};
   if (r.dem.rows < 1) return Problem{"dem.rows", "the grid needs at least one row"};
   if (!positive(r.dem.cellSize)) return Problem{"dem.cell_size", "must be positive"};
+  if (r.dem.reprojection) {
+    if (r.dem.reprojection->targetCrs.empty()) return Problem{"dem.reprojection.target_crs", "is empty"};
+    if (!positive(r.dem.reprojection->resolution))
+      return Problem{"dem.reprojection.resolution", "must be positive"};
+    if (r.dem.reprojection->resolution != r.dem.cellSize)
+      return Problem{"dem.reprojection.resolution", "is not the grid's cell size"};
+  }
   try {
     SurfaceParameters band = r.band;
     band.threads = 1;
@@ -309,16 +316,21 @@ std::string pathJson(const PlannedPathRecord& record) {
   const PlannedDem& dem = record.dem;
   const SurfaceParameters& band = record.band;
   const DubinsAirplaneLimits& limits = record.limits;
+  Json demJson{{"file", dem.file},
+               {"crs_name", dem.crsName},
+               {"cols", dem.cols},
+               {"rows", dem.rows},
+               {"origin_x", finite(dem.originX, "dem.origin_x")},
+               {"origin_y", finite(dem.originY, "dem.origin_y")},
+               {"cell_size", finite(dem.cellSize, "dem.cell_size")}};
+  if (dem.reprojection) {
+    demJson["reprojection"] = {
+        {"target_crs", dem.reprojection->targetCrs},
+        {"resolution", finite(dem.reprojection->resolution, "dem.reprojection.resolution")}};
+  }
   Json json{{"format", kPathFileFormat},
-            {"version", kPathFileVersion},
-            {"dem",
-             {{"file", dem.file},
-              {"crs_name", dem.crsName},
-              {"cols", dem.cols},
-              {"rows", dem.rows},
-              {"origin_x", finite(dem.originX, "dem.origin_x")},
-              {"origin_y", finite(dem.originY, "dem.origin_y")},
-              {"cell_size", finite(dem.cellSize, "dem.cell_size")}}},
+            {"version", dem.reprojection ? kPathFileReprojectedVersion : kPathFileVersion},
+            {"dem", std::move(demJson)},
             {"band",
              {{"min_clearance", finite(band.minClearance, "band.min_clearance")},
               {"max_clearance", finite(band.maxClearance, "band.max_clearance")},
@@ -359,15 +371,21 @@ PlannedPathRecord parsePathJson(const std::string& text, const std::string& sour
   if (root.at("format") != kPathFileFormat) reader.fail("format", root.at("format").dump() + ", " + notOurs);
   if (!root.contains("version")) reader.fail("version", "missing");
   const std::ptrdiff_t version = reader.integer(root, "", "version");
-  if (version != kPathFileVersion)
-    reader.fail("version", std::to_string(version) + " is not supported (this reader reads version " +
-                               std::to_string(kPathFileVersion) + ")");
+  if (version != kPathFileVersion && version != kPathFileReprojectedVersion)
+    reader.fail("version", std::to_string(version) + " is not supported (this reader reads versions " +
+                               std::to_string(kPathFileVersion) + " and " +
+                               std::to_string(kPathFileReprojectedVersion) + ")");
+  const bool reprojected = version == kPathFileReprojectedVersion;
   reader.object(
       root, "",
       {"format", "version", "dem", "band", "limits", "planning", "start_loiter", "goal_loiter", "path"});
 
   PlannedPathRecord record;
-  const Json& dem = reader.object(root.at("dem"), "dem",
+  const Json& dem =
+      reprojected ? reader.object(root.at("dem"), "dem",
+                                  {"file", "crs_name", "cols", "rows", "origin_x", "origin_y", "cell_size",
+                                   "reprojection"})
+                  : reader.object(root.at("dem"), "dem",
                                   {"file", "crs_name", "cols", "rows", "origin_x", "origin_y", "cell_size"});
   record.dem.file = reader.text(dem, "dem", "file");
   record.dem.crsName = reader.text(dem, "dem", "crs_name");
@@ -376,6 +394,12 @@ PlannedPathRecord parsePathJson(const std::string& text, const std::string& sour
   record.dem.originX = reader.number(dem, "dem", "origin_x");
   record.dem.originY = reader.number(dem, "dem", "origin_y");
   record.dem.cellSize = reader.number(dem, "dem", "cell_size");
+  if (reprojected) {
+    const Json& reprojection =
+        reader.object(dem.at("reprojection"), "dem.reprojection", {"target_crs", "resolution"});
+    record.dem.reprojection = ReprojectOptions{reader.text(reprojection, "dem.reprojection", "target_crs"),
+                                               reader.number(reprojection, "dem.reprojection", "resolution")};
+  }
 
   const Json& band = reader.object(
       root.at("band"), "band",

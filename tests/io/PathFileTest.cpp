@@ -70,6 +70,11 @@ void expectSameRecord(const PlannedPathRecord& a, const PlannedPathRecord& b) {
   test::expectSameBits(a.dem.originX, b.dem.originX, "origin x");
   test::expectSameBits(a.dem.originY, b.dem.originY, "origin y");
   test::expectSameBits(a.dem.cellSize, b.dem.cellSize, "cell size");
+  ASSERT_EQ(a.dem.reprojection.has_value(), b.dem.reprojection.has_value());
+  if (a.dem.reprojection) {
+    EXPECT_EQ(a.dem.reprojection->targetCrs, b.dem.reprojection->targetCrs);
+    test::expectSameBits(a.dem.reprojection->resolution, b.dem.reprojection->resolution, "resolution");
+  }
   test::expectSameBits(a.trackingMargin, b.trackingMargin, "tracking margin");
   ASSERT_EQ(a.windEnvelope.has_value(), b.windEnvelope.has_value());
   if (a.windEnvelope) {
@@ -300,6 +305,22 @@ TEST(PathFile, TheFileNamesItsFormatAndHoldsTheGridTheBandAndTheLimits) {
   EXPECT_FALSE(record.dem.sameGrid(GridGeometry(2600000.0, 1200000.0 + 1e-9, 10.0, 200, 200)));
 }
 
+// A path planned on a reprojected DEM records the reprojection: version 2, read back; every other
+// file stays version 1.
+TEST(PathFile, AReprojectedDemIsRecordedAsVersion2AndReadsBack) {
+  PlannedPathRecord record = recordOf(test::mixedPath(2601000.0, 1199000.0, 1500.0));
+  record.dem.reprojection = ReprojectOptions{"EPSG:32632", record.dem.cellSize};
+  const Json json = Json::parse(pathJson(record));
+  EXPECT_EQ(json.at("version"), 2);
+  EXPECT_EQ(json.at("dem").at("reprojection").at("target_crs"), "EPSG:32632");
+  EXPECT_EQ(json.at("dem").at("reprojection").at("resolution"), record.dem.cellSize);
+  expectRoundTrip(record);
+  record.dem.reprojection->resolution = 2.0 * record.dem.cellSize;
+  EXPECT_THROW((void)pathJson(record), InvalidArgumentError);
+  record.dem.reprojection = ReprojectOptions{"", record.dem.cellSize};
+  EXPECT_THROW((void)pathJson(record), InvalidArgumentError);
+}
+
 // --- Refusals ---------------------------------------------------------------------------------
 
 /// The error code and message of parsing `text`, or kInvalidArgument and "" when it parses.
@@ -394,8 +415,14 @@ TEST(PathFile, AnotherFormatOrVersionIsRefused) {
                  "format: \"qgc-plan\", not an stp-path file");
   EXPECT_REFUSED(refusalAfter([](Json& j) { j["format"] = 1; }), "format: 1, not an stp-path file");
   EXPECT_REFUSED(refusalAfter([](Json& j) { j.erase("format"); }), "format: missing: not an stp-path file");
-  EXPECT_REFUSED(refusalAfter([](Json& j) { j["version"] = 2; }),
-                 "version: 2 is not supported (this reader reads version 1)");
+  EXPECT_REFUSED(refusalAfter([](Json& j) { j["version"] = 3; }),
+                 "version: 3 is not supported (this reader reads versions 1 and 2)");
+  // Version 2 is version 1 with the DEM's reprojection, which each requires and refuses.
+  EXPECT_REFUSED(refusalAfter([](Json& j) { j["version"] = 2; }), "dem.reprojection: missing");
+  EXPECT_REFUSED(refusalAfter([](Json& j) {
+                   j["dem"]["reprojection"] = {{"target_crs", "EPSG:32632"}, {"resolution", 30.0}};
+                 }),
+                 "dem.reprojection: not a field of stp-path version 1");
   EXPECT_REFUSED(refusalAfter([](Json& j) { j["version"] = 1.0; }),
                  "version: expected an integer, got number");
   EXPECT_REFUSED(refusalAfter([](Json& j) { j.erase("version"); }), "version: missing");

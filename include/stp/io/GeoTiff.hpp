@@ -136,6 +136,12 @@ struct RasterDescription {
 /// options.window are not applied. Throws as readElevationGrid does.
 RasterDescription describeElevationRaster(const std::string& path, const RasterReadOptions& options = {});
 
+/// The grid readReprojectedElevation reads `path` onto, the raster's whole footprint (options.window
+/// is not applied; maxCells neither), with the raster's driver and files, without reading a pixel.
+/// Throws as readReprojectedElevation does.
+RasterDescription describeReprojectedElevation(const std::string& path, const ReprojectOptions& reproject,
+                                               const RasterReadOptions& options = {});
+
 /// The cells of `raster` that `box` [m] touches: the box snapped outward to whole cells (a box
 /// edge on a cell edge takes no cell beyond it) and clipped to the raster. Its origin is the
 /// corner of the first cell, `raster.originX() + col0 * cellSize` (and likewise in y), so its

@@ -6,6 +6,7 @@
 
 #include "stp/dubins/DubinsAirplane.hpp"
 #include "stp/grid/GridGeometry.hpp"
+#include "stp/io/GeoTiff.hpp"
 #include "stp/path/FlightPath.hpp"
 #include "stp/safety/Loiter.hpp"
 #include "stp/sim/WindAwareLimits.hpp"
@@ -29,12 +30,21 @@ struct PlannedDem {
   double originY = 0.0;   ///< [m]
   double cellSize = 0.0;  ///< [m]
   std::string crsName;    ///< the horizontal CRS's name, e.g. "CH1903+ / LV95" (a label)
+  /// Set when the grid is the conservative reprojection of `file` (readReprojectedElevation): the
+  /// target CRS (its code for auto) and the resolution [m], with which a reader rebuilds the
+  /// same grid. Such a file is version kPathFileReprojectedVersion.
+  std::optional<ReprojectOptions> reprojection;
 
   /// The file name with the size, corner and cell size of `geometry`.
   static PlannedDem of(const std::string& file, const GridGeometry& geometry, const std::string& crsName) {
-    return {
-        file,   geometry.cols(), geometry.rows(), geometry.originX(), geometry.originY(), geometry.cellSize(),
-        crsName};
+    return {file,
+            geometry.cols(),
+            geometry.rows(),
+            geometry.originX(),
+            geometry.originY(),
+            geometry.cellSize(),
+            crsName,
+            std::nullopt};
   }
 
   /// Whether `geometry` has exactly this size, corner and cell size (the CRS is not compared).
@@ -67,6 +77,10 @@ struct PlannedPathRecord {
 /// The format name and version `path.json` carries; readers refuse any other.
 inline constexpr const char* kPathFileFormat = "stp-path";
 inline constexpr int kPathFileVersion = 1;
+/// The version of a file planned on a reprojected DEM: version 1 with `dem.reprojection`
+/// ({"target_crs", "resolution"}). Written only then, so every other file stays version 1 (and
+/// byte for byte what it was); both are read.
+inline constexpr int kPathFileReprojectedVersion = 2;
 
 /// The record as `path.json` text (JSON, keys in a fixed order, two-space indentation): the format
 /// and version, the DEM, the band, the limits, both loiters, and the path (its length, start and

@@ -129,9 +129,11 @@ class PlanServer::Impl {
                                                                              : "image/png";
       assets_[file] = {type, readWholeFile(leafletDir + "/" + file)};
     }
-    dem_ = std::make_shared<const ElevationGrid>(readElevationGrid(settings_.dem, settings_.read.options()));
+    DemTerrain terrain = settings_.read.read(settings_.dem, settings_.read.options());
+    dem_ = terrain.upper;
+    reprojection_ = terrain.reprojection;
     transform_.emplace(dem_->geometry(), settings_.output.heights, settings_.output.demVerticalCrs);
-    map_ = std::make_shared<const SafetyMap>(*dem_, settings_.surfaces);
+    map_ = std::make_shared<const SafetyMap>(terrain.safetyMap(settings_.surfaces));
     planner_ = std::make_shared<const SafePlanner>(map_, settings_.limits, settings_.options);
     renderLayers();
     routes();
@@ -531,6 +533,7 @@ class PlanServer::Impl {
     try {
       PlanRun run;
       run.dem = dem_;
+      run.reprojection = reprojection_;
       run.map = map_;
       run.start = start;
       run.result = planner.plan(start, goal, budget, callbacks);
@@ -760,7 +763,9 @@ class PlanServer::Impl {
   PlanRequest settings_;
   ServeLimits limits_;
   std::map<std::string, Asset> assets_;
+  /// The DEM, or the upper terrain of a reprojection (pictures, terrain heights).
   std::shared_ptr<const ElevationGrid> dem_;
+  std::optional<ReprojectOptions> reprojection_;
   std::optional<GeodeticTransform> transform_;
   mutable std::mutex projMutex_;
   std::shared_ptr<const SafetyMap> map_;
