@@ -33,39 +33,54 @@ using test::writeRaster;
 
 constexpr double kArcSecond = 1.0 / 3600.0;
 
-/// A steep synthetic DEM in EPSG:4326, 1" cells, about 3 x 3 km about (lonC, latC).
+/// A steep synthetic DEM in EPSG:4326 about (lonC, latC), 1" cells in latitude and `lonCell`
+/// arc-seconds in longitude (GLO-30 widens them towards the poles), about 3 x 3 km.
 struct GeoRaster {
   std::string path;
-  double lon0 = 0.0;  ///< west edge [deg]
-  double lat0 = 0.0;  ///< north edge [deg]
+  double lon0 = 0.0;       ///< west edge [deg]
+  double lat0 = 0.0;       ///< north edge [deg]
+  double dx = kArcSecond;  ///< cell width [deg]
   int cols = 0;
   int rows = 0;
-  std::vector<double> values;  ///< file rows, north first
-  /// The source samples on a grid in degrees, for the source's bilinear terrain.
-  FloatGrid degrees() const {
-    FloatGrid grid(GridGeometry(lon0, lat0, kArcSecond, cols, rows));
-    for (int r = 0; r < rows; ++r) {
-      for (int c = 0; c < cols; ++c) {
-        grid(c, r) = static_cast<float>(values[static_cast<std::size_t>(r * cols + c)]);
-      }
-    }
-    return grid;
+  std::vector<double> values;  ///< file rows, north first (as float32 in the file)
+
+  double sample(int c, int r) const {
+    return static_cast<double>(static_cast<float>(values[static_cast<std::size_t>(r * cols + c)]));
+  }
+  /// The source's bilinear terrain at (lon, lat) [deg]; nullopt outside the hull of the sample
+  /// centres or next to an unknown sample.
+  std::optional<double> terrain(double lon, double lat) const {
+    const double u = (lon - lon0) / dx - 0.5;
+    const double v = (lat0 - lat) / kArcSecond - 0.5;
+    if (!(u >= 0.0 && v >= 0.0 && u <= cols - 1 && v <= rows - 1)) return std::nullopt;
+    const int c = std::min(static_cast<int>(u), cols - 2);
+    const int r = std::min(static_cast<int>(v), rows - 2);
+    const double a = u - c;
+    const double b = v - r;
+    const double north = sample(c, r) + a * (sample(c + 1, r) - sample(c, r));
+    const double south = sample(c, r + 1) + a * (sample(c + 1, r + 1) - sample(c, r + 1));
+    const double h = north + b * (south - north);
+    if (std::isnan(h) || sample(c, r) < -1000.0 || sample(c + 1, r) < -1000.0 || sample(c, r + 1) < -1000.0 ||
+        sample(c + 1, r + 1) < -1000.0)
+      return std::nullopt;
+    return h;
   }
 };
 
 GeoRaster writeGeoRaster(const std::string& path, double lonC, double latC, std::optional<double> nodata = {},
-                         int holeCol = -1, int holeRow = -1) {
+                         int holeCol = -1, int holeRow = -1, double lonCell = 1.0) {
   GeoRaster raster;
   raster.path = path;
+  raster.dx = lonCell * kArcSecond;
   raster.rows = 100;
-  raster.cols = static_cast<int>(std::ceil(100.0 / std::cos(latC * M_PI / 180.0)));
-  raster.lon0 = lonC - 0.5 * raster.cols * kArcSecond;
+  raster.cols = static_cast<int>(std::ceil(100.0 / std::cos(latC * M_PI / 180.0) / lonCell));
+  raster.lon0 = lonC - 0.5 * raster.cols * raster.dx;
   raster.lat0 = latC + 0.5 * raster.rows * kArcSecond;
   raster.values.resize(static_cast<std::size_t>(raster.cols * raster.rows));
   const double mx = 111320.0 * std::cos(latC * M_PI / 180.0);
   for (int r = 0; r < raster.rows; ++r) {
     for (int c = 0; c < raster.cols; ++c) {
-      const double x = ((c + 0.5) * kArcSecond + raster.lon0 - lonC) * mx;
+      const double x = ((c + 0.5) * raster.dx + raster.lon0 - lonC) * mx;
       const double y = (raster.lat0 - (r + 0.5) * kArcSecond - latC) * 110574.0;
       raster.values[static_cast<std::size_t>(r * raster.cols + c)] =
           1500.0 + 400.0 * std::sin(x / 170.0) * std::cos(y / 230.0) + 0.3 * x;
@@ -76,7 +91,7 @@ GeoRaster writeGeoRaster(const std::string& path, double lonC, double latC, std:
   spec.cols = raster.cols;
   spec.rows = raster.rows;
   spec.crs = "EPSG:4326";
-  spec.geoTransform = {raster.lon0, kArcSecond, 0.0, raster.lat0, 0.0, -kArcSecond};
+  spec.geoTransform = {raster.lon0, raster.dx, 0.0, raster.lat0, 0.0, -kArcSecond};
   spec.nodata = nodata;
   writeRaster(path, spec, raster.values);
   return raster;
@@ -118,6 +133,7 @@ struct Site {
   double lon;
   double lat;
   const char* zone;
+  double lonCell = 1.0;  ///< cell width [arc-seconds]
 };
 
 class ReprojectionSiteTest : public ::testing::TestWithParam<Site> {};
@@ -128,7 +144,8 @@ class ReprojectionSiteTest : public ::testing::TestWithParam<Site> {};
 TEST_P(ReprojectionSiteTest, AutoPicksTheZoneAndBracketsTheSourceTerrain) {
   const Site site = GetParam();
   const auto dir = scratchDir(std::string("reprojection_") + site.name);
-  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), site.lon, site.lat);
+  const GeoRaster raster =
+      writeGeoRaster((dir / "dem.tif").string(), site.lon, site.lat, std::nullopt, -1, -1, site.lonCell);
   const TerrainEnvelope envelope = readReprojectedElevation(raster.path, ReprojectOptions{"auto", 30.0});
   ASSERT_EQ(authorityOf(envelope.geometry()), site.zone);
   const GridGeometry& g = envelope.geometry();
@@ -139,14 +156,13 @@ TEST_P(ReprojectionSiteTest, AutoPicksTheZoneAndBracketsTheSourceTerrain) {
   EXPECT_GT(g.bounds().width(), 3000.0);
   EXPECT_GT(g.bounds().height(), 3000.0);
 
-  const FloatGrid source = raster.degrees();
   const PointTransform toLonLat(site.zone, "EPSG:4326");
   // The naive warp: the source's bilinear value at each target cell centre.
   FloatGrid naive(g, std::numeric_limits<float>::quiet_NaN());
   for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
     for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
       const auto [lon, lat] = toLonLat(g.cellCentreX(c), g.cellCentreY(r));
-      if (auto h = sampleBilinear(source, lon, lat)) naive(c, r) = static_cast<float>(*h);
+      if (auto h = raster.terrain(lon, lat)) naive(c, r) = static_cast<float>(*h);
     }
   }
   std::size_t checked = 0;
@@ -162,7 +178,7 @@ TEST_P(ReprojectionSiteTest, AutoPicksTheZoneAndBracketsTheSourceTerrain) {
       ASSERT_EQ(up.has_value(), low.has_value());
       if (!up) continue;
       const auto [lon, lat] = toLonLat(x, y);
-      const auto truth = sampleBilinear(source, lon, lat);
+      const auto truth = raster.terrain(lon, lat);
       ASSERT_TRUE(truth) << "a known target value over unknown ground at " << x << ", " << y;
       ASSERT_GE(*up, *truth - 1e-6) << "upper below the source terrain at " << x << ", " << y;
       ASSERT_LE(*low, *truth + 1e-6) << "lower above the source terrain at " << x << ", " << y;
@@ -182,7 +198,9 @@ INSTANTIATE_TEST_SUITE_P(Sites, ReprojectionSiteTest,
                          ::testing::Values(Site{"alps", 7.6, 46.0, "EPSG:32632"},
                                            Site{"andes", -70.1, -33.4, "EPSG:32719"},
                                            // centre 12.02 E: east of the 12 E border of zones 32/33
-                                           Site{"zone_border", 12.02, 47.3, "EPSG:32633"}),
+                                           Site{"zone_border", 12.02, 47.3, "EPSG:32633"},
+                                           // GLO-30 north of 60 degrees: 2" x 1" cells
+                                           Site{"north", 10.5, 61.0, "EPSG:32632", 2.0}),
                          [](const ::testing::TestParamInfo<Site>& site) {
                            return std::string(site.param.name);
                          });
@@ -239,13 +257,12 @@ TEST(ReprojectionTest, LayersOfTheEnvelopeAreConservativeAgainstTheSourceSamples
   const SafetyMap map(envelope, p);
   const SamplePoints samples(raster, g, "EPSG:32632");
 
-  const FloatGrid source = raster.degrees();
   const PointTransform toLonLat("EPSG:32632", "EPSG:4326");
   FloatGrid naiveHeights(g, std::numeric_limits<float>::quiet_NaN());
   for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
     for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
       const auto [lon, lat] = toLonLat(g.cellCentreX(c), g.cellCentreY(r));
-      if (auto h = sampleBilinear(source, lon, lat)) naiveHeights(c, r) = static_cast<float>(*h);
+      if (auto h = raster.terrain(lon, lat)) naiveHeights(c, r) = static_cast<float>(*h);
     }
   }
   const SafetyMap naive(ElevationGrid(std::move(naiveHeights)), p);
@@ -379,6 +396,8 @@ TEST(ReprojectionTest, WindowEqualsTheCropOfTheWholeRead) {
   const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
   const ReprojectOptions reproject{"auto", 30.0};
   const TerrainEnvelope whole = readReprojectedElevation(raster.path, reproject);
+  // Described without reading a pixel: the same grid.
+  EXPECT_EQ(describeReprojectedElevation(raster.path, reproject).geometry, whole.geometry());
   const Bounds b = whole.geometry().bounds();
   RasterReadOptions windowed;
   windowed.window = Bounds{b.minX + 0.3 * b.width() + 7.0, b.minY + 0.4 * b.height() - 3.0,
