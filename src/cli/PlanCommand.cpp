@@ -127,14 +127,17 @@ std::string cellCount(const GridGeometry& g) {
 void readDem(const PlanRequest& request, PlanRun& run, CentreArg& start, CentreArg& goal) {
   RasterReadOptions read = request.read.options();
   // With --reproject, the reprojected grid: centres, windows and the read cap are in its CRS.
-  const GridGeometry raster = request.read.describe(request.dem, read).geometry;
+  const RasterDescription description = request.read.describe(request.dem, read);
+  const GridGeometry& raster = description.geometry;
   if (request.relative) {
     for (CentreArg* c : {&start, &goal}) {
       c->x += raster.centreX();
       c->y += raster.centreY();
     }
   }
-  const bool tooLarge = raster.cellCount() > read.maxCells;
+  // Reprojected, the source raster read for the whole grid may be the larger one.
+  const std::size_t cells = std::max(raster.cellCount(), description.sourceCellCount);
+  const bool tooLarge = cells > read.maxCells;
   if (request.read.window) {
     run.window =
         DemWindow{raster, rasterWindow(raster, *request.read.window), false, "asked for with --window"};
@@ -144,7 +147,7 @@ void readDem(const PlanRequest& request, PlanRun& run, CentreArg& start, CentreA
     std::string reason;
     read.window =
         chooseWindow(start.x, start.y, goal.x, goal.y, margin, request.surfaces, raster.cellSize(), reason);
-    const std::string why = tooLarge ? "the raster's " + std::to_string(raster.cellCount()) +
+    const std::string why = tooLarge ? "the raster's " + std::to_string(cells) +
                                            " cells exceed the read cap of " + std::to_string(read.maxCells)
                                      : "asked for with --window-margin";
     run.window = DemWindow{raster, rasterWindow(raster, *read.window), true, why + "; chosen " + reason};

@@ -335,7 +335,7 @@ RasterDescription describeElevationRaster(const std::string& path, const RasterR
   // The raster is described, not read: only the cap on its declared size applies.
   whole.window = Bounds{};
   const OpenRaster raster(path, whole);
-  return {raster.geometry(), raster.driver(), raster.files()};
+  return {raster.geometry(), raster.driver(), raster.files(), raster.geometry().cellCount()};
 }
 
 GridGeometry rasterWindow(const GridGeometry& raster, const Bounds& box) {
@@ -667,7 +667,9 @@ RasterDescription describeReprojectedElevation(const std::string& path, const Re
   whole.window.reset();
   const OpenRaster raster(path, whole, ReadMode::kReprojectionSource);
   const Reprojection target(raster, path, reproject, whole);
-  return {target.whole, raster.driver(), raster.files()};
+  const Georeference& source = raster.georeference();
+  return {target.whole, raster.driver(), raster.files(),
+          static_cast<std::size_t>(source.cols) * static_cast<std::size_t>(source.rows)};
 }
 
 TerrainEnvelope readReprojectedElevation(const std::string& path, const ReprojectOptions& reproject,

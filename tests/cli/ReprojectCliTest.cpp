@@ -139,6 +139,23 @@ TEST(ReprojectCli, PlanRecordsTheReprojectionAndSimulateRebuildsTheGrid) {
                    dir / "simulate.log", out),
             0)
       << out;
+  // The window stp plan chooses is in the target CRS, and stp simulate reads the same window of the
+  // reprojection.
+  const std::string windowed =
+      "plan '" + dem.string() +
+      "' --reproject auto --resolution 30 --relative --start -600,-500,ccw --goal "
+      "500,400 --snap --seed 3 --iterations 300 --budget 20 --window-margin 100 --out '" +
+      (dir / "windowed").string() + "'";
+  ASSERT_EQ(runStp(windowed, dir / "windowed.log", out), 0) << out;
+  EXPECT_NE(out.find("window:       39"), std::string::npos) << out;  // UTM eastings, about 391 000 m
+  const PlannedPathRecord part = readPathFile((dir / "windowed" / "path.json").string());
+  EXPECT_LT(part.dem.cols, record.dem.cols);
+  EXPECT_FALSE(part.dem.sameGrid(grid.geometry));
+  ASSERT_EQ(
+      runStp("simulate '" + (dir / "windowed").string() + "' --out '" + (dir / "sim_windowed").string() + "'",
+             dir / "simulate_windowed.log", out),
+      0)
+      << out;
   // A plain DEM given in its place is not the grid the path was planned on.
   const fs::path other = dir / "other.tif";
   writeGeoTiff(

@@ -129,6 +129,9 @@ struct RasterDescription {
   std::string driver;     ///< "GTiff" or "VRT"
   /// The files it reads: the file itself and, for a VRT, every VRT and raster it references.
   std::vector<std::string> files;
+  /// Cells of the file itself: geometry.cellCount(), or for a reprojection the source raster's,
+  /// which a whole read reads.
+  std::size_t sourceCellCount = 0;
 };
 
 /// Opens `path` under the same rules as readElevationGrid (file, driver, VRT sources, bands,
