@@ -473,8 +473,10 @@ namespace {
 // the second derivative f'' of the map target -> source pixels. The second difference of three
 // lattice points one cell apart is f'' g^2 itself, so the box is widened by the largest second
 // difference among the 9 points (8 times the bend) plus kRoundingPixels for the rounding of the
-// transformation. For UTM from 1" cells at g = 30 m the bend is near 1e-7 source pixel (f'' is of
-// the order of 1 / (Earth radius x pixel size)), far below the margin.
+// transformation. For UTM from 1" cells (31 m) at g = 30 m and 46 deg latitude the bend is about
+// 1e-6 source pixel (f'' is of the order of tan(lat) / (Earth radius x cos(lat) x pixel size),
+// 7e-9 pixel / m^2), three orders below the margin; near the poles it grows as 1 / cos^2(lat), and
+// the margin with it, as it is measured.
 constexpr double kRoundingPixels = 1e-3;
 
 using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, void (*)(OGRCoordinateTransformation*)>;

@@ -3,6 +3,7 @@
 // does not, nodata, caps, windows equal to crops, and the refusal without the option.
 
 #include <gdal.h>
+#include <gdal_utils.h>
 #include <gtest/gtest.h>
 #include <ogr_srs_api.h>
 
@@ -165,6 +166,26 @@ TEST_P(ReprojectionSiteTest, AutoPicksTheZoneAndBracketsTheSourceTerrain) {
       if (auto h = raster.terrain(lon, lat)) naive(c, r) = static_cast<float>(*h);
     }
   }
+  // Each cell's own bound: upper at or above, lower at or below the source terrain at every point
+  // of the square of half-width one cell about its centre.
+  std::size_t squares = 0;
+  for (std::ptrdiff_t r = 0; r < g.rows(); ++r) {
+    for (std::ptrdiff_t c = 0; c < g.cols(); ++c) {
+      if (!envelope.upper.hasData({c, r})) continue;
+      ++squares;
+      for (int a = -2; a <= 2; ++a) {
+        for (int b = -2; b <= 2; ++b) {
+          const auto [lon, lat] =
+              toLonLat(g.cellCentreX(c) + 0.5 * a * g.cellSize(), g.cellCentreY(r) + 0.5 * b * g.cellSize());
+          const auto truth = raster.terrain(lon, lat);
+          ASSERT_TRUE(truth) << "a known cell over unknown ground: " << c << ", " << r;
+          ASSERT_GE(envelope.upper.heights()(c, r), *truth - 1e-6) << c << ", " << r;
+          ASSERT_LE(envelope.lower.heights()(c, r), *truth + 1e-6) << c << ", " << r;
+        }
+      }
+    }
+  }
+  EXPECT_GT(squares, g.cellCount() / 2);
   std::size_t checked = 0;
   double naiveWorst = 0.0;
   double widest = 0.0;
@@ -429,6 +450,28 @@ TEST(ReprojectionTest, WindowEqualsTheCropOfTheWholeRead) {
   RasterReadOptions off;
   off.window = Bounds{b.maxX + 1000.0, b.minY, b.maxX + 2000.0, b.maxY};
   EXPECT_EQ(errorCodeOf([&] { readReprojectedElevation(raster.path, reproject, off); }), ErrorCode::kOffMap);
+}
+
+// A VRT mosaic is opened only with allowVrt, as for readElevationGrid, and reads as its source.
+TEST(ReprojectionTest, AVrtIsReadOnlyWhenAllowed) {
+  const auto dir = scratchDir("reprojection_vrt");
+  const GeoRaster raster = writeGeoRaster((dir / "dem.tif").string(), 7.6, 46.0);
+  const std::string vrt = (dir / "mosaic.vrt").string();
+  const char* names[] = {raster.path.c_str()};
+  GDALDatasetH mosaic = GDALBuildVRT(vrt.c_str(), 1, nullptr, names, nullptr, nullptr);
+  ASSERT_NE(mosaic, nullptr);
+  GDALClose(mosaic);
+  const ReprojectOptions reproject{"auto", 30.0};
+  EXPECT_EQ(errorCodeOf([&] { readReprojectedElevation(vrt, reproject); }), ErrorCode::kUnsupportedFormat);
+  RasterReadOptions allowed;
+  allowed.allowVrt = true;
+  const TerrainEnvelope fromVrt = readReprojectedElevation(vrt, reproject, allowed);
+  const TerrainEnvelope direct = readReprojectedElevation(raster.path, reproject);
+  ASSERT_EQ(fromVrt.geometry(), direct.geometry());
+  EXPECT_EQ(std::memcmp(fromVrt.upper.heights().data(), direct.upper.heights().data(),
+                        direct.upper.heights().size() * sizeof(float)),
+            0);
+  EXPECT_EQ(describeReprojectedElevation(vrt, reproject, allowed).files.size(), 2u);
 }
 
 TEST(ReprojectionTest, CapsRefuseOversizeGrids) {
