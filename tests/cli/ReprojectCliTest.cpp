@@ -3,18 +3,16 @@
 // on it and records the reprojection in path.json, and stp simulate rebuilds the same grid from it.
 // Without the option the DEM is refused as before; half of the option is a usage error.
 
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "RunStp.hpp"
 #include "stp/io/GeoTiff.hpp"
 #include "stp/io/PathFile.hpp"
 #include "stp/io/SafetyLayerFiles.hpp"
@@ -32,13 +30,11 @@ std::string readText(const fs::path& file) {
   return text.str();
 }
 
-/// Runs `stp ARGUMENTS`; returns the exit status and the output (stdout and stderr) in `output`.
+/// Runs `stp ARGUMENTS` (test::runStp) and returns its exit status, its output in `output`.
 int runStp(const std::string& arguments, const fs::path& log, std::string& output) {
-  const std::string command =
-      "'" + std::string(STP_EXE) + "' " + arguments + " > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
+  const int status = test::runStp(arguments, log);
   output = readText(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return status;
 }
 
 /// Rolling hills in EPSG:4326, 1" cells over about 4 x 4 km near (7.6 E, 46.0 N).
