@@ -170,7 +170,7 @@ if(TARGET stp)
 
   # The files of stp plan --out read back through the library: path.json is the planned path.
   stp_add_test_module(cli safe_terrain_planner::safe_terrain_planner cli/PlanOutputTest.cpp cli/SurfacesTilesTest.cpp
-                      cli/SynthTilesTest.cpp cli/ReprojectCliTest.cpp)
+                      cli/SynthTilesTest.cpp cli/InfoTest.cpp cli/ReprojectCliTest.cpp)
   add_dependencies(cli_test stp)
   target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(cli_test PRIVATE STP_EXE="$<TARGET_FILE:stp>"

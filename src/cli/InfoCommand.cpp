@@ -1,8 +1,12 @@
+#include <algorithm>
+#include <cstddef>
 #include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include "Commands.hpp"
 #include "Planning.hpp"
@@ -18,38 +22,54 @@ struct InfoArgs {
   bool json = false;
 };
 
-int runInfo(const InfoArgs& args) {
+/// Why the heights of a raster are not read: it has more cells than a read may take.
+struct UnreadHeights {
+  std::size_t cells = 0;    ///< what a whole read would read
+  std::size_t readCap = 0;  ///< RasterReadOptions::maxCells
+  std::string text() const {
+    return "not read: the raster's " + std::to_string(cells) + " cells exceed the read cap of " +
+           std::to_string(readCap) + " cells (--window XMIN,YMIN,XMAX,YMAX reads a part)";
+  }
+};
+
+/// The summary of a raster: its grid, and the heights unless they were not read.
+int printSummary(const InfoArgs& args, const GridGeometry& g, const RasterDescription& description,
+                 const DemTerrain* terrain, const std::optional<UnreadHeights>& unread) {
   const std::string& path = args.dem;
-  const DemTerrain terrain = args.read.read(path, args.read.options());
-  const ElevationGrid& dem = *terrain.upper;
-  const GridGeometry& g = dem.geometry();
   const Bounds b = g.bounds();
-  const ElevationStats& s = dem.stats();
   const CrsDescription crs = describeCrs(g.crsWkt());
+  const std::optional<ReprojectOptions> reprojection =
+      terrain ? terrain->reprojection : args.read.reprojection();
+  const ElevationStats* s = terrain ? &terrain->upper->stats() : nullptr;
+  const ElevationStats* lower = terrain && terrain->reprojection ? &terrain->lower->stats() : nullptr;
 
   if (args.json) {
     util::Json json{{"file", path},
+                    {"driver", description.driver},
+                    {"files", description.files.size()},
                     {"cols", g.cols()},
                     {"rows", g.rows()},
                     {"cell_size_m", g.cellSize()},
                     {"crs", crs.name},
                     {"crs_authority", crs.authority},
-                    {"extent", {{"min_x", b.minX}, {"min_y", b.minY}, {"max_x", b.maxX}, {"max_y", b.maxY}}},
-                    {"valid_cells", s.validCells},
-                    {"nodata_cells", s.nodataCells},
-                    {"nodata_share", s.nodataShare()}};
-    if (s.validCells > 0) {
-      json["min_height_m"] = s.minHeight;
-      json["max_height_m"] = s.maxHeight;
+                    {"extent", {{"min_x", b.minX}, {"min_y", b.minY}, {"max_x", b.maxX}, {"max_y", b.maxY}}}};
+    if (s) {
+      json["valid_cells"] = s->validCells;
+      json["nodata_cells"] = s->nodataCells;
+      json["nodata_share"] = s->nodataShare();
+      if (s->validCells > 0) {
+        json["min_height_m"] = s->minHeight;
+        json["max_height_m"] = s->maxHeight;
+      }
     }
-    if (terrain.reprojection) {
-      const ElevationStats& lower = terrain.lower->stats();
-      json["reprojection"] = {{"target_crs", terrain.reprojection->targetCrs},
-                              {"resolution_m", terrain.reprojection->resolution},
+    if (unread) json["heights_not_read"] = unread->text();
+    if (reprojection) {
+      json["reprojection"] = {{"target_crs", reprojection->targetCrs},
+                              {"resolution_m", reprojection->resolution},
                               {"heights", "upper: the max of the source samples about each cell"}};
-      if (lower.validCells > 0) {
-        json["reprojection"]["lower_min_height_m"] = lower.minHeight;
-        json["reprojection"]["lower_max_height_m"] = lower.maxHeight;
+      if (lower && lower->validCells > 0) {
+        json["reprojection"]["lower_min_height_m"] = lower->minHeight;
+        json["reprojection"]["lower_max_height_m"] = lower->maxHeight;
       }
     }
     std::cout << util::jsonText(json);
@@ -59,8 +79,11 @@ int runInfo(const InfoArgs& args) {
   std::ostringstream out;
   out << std::fixed;
   out << "file:        " << path << "\n";
-  if (terrain.reprojection) {
-    out << "reprojected: to " << reprojectionText(*terrain.reprojection, g)
+  if (description.driver == "VRT") {
+    out << "mosaic:      a VRT reading " << description.files.size() - 1 << " more file(s)\n";
+  }
+  if (reprojection) {
+    out << "reprojected: to " << reprojectionText(*reprojection, g)
         << "; the figures below are of the upper terrain (the max)\n";
   }
   out << "size:        " << g.cols() << " x " << g.rows() << " cells (" << g.cellCount() << ")\n";
@@ -69,18 +92,34 @@ int runInfo(const InfoArgs& args) {
   out << std::setprecision(2);
   out << "extent:      x " << b.minX << " .. " << b.maxX << ", y " << b.minY << " .. " << b.maxY << " m ("
       << b.width() / 1000.0 << " x " << b.height() / 1000.0 << " km)\n";
-  if (s.validCells > 0) {
-    out << "height:      " << s.minHeight << " .. " << s.maxHeight << " m\n";
-    const ElevationStats& lower = terrain.lower->stats();
-    if (terrain.reprojection && lower.validCells > 0)
-      out << "lower:       " << lower.minHeight << " .. " << lower.maxHeight << " m (the min)\n";
+  if (unread) {
+    out << "height:      " << unread->text() << "\n";
+  } else if (s->validCells > 0) {
+    out << "height:      " << s->minHeight << " .. " << s->maxHeight << " m\n";
+    if (lower && lower->validCells > 0)
+      out << "lower:       " << lower->minHeight << " .. " << lower->maxHeight << " m (the min)\n";
   } else {
     out << "height:      no valid cells\n";
   }
-  out << std::setprecision(3) << "nodata:      " << s.nodataCells << " cells (" << 100.0 * s.nodataShare()
-      << " %)\n";
+  if (s) {
+    out << std::setprecision(3) << "nodata:      " << s->nodataCells << " cells (" << 100.0 * s->nodataShare()
+        << " %)\n";
+  }
   std::cout << out.str();
   return kExitOk;
+}
+
+int runInfo(const InfoArgs& args) {
+  const RasterReadOptions options = args.read.options();
+  const RasterDescription description = args.read.describe(args.dem, options);
+  // A raster too large to read whole is still described: its grid, without its heights.
+  const std::size_t cells = std::max(description.geometry.cellCount(), description.sourceCellCount);
+  if (!options.window && cells > options.maxCells) {
+    return printSummary(args, description.geometry, description, nullptr,
+                        UnreadHeights{cells, options.maxCells});
+  }
+  const DemTerrain terrain = args.read.read(args.dem, options);
+  return printSummary(args, terrain.upper->geometry(), description, &terrain, std::nullopt);
 }
 
 std::function<int()> declareInfo(CLI::App& app) {

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,7 @@ struct Site {
   double lat;
   const char* zone;
   double lonCell = 1.0;  ///< cell width [arc-seconds]
+  friend void PrintTo(const Site& site, std::ostream* out) { *out << site.name; }
 };
 
 class ReprojectionSiteTest : public ::testing::TestWithParam<Site> {};
