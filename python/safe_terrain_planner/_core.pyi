@@ -1804,6 +1804,10 @@ class RasterDescription(metaclass=_pybind11_type):
     def files(self) -> List[str]:
         """the files it reads: the file itself and, for a VRT, every VRT and raster it references"""
         ...
+    @property
+    def source_cell_count(self) -> int:
+        """cells of the file itself, which a whole read reads (for a reprojection, the source's)"""
+        ...
 
 class SafePlanner(metaclass=_pybind11_type):
     """Plans safe paths over one SafetyMap from a start loiter (or a state on an earlier path) to a goal
@@ -1860,7 +1864,15 @@ class SafetyMap(metaclass=_pybind11_type):
     altitude (H+ + H-) / 2. Heights [m] in the DEM's datum, on the DEM's grid; NaN = unknown. Immutable;
     building it releases the GIL.
     """
+    @overload
     def __init__(self, dem: ElevationGrid, parameters: SurfaceParameters = ...) -> None:
+        ...
+    @overload
+    def __init__(self, terrain: TerrainEnvelope, parameters: SurfaceParameters = ...) -> None:
+        """The layers of a terrain known between two bounds (read_reprojected_elevation): D- and H- from
+        terrain.upper, D+ and H+ from terrain.lower, so that the band never reaches below the floor or
+        above the ceiling of any ground between them.
+        """
         ...
     @property
     def parameters(self) -> SurfaceParameters:
@@ -1980,6 +1992,26 @@ class SurfaceParameters(metaclass=_pybind11_type):
     def threads(self, value: int) -> None: ...
     def validate(self) -> None:
         """raises InvalidArgumentError out of the domain"""
+        ...
+
+class TerrainEnvelope(metaclass=_pybind11_type):
+    """Two terrains on one grid that enclose the ground: the bilinear terrain through
+    `upper` lies at or above it everywhere, the one through `lower` at or below it
+    (what a conservative reprojection gives; SafetyMap(terrain) uses both).
+    """
+    def __init__(self, upper: ElevationGrid, lower: ElevationGrid) -> None:
+        """Raises InvalidArgumentError when the two grids differ in origin, cell size, size or CRS"""
+        ...
+    @property
+    def upper(self) -> ElevationGrid:
+        """heights [m] at or above the ground about each cell centre"""
+        ...
+    @property
+    def lower(self) -> ElevationGrid:
+        """heights [m] at or below it, on the same grid"""
+        ...
+    @property
+    def geometry(self) -> GridGeometry:
         ...
 
 class TerrainModel(metaclass=_pybind11_type):
@@ -2322,6 +2354,16 @@ def read_path_file(file: str) -> PlannedPathRecord:
     """reads path.json; raises IoError, ResourceLimitError or UnsupportedFormatError"""
     ...
 
+def read_reprojected_elevation(path: str, *, target_crs: str = ..., resolution: float, max_cells: int = ..., max_raster_cells: int = ..., allow_vrt: bool = ..., window: Optional[Tuple[float, float, float, float]] = ..., accept_all_unknown: bool = ...) -> TerrainEnvelope:
+    """Reads a DEM in any CRS (a geographic one such as SRTM or Copernicus GLO-30 included) onto a grid of
+    square cells of `resolution` m in target_crs ('auto': the UTM zone of the raster's centre, or any
+    metric CRS), conservatively (stp::readReprojectedElevation): `upper` holds the max, `lower` the min
+    of the source samples of every source patch the square of two cells about a centre meets. A window
+    is in the target CRS. Raises as read_elevation_grid does, InvalidArgumentError for a resolution
+    that is not > 0 and GeoreferenceError for a target CRS that is unknown or not metric.
+    """
+    ...
+
 def simulate_flight(path: FlightPath, goal: Loiter, aircraft: AircraftParameters = ..., wind: WindParameters = ..., options: FlightSimulationOptions = ...) -> FlightLog:
     """Flies `path` and then the goal loiter in closed loop (NPFG guidance, a point-mass fixed-wing model)
     in the wind; deterministic for the wind's seed. Releases the GIL.
@@ -2334,6 +2376,12 @@ def steady_wind_with_gusts(steady: numpy.typing.ArrayLike, gust_sigma: float, se
 
 def terrain_height(shape: Union[FlatTerrain, InclinedPlane, Cone, VValley, VerticalStep, AlpineTerrain], dx: float, dy: float) -> float:
     """height [m] of a shape at offset (dx east, dy north) [m] from the grid centre"""
+    ...
+
+def utm_zone_crs(longitude: float, latitude: float) -> str:
+    """The UTM zone CRS ('EPSG:326zz' north, 'EPSG:327zz' south) of a WGS 84 point [deg]: what
+    target_crs='auto' picks for a raster's centre. Raises InvalidArgumentError off the globe.
+    """
     ...
 
 def wind_blowing_towards(speed: float, heading: float) -> numpy.typing.NDArray[numpy.float64]:

@@ -10,6 +10,7 @@
 #include "stp/grid/ElevationGrid.hpp"
 #include "stp/grid/GridGeometry.hpp"
 #include "stp/grid/SyntheticTerrain.hpp"
+#include "stp/grid/TerrainEnvelope.hpp"
 #include "stp/io/GeoTiff.hpp"
 
 namespace stp::python {
@@ -139,7 +140,9 @@ void bindGrid(py::module_& m) {
       .def_readonly("geometry", &RasterDescription::geometry, "the whole raster, north-up")
       .def_readonly("driver", &RasterDescription::driver, "'GTiff' or 'VRT'")
       .def_readonly("files", &RasterDescription::files,
-                    "the files it reads: the file itself and, for a VRT, every VRT and raster it references");
+                    "the files it reads: the file itself and, for a VRT, every VRT and raster it references")
+      .def_readonly("source_cell_count", &RasterDescription::sourceCellCount,
+                    "cells of the file itself, which a whole read reads (for a reprojection, the source's)");
 
   m.def(
       "read_elevation_grid",
@@ -176,6 +179,52 @@ void bindGrid(py::module_& m) {
       "window's), max_raster_cells the raster's declared size.\n"
       "Raises IoError, UnsupportedFormatError, GeoreferenceError, ResourceLimitError, NodataError,\n"
       "InvalidArgumentError (a degenerate window) or OffMapError (a window off the raster).");
+
+  py::class_<TerrainEnvelope>(
+      m, "TerrainEnvelope",
+      "Two terrains on one grid that enclose the ground: the bilinear terrain through\n"
+      "`upper` lies at or above it everywhere, the one through `lower` at or below it\n"
+      "(what a conservative reprojection gives; SafetyMap(terrain) uses both).")
+      .def(py::init([](const ElevationGrid& upper, const ElevationGrid& lower) {
+             return TerrainEnvelope(upper, lower);
+           }),
+           py::arg("upper"), py::arg("lower"),
+           "Raises InvalidArgumentError when the two grids differ in origin, cell size, size or CRS")
+      .def_readonly("upper", &TerrainEnvelope::upper,
+                    "heights [m] at or above the ground about each cell centre")
+      .def_readonly("lower", &TerrainEnvelope::lower, "heights [m] at or below it, on the same grid")
+      .def_property_readonly("geometry", &TerrainEnvelope::geometry,
+                             py::return_value_policy::reference_internal);
+
+  m.def(
+      "read_reprojected_elevation",
+      [](const std::string& path, const std::string& targetCrs, double resolution, std::size_t maxCells,
+         std::size_t maxRasterCells, bool allowVrt,
+         std::optional<std::tuple<double, double, double, double>> window, bool acceptAllUnknown) {
+        RasterReadOptions options;
+        options.maxCells = maxCells;
+        options.maxRasterCells = maxRasterCells;
+        options.allowVrt = allowVrt;
+        if (window) options.window = boundsOf(*window);
+        options.acceptAllUnknown = acceptAllUnknown;
+        return readReprojectedElevation(path, ReprojectOptions{targetCrs, resolution}, options);
+      },
+      py::arg("path"), py::kw_only(), py::arg("target_crs") = ReprojectOptions{}.targetCrs,
+      py::arg("resolution"), py::arg("max_cells") = RasterReadOptions{}.maxCells,
+      py::arg("max_raster_cells") = RasterReadOptions{}.maxRasterCells,
+      py::arg("allow_vrt") = RasterReadOptions{}.allowVrt, py::arg("window") = py::none(),
+      py::arg("accept_all_unknown") = RasterReadOptions{}.acceptAllUnknown,
+      py::call_guard<py::gil_scoped_release>(),
+      "Reads a DEM in any CRS (a geographic one such as SRTM or Copernicus GLO-30 included) onto a grid of\n"
+      "square cells of `resolution` m in target_crs ('auto': the UTM zone of the raster's centre, or any\n"
+      "metric CRS), conservatively (stp::readReprojectedElevation): `upper` holds the max, `lower` the min\n"
+      "of the source samples of every source patch the square of two cells about a centre meets. A window\n"
+      "is in the target CRS. Raises as read_elevation_grid does, InvalidArgumentError for a resolution\n"
+      "that is not > 0 and GeoreferenceError for a target CRS that is unknown or not metric.");
+
+  m.def("utm_zone_crs", &utmZoneCrs, py::arg("longitude"), py::arg("latitude"),
+        "The UTM zone CRS ('EPSG:326zz' north, 'EPSG:327zz' south) of a WGS 84 point [deg]: what\n"
+        "target_crs='auto' picks for a raster's centre. Raises InvalidArgumentError off the globe.");
 
   m.def(
       "describe_elevation_raster",

@@ -56,6 +56,14 @@ void bindSurfaces(py::module_& m) {
              return std::make_shared<SafetyMap>(dem, parameters);
            }),
            py::arg("dem"), py::arg("parameters") = SurfaceParameters{})
+      .def(py::init([](const TerrainEnvelope& terrain, SurfaceParameters parameters) {
+             py::gil_scoped_release release;
+             return std::make_shared<SafetyMap>(terrain, parameters);
+           }),
+           py::arg("terrain"), py::arg("parameters") = SurfaceParameters{},
+           "The layers of a terrain known between two bounds (read_reprojected_elevation): D- and H- from\n"
+           "terrain.upper, D+ and H+ from terrain.lower, so that the band never reaches below the floor or\n"
+           "above the ceiling of any ground between them.")
       .def_property_readonly("parameters", &SafetyMap::parameters)
       .def_property_readonly("geometry", &SafetyMap::geometry, py::return_value_policy::reference_internal)
       .def_property_readonly(

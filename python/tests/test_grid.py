@@ -168,6 +168,7 @@ def test_a_vrt_mosaic_is_read_only_when_allowed(stp_cli, out_dir):
     assert isinstance(described, stp.RasterDescription)
     assert described.driver == "VRT"
     assert (described.geometry.cols, described.geometry.rows) == (90, 70)
+    assert described.source_cell_count == 90 * 70
     assert len(described.files) == 1 + 9  # the VRT and its 3 x 3 tiles
     mosaic = stp.read_elevation_grid(str(vrt), allow_vrt=True)
     assert mosaic.geometry == described.geometry

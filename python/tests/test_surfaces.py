@@ -139,3 +139,40 @@ def test_bad_parameters_raise():
         stp.SurfaceParameters(loiter_radius=-1.0).validate()
     with pytest.raises(stp.ResourceLimitError):
         stp.SafetyMap(dem, stp.SurfaceParameters(max_clearance=20000.0))
+
+
+def test_a_geographic_dem_reprojected_gives_the_layers_of_stp_surfaces_and_encloses_the_ground(stp_cli, out_dir):
+    # A steep cone on 1" cells in WGS 84 longitude / latitude, north of Zermatt.
+    rows, cols = 120, 150
+    geometry = stp.GridGeometry(7.70, 46.05, 1.0 / 3600.0, cols, rows, stp.crs_wkt_from_definition("EPSG:4326"))
+    r, c = np.mgrid[0:rows, 0:cols]
+    metres = np.hypot((c - cols / 2) * 21.5, (r - rows / 2) * 30.9)
+    heights = (2600.0 - 0.25 * metres).astype(np.float32)
+    source = out_dir / "geographic_cone.tif"
+    stp.write_geotiff(stp.ElevationGrid(heights, geometry), str(source))
+
+    with pytest.raises(stp.GeoreferenceError):
+        stp.read_elevation_grid(str(source))
+    terrain = stp.read_reprojected_elevation(str(source), resolution=25.0)
+    assert isinstance(terrain, stp.TerrainEnvelope)
+    assert stp.utm_zone_crs(7.70 + cols / 7200.0, 46.05 - rows / 7200.0) == "EPSG:32632"
+    assert "UTM zone 32N" in terrain.geometry.crs_wkt
+    assert terrain.geometry.cell_size == 25.0
+    assert terrain.upper.geometry == terrain.lower.geometry == terrain.geometry
+    upper, lower = terrain.upper.heights, terrain.lower.heights
+    known = ~np.isnan(upper)
+    assert known.sum() > 0.5 * upper.size
+    assert np.array_equal(known, ~np.isnan(lower))
+    assert (upper[known] >= lower[known]).all() and (upper[known] > lower[known]).any()
+    with pytest.raises(stp.InvalidArgumentError):
+        stp.TerrainEnvelope(terrain.upper, stp.read_reprojected_elevation(str(source), resolution=30.0).lower)
+
+    band = stp.SafetyMap(terrain)
+    assert band.valid_loiter_count > 0
+    folder = out_dir / "reprojected_layers"
+    stp_cli("surfaces", source, "--reproject", "auto", "--resolution", 25, "--out", folder)
+    for file, layer in LAYERS:
+        assert same_bits(read_layer(folder / file), getattr(band, layer)), file
+    # Floor from the upper terrain, ceiling from the lower one.
+    assert same_bits(band.min_surface_layer, stp.SafetyMap(terrain.upper).min_surface_layer)
+    assert same_bits(band.max_surface_layer, stp.SafetyMap(terrain.lower).max_surface_layer)
