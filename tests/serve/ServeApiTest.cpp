@@ -211,6 +211,7 @@ TEST(ServeApi, MapDescribesTheDemTheBandAndTheLimits) {
   EXPECT_EQ(map["cols"], g.cols());
   EXPECT_EQ(map["rows"], g.rows());
   EXPECT_EQ(map["cell_size_m"], g.cellSize());
+  EXPECT_TRUE(map["reprojection"].is_null());  // the demo DEM is read as it is
   EXPECT_EQ(map["bounds"]["min_x"], g.bounds().minX);
   EXPECT_EQ(map["bounds"]["max_y"], g.bounds().maxY);
   EXPECT_EQ(map["crs"], "CH1903+ / LV95");

@@ -336,6 +336,12 @@ class PlanServer::Impl {
     json["rows"] = g.rows();
     json["cell_size_m"] = g.cellSize();
     json["crs"] = transform_->demCrsName();
+    json["reprojection"] = nullptr;
+    if (reprojection_) {
+      json["reprojection"] = {{"target_crs", reprojection_->targetCrs},
+                              {"resolution_m", reprojection_->resolution},
+                              {"description", reprojectionText(*reprojection_, g)}};
+    }
     json["bounds"] = {{"min_x", b.minX}, {"min_y", b.minY}, {"max_x", b.maxX}, {"max_y", b.maxY}};
     json["band"] = {{"min_clearance_m", p.minClearance},   {"max_clearance_m", p.maxClearance},
                     {"loiter_radius_m", p.loiterRadius},   {"map_edge", stp::toString(p.mapEdge)},
