@@ -107,6 +107,7 @@ stp_add_component(io
   src/io/SafetyLayerFiles.cpp
   src/io/SafetyTileFiles.cpp
   src/io/GeodeticTransform.cpp
+  src/io/CrsTransforms.cpp
   src/io/PathFiles.cpp
   src/io/PathFile.cpp
   src/io/MavlinkMission.cpp

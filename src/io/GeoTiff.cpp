@@ -17,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "CrsTransforms.hpp"
 #include "GdalSession.hpp"
 #include "VrtSources.hpp"
 
@@ -479,34 +480,6 @@ namespace {
 // the margin with it, as it is measured.
 constexpr double kRoundingPixels = 1e-3;
 
-using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, void (*)(OGRCoordinateTransformation*)>;
-
-void destroyTransform(OGRCoordinateTransformation* t) { OGRCoordinateTransformation::DestroyCT(t); }
-
-OGRSpatialReference traditionalOrder(const std::string& definition, const std::string& what) {
-  OGRSpatialReference srs;
-  if (srs.SetFromUserInput(definition.c_str()) != OGRERR_NONE)
-    throw GeoreferenceError(what + ": GDAL cannot resolve the CRS '" + definition + "'");
-  // Longitude first for geographic CRSs, as x.
-  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return srs;
-}
-
-TransformPtr strictTransform(const OGRSpatialReference& from, const OGRSpatialReference& to,
-                             const std::string& what) {
-  OGRCoordinateTransformationOptions transformOptions;
-  transformOptions.SetBallparkAllowed(false);
-  OGRCoordinateTransformation* t = OGRCreateCoordinateTransformation(&from, &to, transformOptions);
-  if (t == nullptr) {
-    const char* fromName = from.GetName();
-    const char* toName = to.GetName();
-    throw GeoreferenceError(what + ": PROJ has no transformation from " + (fromName ? fromName : "?") +
-                            " to " + (toName ? toName : "?") +
-                            " other than a ballpark (no-op) one, which is refused");
-  }
-  return TransformPtr(t, &destroyTransform);
-}
-
 /// Transforms the points in place; a point PROJ cannot transform becomes NaN.
 void transformPoints(OGRCoordinateTransformation& transform, std::vector<double>& x, std::vector<double>& y) {
   std::vector<int> success(x.size(), 0);
@@ -583,8 +556,8 @@ struct Reprojection {
   OGRSpatialReference sourceSrs;
   OGRSpatialReference targetSrs;
   std::string targetDefinition;  ///< as given, or the UTM zone chosen for auto
-  TransformPtr toTarget{nullptr, &destroyTransform};
-  TransformPtr toSource{nullptr, &destroyTransform};
+  io::TransformPtr toTarget{nullptr, &io::destroyTransform};
+  io::TransformPtr toSource{nullptr, &io::destroyTransform};
   GridGeometry whole;
 
   Reprojection(const OpenRaster& raster, const std::string& path, const ReprojectOptions& reproject,
@@ -601,7 +574,7 @@ struct Reprojection {
     }
     const Georeference& src = raster.georeference();
     const std::string what = quoted(path);
-    sourceSrs = traditionalOrder(src.crsWkt, what);
+    sourceSrs = io::spatialReference(src.crsWkt, what);
 
     // The target CRS: for auto, the UTM zone of the raster's centre (standard 6-degree zones; the
     // Norway and Svalbard exceptions are not applied).
@@ -614,12 +587,13 @@ struct Reprojection {
       geographic.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
       std::vector<double> cx{src.originX + 0.5 * static_cast<double>(src.cols) * src.dx};
       std::vector<double> cy{src.originY - 0.5 * static_cast<double>(src.rows) * src.dy};
-      if (!sourceSrs.IsGeographic()) transformPoints(*strictTransform(sourceSrs, geographic, what), cx, cy);
+      if (!sourceSrs.IsGeographic())
+        transformPoints(*io::strictTransform(sourceSrs, geographic, what), cx, cy);
       if (!std::isfinite(cx[0]))
         throw GeoreferenceError(what + ": the raster's centre has no longitude and latitude");
       targetDefinition = utmZoneCrs(cx[0], cy[0]);
     }
-    targetSrs = traditionalOrder(targetDefinition, "the reprojection");
+    targetSrs = io::spatialReference(targetDefinition, "the reprojection");
     {
       const bool planar = targetSrs.IsProjected() || targetSrs.IsLocal();
       if (!planar || std::abs(targetSrs.GetLinearUnits(nullptr) - 1.0) > 1e-12) {
@@ -628,8 +602,8 @@ struct Reprojection {
       }
     }
     const std::string targetWkt = wktOf(targetSrs, what);
-    toTarget = strictTransform(sourceSrs, targetSrs, what);
-    toSource = strictTransform(targetSrs, sourceSrs, what);
+    toTarget = io::strictTransform(sourceSrs, targetSrs, what);
+    toSource = io::strictTransform(targetSrs, sourceSrs, what);
 
     // The target grid covering the raster's footprint, its edges on multiples of the resolution.
     std::vector<double> ox;

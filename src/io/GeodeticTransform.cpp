@@ -6,73 +6,11 @@
 #include <cmath>
 #include <sstream>
 
+#include "CrsTransforms.hpp"
 #include "GdalSession.hpp"
 #include "stp/Error.hpp"
 
 namespace stp {
-namespace {
-
-using TransformPtr = std::unique_ptr<OGRCoordinateTransformation, void (*)(OGRCoordinateTransformation*)>;
-
-void destroyTransform(OGRCoordinateTransformation* t) { OGRCoordinateTransformation::DestroyCT(t); }
-
-OGRSpatialReference fromDefinition(const std::string& definition, const std::string& what) {
-  OGRSpatialReference srs;
-  if (srs.SetFromUserInput(definition.c_str()) != OGRERR_NONE)
-    throw GeoreferenceError(what + ": GDAL cannot resolve '" + definition + "'");
-  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  return srs;
-}
-
-std::string nameOf(const OGRSpatialReference& srs) {
-  const char* name = srs.GetName();
-  return name != nullptr ? std::string(name) : std::string("unnamed CRS");
-}
-
-std::string authorityOf(const OGRSpatialReference& srs) {
-  const char* code = srs.GetAuthorityCode(nullptr);
-  const char* name = srs.GetAuthorityName(nullptr);
-  if (code == nullptr || name == nullptr) return {};
-  return std::string(name) + ":" + code;
-}
-
-/// A CRS as projinfo accepts it: its code, "EPSG:h+v" for a compound of two coded parts, else its name.
-std::string codeOf(const OGRSpatialReference& srs) {
-  if (!authorityOf(srs).empty()) return authorityOf(srs);
-  if (srs.IsCompound()) {
-    const char* h = srs.GetAuthorityCode("COMPD_CS|PROJCS");
-    const char* v = srs.GetAuthorityCode("COMPD_CS|VERT_CS");
-    if (h != nullptr && v != nullptr) return std::string("EPSG:") + h + "+" + v;
-  }
-  return "'" + nameOf(srs) + "'";
-}
-
-std::string missingGridHint(const OGRSpatialReference& from, const OGRSpatialReference& to) {
-  std::ostringstream hint;
-  hint << " (the geoid or datum grid it needs is probably not installed; `projinfo -s " << codeOf(from)
-       << " -t " << codeOf(to)
-       << " --spatial-test intersects` names it; grids come from https://cdn.proj.org, into a PROJ data "
-          "folder, "
-          "or with PROJ_NETWORK=ON)";
-  return hint.str();
-}
-
-/// A transformation that never falls back to a ballpark (no-op) operation.
-TransformPtr strictTransform(const OGRSpatialReference& from, const OGRSpatialReference& to,
-                             const std::string& what) {
-  OGRCoordinateTransformationOptions options;
-  options.SetBallparkAllowed(false);
-  OGRCoordinateTransformation* t = OGRCreateCoordinateTransformation(&from, &to, options);
-  if (t == nullptr) {
-    // GDAL's own message repeats both CRSs as WKT; ours names them.
-    throw GeoreferenceError(what + ": PROJ has no transformation from " + nameOf(from) + " to " + nameOf(to) +
-                            " on this machine other than a ballpark (no-op) one, which is refused" +
-                            missingGridHint(from, to));
-  }
-  return TransformPtr(t, &destroyTransform);
-}
-
-}  // namespace
 
 const char* toString(HeightReference reference) {
   switch (reference) {
@@ -89,8 +27,8 @@ const char* toString(HeightReference reference) {
 class GeodeticTransform::Impl {
  public:
   HeightReference target = HeightReference::kDem;
-  TransformPtr horizontal{nullptr, &destroyTransform};
-  TransformPtr vertical{nullptr, &destroyTransform};  // 3D, only for kEgm96 / kEllipsoid
+  io::TransformPtr horizontal{nullptr, &io::destroyTransform};
+  io::TransformPtr vertical{nullptr, &io::destroyTransform};  // 3D, only for kEgm96 / kEllipsoid
   std::string label;
   std::string verticalDatum;
   std::string crsName;
@@ -103,7 +41,7 @@ GeodeticTransform::GeodeticTransform(const GridGeometry& geometry, HeightReferen
   impl_->target = target;
   if (geometry.crsWkt().empty())
     throw GeoreferenceError("exports need the DEM's CRS to compute WGS 84 coordinates; the grid has none");
-  OGRSpatialReference dem = fromDefinition(geometry.crsWkt(), "DEM CRS");
+  OGRSpatialReference dem = io::spatialReference(geometry.crsWkt(), "DEM CRS");
   OGRSpatialReference horizontal = dem;
   std::optional<OGRSpatialReference> vertical;
   if (dem.IsCompound()) {
@@ -111,31 +49,32 @@ GeodeticTransform::GeodeticTransform(const GridGeometry& geometry, HeightReferen
     if (const char* v = dem.GetAttrValue("COMPD_CS|VERT_CS"); v != nullptr)
       impl_->verticalDatum = v;
     else
-      impl_->verticalDatum = nameOf(dem);
+      impl_->verticalDatum = io::nameOf(dem);
   }
   if (!demVerticalCrs.empty()) {
-    OGRSpatialReference v = fromDefinition(demVerticalCrs, "DEM vertical datum");
+    OGRSpatialReference v = io::spatialReference(demVerticalCrs, "DEM vertical datum");
     if (!v.IsVertical())
       throw GeoreferenceError("DEM vertical datum: '" + demVerticalCrs + "' is not a vertical CRS");
     vertical = v;
-    impl_->verticalDatum = nameOf(v) + (authorityOf(v).empty() ? "" : " (" + authorityOf(v) + ")");
+    impl_->verticalDatum =
+        io::nameOf(v) + (io::authorityOf(v).empty() ? "" : " (" + io::authorityOf(v) + ")");
   }
-  impl_->crsName = nameOf(horizontal);
+  impl_->crsName = io::nameOf(horizontal);
 
-  OGRSpatialReference wgs84 = fromDefinition("EPSG:4326", "WGS 84");
-  impl_->horizontal = strictTransform(horizontal, wgs84, "horizontal");
+  OGRSpatialReference wgs84 = io::spatialReference("EPSG:4326", "WGS 84");
+  impl_->horizontal = io::strictTransform(horizontal, wgs84, "horizontal");
 
   if (target == HeightReference::kDem) {
     impl_->label = impl_->verticalDatum.empty() ? "DEM heights (vertical datum not declared by the DEM)"
                                                 : "DEM heights, " + impl_->verticalDatum;
   } else {
     const bool egm96 = target == HeightReference::kEgm96;
-    OGRSpatialReference to = fromDefinition(egm96 ? "EPSG:4326+5773" : "EPSG:4979", "target");
+    OGRSpatialReference to = io::spatialReference(egm96 ? "EPSG:4326+5773" : "EPSG:4979", "target");
     impl_->label = egm96 ? "EGM96 height (EPSG:5773)" : "WGS 84 ellipsoidal height (EPSG:4979)";
     OGRSpatialReference from = dem;
     if (vertical) {
       from.Clear();
-      if (from.SetCompoundCS((nameOf(horizontal) + " + " + nameOf(*vertical)).c_str(), &horizontal,
+      if (from.SetCompoundCS((io::nameOf(horizontal) + " + " + io::nameOf(*vertical)).c_str(), &horizontal,
                              &*vertical) != OGRERR_NONE)
         throw GeoreferenceError("cannot combine the DEM CRS with the vertical datum '" + demVerticalCrs +
                                 "'");
@@ -147,7 +86,7 @@ GeodeticTransform::GeodeticTransform(const GridGeometry& geometry, HeightReferen
           "LN02 "
           "heights of swissALTI3D in LV03, EPSG:5729 for LHN95) or keep the DEM's heights");
     }
-    impl_->vertical = strictTransform(from, to, "heights to " + impl_->label);
+    impl_->vertical = io::strictTransform(from, to, "heights to " + impl_->label);
     // Try it once: PROJ may accept an operation whose grid is missing and fail only per point.
     double px = geometry.centreX();
     double py = geometry.centreY();
@@ -155,9 +94,9 @@ GeodeticTransform::GeodeticTransform(const GridGeometry& geometry, HeightReferen
     int ok = FALSE;
     CPLErrorReset();
     if (!impl_->vertical->Transform(1, &px, &py, &pz, nullptr, &ok) || !ok || !std::isfinite(pz)) {
-      throw GeoreferenceError("heights to " + impl_->label + ": PROJ cannot convert from " + nameOf(from) +
-                              " at the DEM centre: " + errors.lastMessage("no message from PROJ") +
-                              missingGridHint(from, to));
+      throw GeoreferenceError("heights to " + impl_->label + ": PROJ cannot convert from " +
+                              io::nameOf(from) + " at the DEM centre: " +
+                              errors.lastMessage("no message from PROJ") + io::missingGridHint(from, to));
     }
   }
 }
@@ -200,11 +139,11 @@ const std::string& GeodeticTransform::demCrsName() const { return impl_->crsName
 
 std::optional<double> GeodeticTransform::egm96Undulation(double longitude, double latitude) {
   io::GdalErrorCapture errors;
-  OGRSpatialReference from = fromDefinition("EPSG:4326+5773", "EGM96");
-  OGRSpatialReference to = fromDefinition("EPSG:4979", "WGS 84 3D");
+  OGRSpatialReference from = io::spatialReference("EPSG:4326+5773", "EGM96");
+  OGRSpatialReference to = io::spatialReference("EPSG:4979", "WGS 84 3D");
   OGRCoordinateTransformationOptions options;
   options.SetBallparkAllowed(false);
-  TransformPtr t(OGRCreateCoordinateTransformation(&from, &to, options), &destroyTransform);
+  io::TransformPtr t(OGRCreateCoordinateTransformation(&from, &to, options), &io::destroyTransform);
   if (!t) return std::nullopt;
   double x = longitude;
   double y = latitude;

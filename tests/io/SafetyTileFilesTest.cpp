@@ -14,6 +14,7 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "stp/grid/SyntheticTerrain.hpp"
 #include "stp/io/GeoTiff.hpp"
@@ -73,6 +74,16 @@ FloatGrid readMosaic(const std::string& path) {
   return ::testing::AssertionSuccess();
 }
 
+/// The five float mosaics of writeSafetyTileMosaics, read back, are `whole`'s layers bit for bit.
+void expectFloatMosaicsAreTheLayersOf(const std::vector<std::string>& mosaics, const SafetyMap& whole) {
+  ASSERT_EQ(mosaics.size(), kSafetyLayerFiles.size());
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[0]), whole.minSurfaceLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[1]), whole.maxSurfaceLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[2]), whole.loiterFloorLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[3]), whole.loiterCeilingLayer()));
+  EXPECT_TRUE(sameBits(readMosaic(mosaics[4]), whole.loiterAltitudeLayer()));
+}
+
 TEST(SafetyTileFiles, MosaicsOfTheWrittenTilesReadBackAsTheWholeMapLayersBitForBit) {
   const ElevationGrid dem = alpineWithHoles();
   const SurfaceParameters p;
@@ -91,11 +102,7 @@ TEST(SafetyTileFiles, MosaicsOfTheWrittenTilesReadBackAsTheWholeMapLayersBitForB
   const auto mosaics = writeSafetyTileMosaics(dir, tiling);
   ASSERT_EQ(mosaics.size(), kSafetyLayerFiles.size());
   const SafetyMap whole(dem, p);
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[0]), whole.minSurfaceLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[1]), whole.maxSurfaceLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[2]), whole.loiterFloorLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[3]), whole.loiterCeilingLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[4]), whole.loiterAltitudeLayer()));
+  expectFloatMosaicsAreTheLayersOf(mosaics, whole);
   const FloatGrid valid = readMosaic(mosaics[5]);
   std::size_t count = 0;
   for (std::size_t k = 0; k < valid.size(); ++k) {
@@ -232,11 +239,7 @@ TEST(SafetyTileFiles, ResumingAfterAKilledWriterGivesTheSameMosaicsAsOneRun) {
   ASSERT_EQ(doneCount(), tiling.tileCount());
   const auto mosaics = writeSafetyTileMosaics(dir, tiling);
   const SafetyMap whole(dem, p);
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[0]), whole.minSurfaceLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[1]), whole.maxSurfaceLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[2]), whole.loiterFloorLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[3]), whole.loiterCeilingLayer()));
-  EXPECT_TRUE(sameBits(readMosaic(mosaics[4]), whole.loiterAltitudeLayer()));
+  expectFloatMosaicsAreTheLayersOf(mosaics, whole);
   test::recordFigure("tiles_done_when_killed", static_cast<double>(before));
   test::recordFigure("partial_tile_folders_left_by_the_kill", static_cast<double>(partialsLeft));
 }
