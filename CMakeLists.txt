@@ -103,6 +103,8 @@ target_link_libraries(stp_core PUBLIC Eigen3::Eigen)
 stp_add_component(io
   src/io/GeoTiff.cpp
   src/io/MosaicVrt.cpp
+  src/io/RasterSource.cpp
+  src/io/Reprojection.cpp
   src/io/VrtSources.cpp
   src/io/SafetyLayerFiles.cpp
   src/io/SafetyTileFiles.cpp
