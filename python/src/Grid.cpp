@@ -35,6 +35,19 @@ Bounds boundsOf(const std::tuple<double, double, double, double>& box) {
   return {std::get<0>(box), std::get<1>(box), std::get<2>(box), std::get<3>(box)};
 }
 
+/// The read options both readers take from Python: caps, VRT, window and all-unknown reads.
+RasterReadOptions readOptions(std::size_t maxCells, std::size_t maxRasterCells, bool allowVrt,
+                              const std::optional<std::tuple<double, double, double, double>>& window,
+                              bool acceptAllUnknown) {
+  RasterReadOptions options;
+  options.maxCells = maxCells;
+  options.maxRasterCells = maxRasterCells;
+  options.allowVrt = allowVrt;
+  if (window) options.window = boundsOf(*window);
+  options.acceptAllUnknown = acceptAllUnknown;
+  return options;
+}
+
 }  // namespace
 
 void bindGrid(py::module_& m) {
@@ -150,16 +163,11 @@ void bindGrid(py::module_& m) {
          double minPlausibleHeight, double maxPlausibleHeight, std::vector<std::string> allowedDrivers,
          bool allowVrt, std::optional<std::tuple<double, double, double, double>> window,
          bool acceptAllUnknown) {
-        RasterReadOptions options;
+        RasterReadOptions options = readOptions(maxCells, maxRasterCells, allowVrt, window, acceptAllUnknown);
         options.allowMissingCrs = allowMissingCrs;
-        options.maxCells = maxCells;
-        options.maxRasterCells = maxRasterCells;
         options.minPlausibleHeight = minPlausibleHeight;
         options.maxPlausibleHeight = maxPlausibleHeight;
         options.allowedDrivers = std::move(allowedDrivers);
-        options.allowVrt = allowVrt;
-        if (window) options.window = boundsOf(*window);
-        options.acceptAllUnknown = acceptAllUnknown;
         return std::make_shared<ElevationGrid>(readElevationGrid(path, options));
       },
       py::arg("path"), py::kw_only(), py::arg("allow_missing_crs") = RasterReadOptions{}.allowMissingCrs,
@@ -201,13 +209,9 @@ void bindGrid(py::module_& m) {
       [](const std::string& path, const std::string& targetCrs, double resolution, std::size_t maxCells,
          std::size_t maxRasterCells, bool allowVrt,
          std::optional<std::tuple<double, double, double, double>> window, bool acceptAllUnknown) {
-        RasterReadOptions options;
-        options.maxCells = maxCells;
-        options.maxRasterCells = maxRasterCells;
-        options.allowVrt = allowVrt;
-        if (window) options.window = boundsOf(*window);
-        options.acceptAllUnknown = acceptAllUnknown;
-        return readReprojectedElevation(path, ReprojectOptions{targetCrs, resolution}, options);
+        return readReprojectedElevation(
+            path, ReprojectOptions{targetCrs, resolution},
+            readOptions(maxCells, maxRasterCells, allowVrt, window, acceptAllUnknown));
       },
       py::arg("path"), py::kw_only(), py::arg("target_crs") = ReprojectOptions{}.targetCrs,
       py::arg("resolution"), py::arg("max_cells") = RasterReadOptions{}.maxCells,
