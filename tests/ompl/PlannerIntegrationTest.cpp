@@ -11,6 +11,7 @@
 #include <ompl/util/Exception.h>
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -60,6 +61,15 @@ Problem makeProblem(const DubinsState& start, const DubinsState& goal, bool info
   return p;
 }
 
+// Plans until the first solution, for at most 20 s: with a short wall-clock budget alone the outcome
+// would depend on the machine's speed (the sanitizer builds run several times slower). Any cost
+// satisfies the objective, which is what ends these planners' loops at their first solution.
+ob::PlannerStatus solveToTheFirstSolution(const Problem& p) {
+  p.setup->getProblemDefinition()->getOptimizationObjective()->setCostThreshold(
+      ob::Cost(std::numeric_limits<double>::infinity()));
+  return p.setup->solve(20.0);
+}
+
 // Every edge of the solution, flown as the space's Dubins airplane path, keeps the limits on
 // samples every 0.5 m and ends at the next waypoint; the waypoints start and end at the query.
 void expectFlyable(const Problem& p) {
@@ -100,7 +110,7 @@ TEST_F(DubinsAirplanePlanners, RrtStarPathsOverAnEmptyBoxKeepTheLimits) {
     // Exact neighbours without any metric assumption (GNAT needs the triangle inequality).
     planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
     p.setup->setPlanner(planner);
-    const ob::PlannerStatus status = p.setup->solve(1.0);
+    const ob::PlannerStatus status = solveToTheFirstSolution(p);
     EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
     expectFlyable(p);
     test::recordFigure("rrtstar_length_m", p.setup->getSolutionPath().length());
@@ -115,7 +125,7 @@ TEST_F(DubinsAirplanePlanners, PrmStarRunsButTreatsTheRoadmapAsUndirected) {
   // (every state of the empty box is valid) but is unsound for a quasi-metric in general.
   Problem p = makeProblem({200.0, 200.0, 100.0, 0.0}, {1800.0, 1700.0, 400.0, kPi});
   p.setup->setPlanner(std::make_shared<og::PRMstar>(p.setup->getSpaceInformation()));
-  EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(solveToTheFirstSolution(p), ob::PlannerStatus::EXACT_SOLUTION);
   expectFlyable(p);
 }
 
@@ -142,7 +152,7 @@ TEST_F(DubinsAirplanePlanners, InformedRrtStarAndBitStarRunWithTheRejectionInfor
     auto planner = std::make_shared<og::InformedRRTstar>(p.setup->getSpaceInformation());
     planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
     p.setup->setPlanner(planner);
-    EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(solveToTheFirstSolution(p), ob::PlannerStatus::EXACT_SOLUTION);
     expectFlyable(p);
     test::recordFigure("informed_rrtstar_length_m", p.setup->getSolutionPath().length());
   }
@@ -151,7 +161,7 @@ TEST_F(DubinsAirplanePlanners, InformedRrtStarAndBitStarRunWithTheRejectionInfor
     // libompl 1.5.2 does not instantiate BITstar::setNearestNeighbors<NearestNeighborsLinear>;
     // its default for a non-metric space is NearestNeighborsSqrtApprox.
     p.setup->setPlanner(std::make_shared<og::BITstar>(p.setup->getSpaceInformation()));
-    EXPECT_EQ(p.setup->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(solveToTheFirstSolution(p), ob::PlannerStatus::EXACT_SOLUTION);
     expectFlyable(p);
     test::recordFigure("bitstar_length_m", p.setup->getSolutionPath().length());
   }
