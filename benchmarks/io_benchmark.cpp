@@ -21,6 +21,9 @@
 // shared libraries, registering its drivers, PROJ's first CRS lookup). Counters of
 // surfaces_command: x_target = command / (2 compute + 0.1 s), the target as written, and x_gdal =
 // command / (2 compute + gdal_startup), the same with the start-up measured on this machine.
+// tool_startup runs `stp --version`: the tool's own start-up (loading every library it links, GDAL's
+// included) without opening a file, the floor under any `stp` command; surfaces_command's x_tool =
+// command / (2 compute + tool_startup).
 
 #include <benchmark/benchmark.h>
 
@@ -192,6 +195,9 @@ void surfacesWrite(benchmark::State& state, const std::string& name, const GeoTi
   state.counters["MB"] = bytes / 1e6;
 }
 
+#ifdef STP_BENCH_CLI
+// The process benchmarks: with the tool only (STP_BUILD_CLI).
+
 /// Runs `argv` as a process with its output discarded; its wall-clock time [s], or a negative
 /// value when it cannot be started or does not exit with 0.
 double processSeconds(const std::vector<std::string>& argv) {
@@ -212,13 +218,30 @@ double processSeconds(const std::vector<std::string>& argv) {
   return secondsSince(start);
 }
 
+/// The best of 3 wall-clock times of `argv` (negative when it did not run), once per process.
+double bestOfThreeSeconds(const std::vector<std::string>& argv) {
+  static std::map<std::vector<std::string>, double> cache;
+  if (auto it = cache.find(argv); it != cache.end()) return it->second;
+  double best = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < 3; ++rep) best = std::min(best, processSeconds(argv));
+  return cache[argv] = best;
+}
+
 /// gdalinfo's best-of-3 wall-clock time on each DEM, shared by both process benchmarks.
 double gdalStartupSeconds(const std::string& name) {
-  static std::map<std::string, double> cache;
-  if (auto it = cache.find(name); it != cache.end()) return it->second;
-  double best = std::numeric_limits<double>::infinity();
-  for (int rep = 0; rep < 3; ++rep) best = std::min(best, processSeconds({"gdalinfo", demPaths.at(name)}));
-  return cache[name] = best;
+  return bestOfThreeSeconds({"gdalinfo", demPaths.at(name)});
+}
+
+double toolStartupSeconds() { return bestOfThreeSeconds({STP_BENCH_CLI, "--version"}); }
+
+void toolStartup(benchmark::State& state) {
+  if (toolStartupSeconds() < 0.0) {
+    state.SkipWithError("stp --version failed");
+    for (auto _ : state) {
+    }
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(processSeconds({STP_BENCH_CLI, "--version"}));
 }
 
 void gdalStartup(benchmark::State& state, const std::string& name) {
@@ -252,9 +275,20 @@ void surfacesCommand(benchmark::State& state, const std::string& name) {
     state.counters["gdal_startup_ms"] = startup * 1e3;
     state.counters["x_gdal"] = perRun / (2.0 * d.computeSeconds + startup);
   }
+  if (const double startup = toolStartupSeconds(); startup > 0.0) {
+    state.counters["tool_startup_ms"] = startup * 1e3;
+    state.counters["x_tool"] = perRun / (2.0 * d.computeSeconds + startup);
+  }
 }
+#endif  // STP_BENCH_CLI
 
 void registerAll() {
+#ifdef STP_BENCH_CLI
+  benchmark::RegisterBenchmark("tool_startup", toolStartup)
+      ->Unit(benchmark::kMillisecond)
+      ->ComputeStatistics("min", minimum)
+      ->UseRealTime();
+#endif
   for (const auto& entry : demPaths) {
     const std::string name = entry.first;
     benchmark::RegisterBenchmark(("surfaces_read/" + name).c_str(),
