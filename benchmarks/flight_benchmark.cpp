@@ -21,6 +21,14 @@
 //   max_xtrack_m   the largest cross-track error over the flights [m]
 //   len_cost_pct   (wind_aware) mean extra length over the queries both modes solved [%]
 //   solved_of_still_air_pct  (wind_aware) share of the still-air-solved queries it solves [%]
+//   steep, steep_solved      queries whose height difference between the (snapped) loiters is
+//                            more than a climb (or descent) at the mode's limit gains over the
+//                            distance between their centres (climb stretch > 1: only a detour or
+//                            spiralling can make up the height), and how many of them were solved
+//   gentle, gentle_solved    ... the others (climb stretch <= 1)
+// --query-csv (default flight_benchmark_queries.csv) gets one row per DEM, mode and query: the
+// query's centres (before snapping) and start direction, the loiters' height difference and centre
+// distance, the climb stretch, solved or not, length, time.
 //
 // mission/<dem>/<mode>/<wind> flies the waypoint mission `stp plan` exports from each solved plan
 // (bandSafeWaypoints at a 2 m tolerance, MissionExport's chords) with the autopilot's chord
@@ -40,7 +48,8 @@
 //
 //   build/benchmarks/flight_benchmark [--dem=PATH ...] [--pairs=20] [--budget=3] [--wind-max=8]
 //       [--control-reserve=0.2] [--margin=M] [--gust-sigma=1] [--calibrate]
-//       [--csv=flight_benchmark.csv] [google benchmark flags]
+//       [--csv=flight_benchmark.csv] [--query-csv=flight_benchmark_queries.csv]
+//       [google benchmark flags]
 
 #include <benchmark/benchmark.h>
 
@@ -51,6 +60,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <memory>
@@ -88,6 +98,7 @@ struct Settings {
   double gustSigma = 1.0;
   bool calibrate = false;
   std::string csv = "flight_benchmark.csv";
+  std::string queryCsv = "flight_benchmark_queries.csv";
 };
 Settings settings;
 std::vector<std::string> demPaths;
@@ -121,6 +132,12 @@ struct Query {
 
 /// One planned query of one mode.
 struct Planned {
+  bool loitersFound = false;    ///< both centres had a valid loiter under this mode's layers
+  double heightGain = 0.0;      ///< goal loiter altitude - start loiter altitude [m]
+  double centreDistance = 0.0;  ///< horizontal distance between the loiter centres [m]
+  /// |heightGain| over what the climb (descent) limit gains over centreDistance: above 1, no
+  /// path that heads straight for the goal can make up the height.
+  double climbStretch = 0.0;
   double seconds = 0.0;  ///< wall-clock time of the query
   bool solved = false;
   double length = 0.0;
@@ -226,10 +243,21 @@ std::vector<Planned> planAll(const std::shared_ptr<const SafetyMap>& map, const 
     const auto start = loiterNear(planner, q.startX, q.startY, q.startDirection);
     const auto goal = loiterNear(planner, q.goalX, q.goalY, LoiterDirection::kCounterClockwise);
     if (!start || !goal) return;
+    Planned& p = planned[i];
+    p.loitersFound = true;
+    p.heightGain = goal->altitude - start->altitude;
+    p.centreDistance = std::hypot(goal->centreX - start->centreX, goal->centreY - start->centreY);
+    const double angle = p.heightGain > 0.0 ? limits.maxClimbAngle : limits.maxDescentAngle;
+    p.climbStretch =
+        p.heightGain == 0.0 ? 0.0 : std::abs(p.heightGain) / (std::tan(angle) * p.centreDistance);
     const auto began = std::chrono::steady_clock::now();
     const PlanResult result = planner.plan(*start, *goal, budget);
-    planned[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    if (result.solved()) planned[i] = {planned[i].seconds, true, result.length, result.path, result.goal};
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    if (!result.solved()) return;
+    p.solved = true;
+    p.length = result.length;
+    p.path = result.path;
+    p.goal = result.goal;
   });
   return planned;
 }
@@ -347,10 +375,35 @@ DemExperiment runExperiment(const std::string& demPath) {
   return e;
 }
 
+void writeQueryCsv(const std::string& dem, const DemExperiment& e) {
+  static std::mutex mutex;
+  static bool header = false;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::ofstream out(settings.queryCsv, header ? std::ios::app : std::ios::trunc);
+  out << std::setprecision(10);  // LV95 coordinates have seven digits before the point
+  if (!header) {
+    out << "dem,mode,query,start_x,start_y,start_direction,goal_x,goal_y,loiters_found,height_gain_m,"
+           "centre_distance_m,climb_stretch,solved,length_m,seconds\n";
+    header = true;
+  }
+  for (const auto& [mode, planned] : e.planned)
+    for (std::size_t i = 0; i < planned.size(); ++i) {
+      const Planned& p = planned[i];
+      const Query& q = e.queries[i];
+      out << dem << ',' << modeName(mode) << ',' << i << ',' << q.startX << ',' << q.startY << ','
+          << (q.startDirection == LoiterDirection::kClockwise ? "cw" : "ccw") << ',' << q.goalX << ','
+          << q.goalY << ',' << p.loitersFound << ',' << p.heightGain << ',' << p.centreDistance << ','
+          << p.climbStretch << ',' << p.solved << ',' << p.length << ',' << p.seconds << '\n';
+    }
+}
+
 DemExperiment& experiment(const std::string& demPath) {
   static std::map<std::string, DemExperiment> cache;
   auto it = cache.find(demPath);
-  if (it == cache.end()) it = cache.emplace(demPath, runExperiment(demPath)).first;
+  if (it == cache.end()) {
+    it = cache.emplace(demPath, runExperiment(demPath)).first;
+    if (it->second.error.empty()) writeQueryCsv(bench::demName(demPath), it->second);
+  }
   return it->second;
 }
 
@@ -396,11 +449,20 @@ void flyability(benchmark::State& state, const std::string& demPath, Mode mode, 
     xtrack = std::max(xtrack, f.maxCrossTrack);
   }
   std::size_t solved = 0;
+  std::size_t steep = 0, steepSolved = 0, gentle = 0, gentleSolved = 0;
   double longestPlan = 0.0;
   for (const Planned& p : planned) {
     solved += p.solved;
     longestPlan = std::max(longestPlan, p.seconds);
+    if (!p.loitersFound) continue;
+    const bool isSteep = p.climbStretch > 1.0;
+    (isSteep ? steep : gentle) += 1;
+    (isSteep ? steepSolved : gentleSolved) += p.solved;
   }
+  state.counters["steep"] = static_cast<double>(steep);
+  state.counters["steep_solved"] = static_cast<double>(steepSolved);
+  state.counters["gentle"] = static_cast<double>(gentle);
+  state.counters["gentle_solved"] = static_cast<double>(gentleSolved);
   state.counters["longest_plan_s"] = longestPlan;
   state.counters["queries"] = static_cast<double>(planned.size());
   state.counters["solved"] = static_cast<double>(solved);
@@ -545,6 +607,8 @@ void takeSettings(int& argc, char** argv) {
       settings.gustSigma = std::stod(v);
     } else if (takeFlag(argv[i], "--csv", v)) {
       settings.csv = v;
+    } else if (takeFlag(argv[i], "--query-csv", v)) {
+      settings.queryCsv = v;
     } else if (std::strcmp(argv[i], "--calibrate") == 0) {
       settings.calibrate = true;
     } else {
